@@ -1,0 +1,89 @@
+cmake_minimum_required(VERSION 3.18)
+# The one place the version is defined: pyproject.toml and version.hpp read it from here.
+project(omnitraj VERSION 0.1.0 LANGUAGES CXX)
+
+option(OMNITRAJ_BUILD_TESTS "Build the C++ tests" ${PROJECT_IS_TOP_LEVEL})
+option(OMNITRAJ_BUILD_EXAMPLES "Build the C++ examples" ${PROJECT_IS_TOP_LEVEL})
+option(OMNITRAJ_BUILD_PYTHON "Build the Python extension (set by pip install .)" OFF)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+
+configure_file(cmake/version_config.hpp.in ${PROJECT_BINARY_DIR}/include/omnitraj/version_config.hpp)
+
+# The light layer: polynomials, exact extrema, trajectories, certificates. Eigen only, no Ipopt.
+add_library(omnitraj_trajectory STATIC
+  cpp/src/certificate.cpp
+  cpp/src/constraint.cpp
+  cpp/src/cost.cpp
+  cpp/src/extrema.cpp
+  cpp/src/polynomial.cpp
+  cpp/src/problem.cpp
+  cpp/src/trajectory.cpp)
+target_include_directories(omnitraj_trajectory PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/cpp/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(omnitraj_trajectory PUBLIC Eigen3::Eigen)
+target_compile_features(omnitraj_trajectory PUBLIC cxx_std_17)
+set_target_properties(omnitraj_trajectory PROPERTIES EXPORT_NAME trajectory POSITION_INDEPENDENT_CODE ON)
+add_library(omnitraj::trajectory ALIAS omnitraj_trajectory)
+
+# The solver layer: the reduced NLP and Ipopt, which appears nowhere else.
+add_library(omnitraj STATIC
+  cpp/src/ipopt_adapter.cpp
+  cpp/src/paper.cpp
+  cpp/src/reduced_nlp.cpp
+  cpp/src/solver.cpp
+  cpp/src/starting_points.cpp
+  cpp/src/status.cpp)
+target_link_libraries(omnitraj PUBLIC omnitraj_trajectory PRIVATE PkgConfig::IPOPT)
+set_target_properties(omnitraj PROPERTIES POSITION_INDEPENDENT_CODE ON)
+add_library(omnitraj::omnitraj ALIAS omnitraj)
+
+if(MSVC)
+  set(OMNITRAJ_WARNINGS /W4)
+else()
+  set(OMNITRAJ_WARNINGS -Wall -Wextra -Wpedantic)
+endif()
+target_compile_options(omnitraj_trajectory PRIVATE ${OMNITRAJ_WARNINGS})
+target_compile_options(omnitraj PRIVATE ${OMNITRAJ_WARNINGS})
+
+if(OMNITRAJ_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests/cpp)
+endif()
+if(OMNITRAJ_BUILD_EXAMPLES)
+  enable_testing()
+  add_subdirectory(examples)
+endif()
+
+if(OMNITRAJ_BUILD_PYTHON)
+  find_package(Python 3.9 COMPONENTS Interpreter Development.Module REQUIRED)
+  find_package(nanobind CONFIG REQUIRED)
+  nanobind_add_module(_core NB_STATIC python/bindings/core.cpp)
+  target_link_libraries(_core PRIVATE omnitraj)
+  install(TARGETS _core LIBRARY DESTINATION omnitraj)
+else()
+  include(GNUInstallDirs)
+  include(CMakePackageConfigHelpers)
+  install(TARGETS omnitraj omnitraj_trajectory EXPORT omnitrajTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY cpp/include/omnitraj DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(FILES ${PROJECT_BINARY_DIR}/include/omnitraj/version_config.hpp
+    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/omnitraj)
+  install(EXPORT omnitrajTargets NAMESPACE omnitraj:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/omnitraj)
+  configure_package_config_file(cmake/omnitrajConfig.cmake.in ${PROJECT_BINARY_DIR}/omnitrajConfig.cmake
+    INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/omnitraj)
+  write_basic_package_version_file(${PROJECT_BINARY_DIR}/omnitrajConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+  install(FILES ${PROJECT_BINARY_DIR}/omnitrajConfig.cmake ${PROJECT_BINARY_DIR}/omnitrajConfigVersion.cmake
+    DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/omnitraj)
+endif()

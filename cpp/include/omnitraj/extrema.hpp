@@ -1,0 +1,45 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+
+/// Exact extrema of a polynomial over the normalized interval tau in [0, 1] (paper eqs. 23-25).
+namespace omnitraj {
+
+/// A value of a polynomial and the normalized time tau in [0, 1] where it is taken.
+struct Extremum {
+  double value = 0.0;
+  double tau = 0.0;
+};
+
+/// Finds the critical points and the minimum of polynomials in tau on [0, 1].
+///
+/// Critical points are the real roots of p', computed as eigenvalues of the companion matrix of
+/// p'((s + 1) / 2) on s in [-1, 1] (balanced), then polished by Newton steps on p' itself.
+/// The constructor is the only function that allocates; one instance serves one thread.
+class IntervalMinimizer {
+ public:
+  /// Workspace for polynomials of degree <= max_degree (>= 0).
+  explicit IntervalMinimizer(int max_degree);
+
+  /// Computes the critical points of p (coefficients in tau, ascending) inside [0, 1];
+  /// returns how many; read them with critical_point(i) until the next call.
+  int find_critical_points(const Eigen::Ref<const Eigen::VectorXd>& p);
+  double critical_point(int i) const { return critical_(i); }
+
+  /// min over tau in [0, 1] of p(tau): the smaller of both end points and every critical point.
+  Extremum minimize(const Eigen::Ref<const Eigen::VectorXd>& p);
+
+  int max_degree() const { return max_degree_; }
+
+ private:
+  int max_degree_;
+  Eigen::VectorXd derivative_;  // p' in tau
+  Eigen::VectorXd shifted_;     // p' in s
+  Eigen::MatrixXd companion_;
+  Eigen::EigenSolver<Eigen::MatrixXd> eigen_;
+  Eigen::VectorXd critical_;
+  int count_ = 0;
+};
+
+}  // namespace omnitraj

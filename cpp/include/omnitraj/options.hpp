@@ -1,0 +1,26 @@
+#pragma once
+
+#include <Eigen/Core>
+
+namespace omnitraj {
+
+/// How to solve; every field has a default that suits the paper's problems.
+struct Options {
+  /// Initial guess for x(t): a_0, a_1, ... in ascending powers of t, as in Result. Only a_4..a_n
+  /// are used, since the boundary conditions fix a_0..a_3 (so rounded published coefficients
+  /// serve); missing higher ones count as zero, which makes a lower-degree solution a guess for
+  /// any higher degree. Empty (with initial_y): start from the unconstrained optimum.
+  Eigen::VectorXd initial_x;
+  /// Initial guess for y(t): b_0, b_1, ..., as initial_x.
+  Eigen::VectorXd initial_y;
+  /// Ipopt's convergence tolerance (its option tol), > 0.
+  double tolerance = 1e-8;
+  /// Ipopt's iteration limit, >= 0.
+  int max_iterations = 500;
+  /// Ipopt's print_level, 0 (silent) to 12.
+  int verbosity = 0;
+  /// How many local minima of each constraint polynomial become NLP constraints, >= 1 (solver.hpp).
+  int minima_per_constraint = 2;
+};
+
+}  // namespace omnitraj

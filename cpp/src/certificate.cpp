@@ -1,0 +1,71 @@
+#include <omnitraj/certificate.hpp>
+#include <omnitraj/extrema.hpp>
+#include <omnitraj/polynomial.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace omnitraj {
+
+bool Certificate::feasible(double tolerance) const {
+  if (!(boundary_error <= tolerance)) return false;
+  return std::all_of(constraints.begin(), constraints.end(),
+                     [&](const ConstraintMargin& c) { return c.relative_margin() >= -tolerance; });
+}
+
+const ConstraintMargin* Certificate::worst() const {
+  const auto it = std::min_element(constraints.begin(), constraints.end(), [](const auto& a, const auto& b) {
+    return a.relative_margin() < b.relative_margin();
+  });
+  return it == constraints.end() ? nullptr : &*it;
+}
+
+double problem_size(const Problem& p) {
+  const double size = std::max({p.start.head<2>().norm(), p.goal.head<2>().norm(), p.start.tail<2>().norm() * p.tf,
+                                p.goal.tail<2>().norm() * p.tf, (p.goal.head<2>() - p.start.head<2>()).norm()});
+  return std::max(size, 1e-300);
+}
+
+namespace {
+
+double boundary_error(const Problem& p, const Trajectory& t) {
+  const double tf = t.duration();
+  Eigen::Matrix<double, 8, 1> residual;
+  residual << t.position(0.0) - p.start.head<2>(), tf * (t.velocity(0.0) - p.start.tail<2>()),
+      t.position(tf) - p.goal.head<2>(), tf * (t.velocity(tf) - p.goal.tail<2>());
+  return residual.cwiseAbs().maxCoeff() / problem_size(p);
+}
+
+}  // namespace
+
+Certificate certify(const Problem& problem, const Trajectory& trajectory) {
+  Certificate certificate;
+  certificate.boundary_error = boundary_error(problem, trajectory);
+  const int n = trajectory.degree();
+  IntervalMinimizer minimizer(2 * n);
+  Eigen::VectorXd work_x(n + 1), work_y(n + 1), g(2 * n + 1);
+  for (const ConstraintSpec& spec : constraint_specs(problem)) {
+    const int length = 2 * (n - spec.order) + 1;
+    if (length < 1) continue;
+    constraint_polynomial(spec, trajectory.x_normalized(), trajectory.y_normalized(), work_x.head(n + 1 - spec.order),
+                          work_y.head(n + 1 - spec.order), g.head(length));
+    const Extremum worst = minimizer.minimize(g.head(length));
+    certificate.constraints.push_back(
+        {spec.name(), spec.kind, spec.index, worst.value, spec.scale, worst.tau * trajectory.duration()});
+  }
+  return certificate;
+}
+
+double peak_norm(const Trajectory& trajectory, int k) {
+  const int n = trajectory.degree();
+  if (k > n) return 0.0;
+  ConstraintSpec spec;
+  spec.order = k;
+  spec.weight = -std::pow(trajectory.duration(), -2 * k);
+  Eigen::VectorXd work_x(n + 1 - k), work_y(n + 1 - k), g(2 * (n - k) + 1);
+  constraint_polynomial(spec, trajectory.x_normalized(), trajectory.y_normalized(), work_x, work_y, g);
+  IntervalMinimizer minimizer(2 * (n - k));
+  return std::sqrt(std::max(0.0, -minimizer.minimize(g).value));
+}
+
+}  // namespace omnitraj

@@ -1,0 +1,122 @@
+#include <omnitraj/extrema.hpp>
+#include <omnitraj/polynomial.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace omnitraj {
+namespace {
+
+// Parlett-Reinsch balancing by powers of two: exact in floating point, and it reduces the norm of
+// a companion matrix by orders of magnitude, which is what the eigenvalue accuracy depends on.
+void balance(Eigen::Ref<Eigen::MatrixXd> a) {
+  const Eigen::Index n = a.rows();
+  for (bool done = false; !done;) {
+    done = true;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      double c = a.col(i).cwiseAbs().sum() - std::abs(a(i, i));
+      double r = a.row(i).cwiseAbs().sum() - std::abs(a(i, i));
+      if (c == 0.0 || r == 0.0) continue;
+      const double s = c + r;
+      double f = 1.0;
+      while (c < r / 2.0) { f *= 2.0; c *= 4.0; }
+      while (c > r * 2.0) { f /= 2.0; c /= 4.0; }
+      if ((c + r) / f < 0.95 * s) {
+        done = false;
+        a.row(i) /= f;
+        a.col(i) *= f;
+      }
+    }
+  }
+}
+
+// Newton steps on q = p' at tau, kept only while they shrink |q|: a polished root is never worse
+// than the eigenvalue it started from, also at multiple roots where Newton converges slowly.
+double polish(poly::ConstRef q, double tau) {
+  double best = tau, best_residual = std::abs(poly::evaluate(q, tau));
+  for (int iteration = 0; iteration < 4 && best_residual > 0.0; ++iteration) {
+    const double slope = poly::evaluate_derivative(q, best, 1);
+    if (slope == 0.0) break;
+    const double next = std::clamp(best - poly::evaluate(q, best) / slope, 0.0, 1.0);
+    const double residual = std::abs(poly::evaluate(q, next));
+    if (residual >= best_residual) break;
+    best = next;
+    best_residual = residual;
+  }
+  return best;
+}
+
+}  // namespace
+
+IntervalMinimizer::IntervalMinimizer(int max_degree)
+    : max_degree_(max_degree),
+      derivative_(std::max(1, max_degree)),
+      shifted_(std::max(1, max_degree)),
+      companion_(std::max(1, max_degree - 1), std::max(1, max_degree - 1)),
+      eigen_(std::max(1, max_degree - 1)),
+      critical_(std::max(1, max_degree)) {
+  if (max_degree < 0) throw std::invalid_argument("max_degree: must be >= 0");
+}
+
+int IntervalMinimizer::find_critical_points(const Eigen::Ref<const Eigen::VectorXd>& p) {
+  count_ = 0;
+  const Eigen::Index degree = p.size() - 1;
+  if (degree > max_degree_) throw std::invalid_argument("p: degree exceeds the workspace");
+  if (degree < 2) {
+    return 0;  // constant or linear: extrema only at the end points
+  }
+  auto q = derivative_.head(degree);
+  poly::derivative(p, 1, q);
+  auto e = shifted_.head(degree);
+  e = q;
+  poly::shift_unit_to_symmetric(e);
+
+  // On s in [-1, 1] dropping a top coefficient changes p' by at most its size, so coefficients
+  // below rounding level relative to the whole are no roots of p' in the interval, only noise
+  // that would put huge eigenvalues into the companion matrix.
+  const double size = e.cwiseAbs().sum();
+  if (size == 0.0) return 0;
+  Eigen::Index m = degree - 1;  // degree of p' in s
+  while (m > 0 && std::abs(e(m)) <= 1e-14 * size) --m;
+  auto add = [&](double s) {
+    if (s < -1.0 - 1e-9 || s > 1.0 + 1e-9) return;
+    critical_(count_++) = polish(q, std::clamp(0.5 * (s + 1.0), 0.0, 1.0));
+  };
+  if (m == 0) return 0;
+  if (m == 1) {
+    add(-e(0) / e(1));
+    return count_;
+  }
+  // The companion block is m x m; the rest of the fixed-size workspace is a diagonal of values
+  // outside the interval, so the eigen solver always sees one size and never reallocates.
+  const Eigen::Index size_n = companion_.rows();
+  companion_.setZero();
+  for (Eigen::Index j = 0; j < m; ++j) companion_(0, j) = -e(m - 1 - j) / e(m);
+  for (Eigen::Index j = 1; j < m; ++j) companion_(j, j - 1) = 1.0;
+  for (Eigen::Index j = m; j < size_n; ++j) companion_(j, j) = 4.0;
+  balance(companion_.topLeftCorner(m, m));
+  eigen_.compute(companion_, /*computeEigenvectors=*/false);
+  if (eigen_.info() != Eigen::Success) throw std::runtime_error("companion eigenvalues did not converge");
+  const auto& lambda = eigen_.eigenvalues();
+  for (Eigen::Index j = 0; j < size_n; ++j) {
+    // A double root of p' may come out as a pair with an imaginary part near sqrt(eps): keep the
+    // real part of near-real pairs too; an extra candidate can only refine the minimum.
+    if (std::abs(lambda(j).imag()) <= 1e-4 * (1.0 + std::abs(lambda(j).real()))) add(lambda(j).real());
+  }
+  return count_;
+}
+
+Extremum IntervalMinimizer::minimize(const Eigen::Ref<const Eigen::VectorXd>& p) {
+  Extremum best{poly::evaluate(p, 0.0), 0.0};
+  const double at_one = poly::evaluate(p, 1.0);
+  if (at_one < best.value) best = {at_one, 1.0};
+  const int n = find_critical_points(p);
+  for (int i = 0; i < n; ++i) {
+    const double value = poly::evaluate(p, critical_(i));
+    if (value < best.value) best = {value, critical_(i)};
+  }
+  return best;
+}
+
+}  // namespace omnitraj

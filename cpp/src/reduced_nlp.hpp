@@ -1,0 +1,84 @@
+#pragma once
+
+#include <omnitraj/constraint.hpp>
+#include <omnitraj/extrema.hpp>
+#include <omnitraj/problem.hpp>
+#include <omnitraj/trajectory.hpp>
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace omnitraj::detail {
+
+/// The reduced NLP (paper eqs. 18-25) in the free normalized coefficients
+/// z = (alpha_4..alpha_n, beta_4..beta_n) [m], alpha_m = a_m tf^m.
+///
+/// The boundary conditions fix alpha_0..alpha_3 as an affine function of z, exactly for every z;
+/// the cost is the exact quadratic 1/2 z'Hz + g'z + c. Constraints are "slots": values of a
+/// constraint polynomial at its lowest local minima (and at the ends where the boundary conditions
+/// leave it free), divided by the constraint's scale. The constructor allocates everything;
+/// evaluate() and the accessors do not allocate.
+class ReducedNlp {
+ public:
+  ReducedNlp(const Problem& problem, int minima_per_constraint);
+
+  int num_free() const { return 2 * nf_; }
+  int num_slots() const { return static_cast<int>(slots_.size()); }
+
+  /// Normalized coefficients of x and y (n + 1 each) for z.
+  void coefficients(const Eigen::Ref<const Eigen::VectorXd>& z, Eigen::Ref<Eigen::VectorXd> x_tau,
+                    Eigen::Ref<Eigen::VectorXd> y_tau) const;
+  Trajectory trajectory(const Eigen::Ref<const Eigen::VectorXd>& z) const;
+  /// z from physical coefficients: a_4..a_n and b_4..b_n are used, missing ones are zero.
+  Eigen::VectorXd free_from_physical(const Eigen::VectorXd& x, const Eigen::VectorXd& y) const;
+  /// argmin of the cost without constraints: one linear solve.
+  Eigen::VectorXd unconstrained_optimum() const;
+
+  double cost(const Eigen::Ref<const Eigen::VectorXd>& z) const;
+  void cost_gradient(const Eigen::Ref<const Eigen::VectorXd>& z, Eigen::Ref<Eigen::VectorXd> gradient) const;
+  const Eigen::MatrixXd& cost_hessian() const { return H_; }
+
+  /// Computes every slot's value, gradient and curvature at z.
+  void evaluate(const Eigen::Ref<const Eigen::VectorXd>& z);
+  /// Slot values g / scale (>= 0 is feasible) from the last evaluate().
+  const Eigen::VectorXd& slot_values() const { return values_; }
+  /// Slot gradients, one row per slot, from the last evaluate().
+  const Eigen::MatrixXd& slot_jacobian() const { return jacobian_; }
+  /// Adds sum_s multiplier(s) * Hessian of slot s into hessian (full, symmetric).
+  void add_slot_hessians(const double* multipliers, Eigen::Ref<Eigen::MatrixXd> hessian) const;
+
+ private:
+  struct Slot {
+    int spec = 0;          // index into specs_
+    bool at_end = false;   // a fixed tau (0 or 1) instead of a moving local minimum
+    double end_tau = 0.0;
+    // Filled by evaluate():
+    bool active = false;   // false: padding, the value is a constant 1 with zero gradient
+    double curvature = 0;  // g_tautau at the minimum, scaled; <= 0 drops the moving-minimum term
+  };
+  void fill_slot(int s, double tau, const Eigen::VectorXd& x_tau, const Eigen::VectorXd& y_tau, double curvature);
+
+  int n_ = 0, nf_ = 0;
+  double tf_ = 1.0;
+  Eigen::MatrixXd psi_;                 // (n+1) x nf: basis of the free part, columns in tau
+  Eigen::VectorXd x_offset_, y_offset_; // coefficients at z = 0
+  Eigen::MatrixXd H_;
+  Eigen::VectorXd g_;
+  double c_ = 0.0;
+
+  std::vector<ConstraintSpec> specs_;
+  std::vector<Slot> slots_;
+  std::vector<int> first_slot_;         // per spec
+  int minima_per_constraint_ = 1;
+  Eigen::VectorXd values_;
+  Eigen::MatrixXd jacobian_;
+  Eigen::MatrixXd u_;                   // per slot: d p^(k) / dz_axis at the slot's tau (nf)
+  Eigen::MatrixXd w_;                   // per slot: d g_tau / dz (2 nf), scaled
+  // Work space for evaluate()
+  Eigen::VectorXd x_tau_, y_tau_, work_x_, work_y_, poly_;
+  std::vector<IntervalMinimizer> minimizers_;  // one per derivative order 0..2
+  std::vector<std::pair<double, double>> minima_;  // (value, tau) candidates of one spec
+};
+
+}  // namespace omnitraj::detail

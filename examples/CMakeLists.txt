@@ -1,0 +1,5 @@
+foreach(name 01_paper_scenario)
+  add_executable(example_${name} ${name}.cpp)
+  target_link_libraries(example_${name} PRIVATE omnitraj::omnitraj)
+  add_test(NAME example.${name} COMMAND example_${name})
+endforeach()
