@@ -4,6 +4,7 @@ project(omnitraj VERSION 0.1.0 LANGUAGES CXX)
 
 option(OMNITRAJ_BUILD_TESTS "Build the C++ tests" ${PROJECT_IS_TOP_LEVEL})
 option(OMNITRAJ_BUILD_EXAMPLES "Build the C++ examples" ${PROJECT_IS_TOP_LEVEL})
+option(OMNITRAJ_BUILD_BENCHMARKS "Build the C++ benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(OMNITRAJ_BUILD_PYTHON "Build the Python extension (set by pip install .)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -64,6 +65,10 @@ endif()
 if(OMNITRAJ_BUILD_EXAMPLES)
   enable_testing()
   add_subdirectory(examples)
+endif()
+
+if(OMNITRAJ_BUILD_BENCHMARKS)
+  add_subdirectory(tests/benchmarks)
 endif()
 
 if(OMNITRAJ_BUILD_PYTHON)

@@ -1,0 +1,23 @@
+# The two commands: `make demo` (set up, build, solve the paper's scenarios) and `make test`
+# (set up, build, run every C++ and Python test). Both install what is missing first.
+PYTHON ?= python3
+BUILD ?= build/cpp
+
+.PHONY: setup cpp python demo test
+
+setup:
+	bash scripts/setup.sh
+
+cpp: setup
+	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release
+	cmake --build $(BUILD)
+
+python: setup
+	$(PYTHON) -m pip install -q --disable-pip-version-check --no-build-isolation .
+
+demo: python
+	$(PYTHON) examples/01_paper_scenario.py
+
+test: cpp python
+	ctest --test-dir $(BUILD) --output-on-failure
+	$(PYTHON) -m pytest
