@@ -66,6 +66,7 @@ ReducedNlp::ReducedNlp(const Problem& problem, int minima_per_constraint)
   const Eigen::Index count = static_cast<Eigen::Index>(slots_.size());
   values_ = Eigen::VectorXd::Ones(count);
   jacobian_ = Eigen::MatrixXd::Zero(count, 2 * nf_);
+  grad_g_ = Eigen::MatrixXd::Zero(count, 2 * nf_);
   u_ = Eigen::MatrixXd::Zero(count, nf_);
   w_ = Eigen::MatrixXd::Zero(count, 2 * nf_);
   x_tau_.resize(n_ + 1);
@@ -97,6 +98,11 @@ Eigen::VectorXd ReducedNlp::free_from_physical(const Eigen::VectorXd& x, const E
     if (j + 4 < y.size()) z(nf_ + j) = y(j + 4) * power;
   }
   return z;
+}
+
+void ReducedNlp::position_map(double tau, Eigen::Ref<Eigen::VectorXd> basis, Eigen::Vector2d& offset) const {
+  for (int j = 0; j < nf_; ++j) basis(j) = poly::evaluate(psi_.col(j), tau);
+  offset << poly::evaluate(x_offset_, tau), poly::evaluate(y_offset_, tau);
 }
 
 Eigen::VectorXd ReducedNlp::unconstrained_optimum() const { return H_.llt().solve(-g_); }
@@ -169,26 +175,39 @@ void ReducedNlp::fill_slot(int s, double tau, const Eigen::VectorXd& x_tau, cons
   const double px_tau = poly::evaluate_derivative(x_tau, tau, k + 1);
   const double py_tau = poly::evaluate_derivative(y_tau, tau, k + 1);
   const double factor = 2.0 * spec.weight / spec.scale;
-  slot.active = true;
-  slot.curvature = curvature;
-  values_(s) = (spec.weight * (px * px + py * py) + spec.offset) / spec.scale;
   for (int j = 0; j < nf_; ++j) {
     const double u = poly::evaluate_derivative(psi_.col(j), tau, k);
     const double u_tau = poly::evaluate_derivative(psi_.col(j), tau, k + 1);
     u_(s, j) = u;
-    jacobian_(s, j) = factor * px * u;
-    jacobian_(s, nf_ + j) = factor * py * u;
+    grad_g_(s, j) = factor * px * u;
+    grad_g_(s, nf_ + j) = factor * py * u;
     w_(s, j) = factor * (px_tau * u + px * u_tau);
     w_(s, nf_ + j) = factor * (py_tau * u + py * u_tau);
   }
+  // The slot is the distance form c = sign (N - rho) / rho of g = sign (N^2 - rho^2): the
+  // clearance (d - r) / r, or (vmax - |v|) / vmax. Same sign and minimizer as g, but nearly
+  // linear in z near the boundary, where g's linearization overshoots by r^2 / d from inside an
+  // obstacle (its gradient vanishes at the centre). c' = 1 / (2 rho N), c'' = -sign / (4 rho N^3).
+  const double sign = spec.weight > 0.0 ? 1.0 : -1.0;
+  const double rho = std::sqrt(spec.scale);
+  const double norm = std::max(std::sqrt(std::abs(spec.weight) * (px * px + py * py)), 1e-8 * rho);
+  slot.active = true;
+  slot.curvature = curvature;
+  slot.first = rho / (2.0 * norm);
+  slot.second = -sign * std::pow(rho / norm, 3) / 4.0;
+  values_(s) = sign * (norm - rho) / rho;
+  jacobian_.row(s) = slot.first * grad_g_.row(s);
 }
 
 void ReducedNlp::add_slot_hessians(const double* multipliers, Eigen::Ref<Eigen::MatrixXd> hessian) const {
   for (int s = 0; s < num_slots(); ++s) {
     const Slot& slot = slots_[s];
-    const double lambda = multipliers[s];
-    if (!slot.active || lambda == 0.0) continue;
+    if (!slot.active || multipliers[s] == 0.0) continue;
     const ConstraintSpec& spec = specs_[slot.spec];
+    // Chain rule through c(g): c' times the Hessian of g / scale, plus c'' (grad g)(grad g)'.
+    const double lambda = multipliers[s] * slot.first;
+    const auto grad = grad_g_.row(s).transpose();
+    hessian.noalias() += (multipliers[s] * slot.second) * grad * grad.transpose();
     // g is a quadratic in z at fixed tau: 2 weight u u' on each axis' block.
     const double a = lambda * 2.0 * spec.weight / spec.scale;
     const auto u = u_.row(s).transpose();

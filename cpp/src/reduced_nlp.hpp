@@ -17,7 +17,7 @@ namespace omnitraj::detail {
 /// The boundary conditions fix alpha_0..alpha_3 as an affine function of z, exactly for every z;
 /// the cost is the exact quadratic 1/2 z'Hz + g'z + c. Constraints are "slots": values of a
 /// constraint polynomial at its lowest local minima (and at the ends where the boundary conditions
-/// leave it free), divided by the constraint's scale. The constructor allocates everything;
+/// leave it free), in distance form: (d - r) / r, (vmax - |v|) / vmax, (amax - |a|) / amax. The constructor allocates everything;
 /// evaluate() and the accessors do not allocate.
 class ReducedNlp {
  public:
@@ -32,6 +32,8 @@ class ReducedNlp {
   Trajectory trajectory(const Eigen::Ref<const Eigen::VectorXd>& z) const;
   /// z from physical coefficients: a_4..a_n and b_4..b_n are used, missing ones are zero.
   Eigen::VectorXd free_from_physical(const Eigen::VectorXd& x, const Eigen::VectorXd& y) const;
+  /// Position at tau as offset + (basis' z_x, basis' z_y): basis holds psi_j(tau), nf values.
+  void position_map(double tau, Eigen::Ref<Eigen::VectorXd> basis, Eigen::Vector2d& offset) const;
   /// argmin of the cost without constraints: one linear solve.
   Eigen::VectorXd unconstrained_optimum() const;
 
@@ -41,7 +43,7 @@ class ReducedNlp {
 
   /// Computes every slot's value, gradient and curvature at z.
   void evaluate(const Eigen::Ref<const Eigen::VectorXd>& z);
-  /// Slot values g / scale (>= 0 is feasible) from the last evaluate().
+  /// Slot values in distance form (>= 0 is feasible) from the last evaluate().
   const Eigen::VectorXd& slot_values() const { return values_; }
   /// Slot gradients, one row per slot, from the last evaluate().
   const Eigen::MatrixXd& slot_jacobian() const { return jacobian_; }
@@ -56,6 +58,8 @@ class ReducedNlp {
     // Filled by evaluate():
     bool active = false;   // false: padding, the value is a constant 1 with zero gradient
     double curvature = 0;  // g_tautau at the minimum, scaled; <= 0 drops the moving-minimum term
+    double first = 0;      // dc/dg times scale, for the chain rule from g / scale to the slot c
+    double second = 0;     // d2c/dg2 times scale^2
   };
   void fill_slot(int s, double tau, const Eigen::VectorXd& x_tau, const Eigen::VectorXd& y_tau, double curvature);
 
@@ -74,6 +78,7 @@ class ReducedNlp {
   Eigen::VectorXd values_;
   Eigen::MatrixXd jacobian_;
   Eigen::MatrixXd u_;                   // per slot: d p^(k) / dz_axis at the slot's tau (nf)
+  Eigen::MatrixXd grad_g_;              // per slot: d g / dz (2 nf), scaled
   Eigen::MatrixXd w_;                   // per slot: d g_tau / dz (2 nf), scaled
   // Work space for evaluate()
   Eigen::VectorXd x_tau_, y_tau_, work_x_, work_y_, poly_;

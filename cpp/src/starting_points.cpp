@@ -1,39 +1,107 @@
 #include "starting_points.hpp"
 
+#include <omnitraj/certificate.hpp>
 #include <omnitraj/constraint.hpp>
 #include <omnitraj/extrema.hpp>
+
+#include <Eigen/Cholesky>
 
 #include <algorithm>
 #include <cmath>
 
 namespace omnitraj::detail {
+namespace {
 
-std::vector<Eigen::VectorXd> starting_points(const ReducedNlp& nlp, const Problem& problem) {
-  const Eigen::VectorXd straight = nlp.unconstrained_optimum();
-  std::vector<Eigen::VectorXd> points{straight};
-  if (problem.obstacles.empty()) return points;
+struct Closest {
+  double tau, distance;
+  Eigen::Vector2d centre;
+  double radius;
+};
 
-  const Trajectory path = nlp.trajectory(straight);
-  const Eigen::Vector2d chord = problem.goal.head<2>() - problem.start.head<2>();
-  const Eigen::Vector2d along = chord.norm() > 0.0 ? Eigen::Vector2d(chord.normalized()) : Eigen::Vector2d::UnitX();
-  const Eigen::Vector2d normal(-along(1), along(0));
-
+// Each obstacle's closest approach along the path, exact.
+std::vector<Closest> closest_approaches(const Trajectory& path, const Problem& problem) {
   const int n = path.degree();
   IntervalMinimizer minimizer(2 * n);
   Eigen::VectorXd work_x(n + 1), work_y(n + 1), g(2 * n + 1);
-  double height[2] = {0.0, 0.0};  // bump needed on the side of +normal and of -normal
+  std::vector<Closest> out;
   for (const ConstraintSpec& spec : constraint_specs(problem)) {
     if (spec.kind != ConstraintKind::obstacle) continue;
     constraint_polynomial(spec, path.x_normalized(), path.y_normalized(), work_x, work_y, g);
     const Extremum closest = minimizer.minimize(g);
-    const double radius = std::sqrt(spec.scale);
-    if (closest.value > 0.0) continue;  // the path already clears it
-    const double offset = (spec.centre - path.position(closest.tau * problem.tf)).dot(normal);
+    out.push_back({closest.tau, std::sqrt(std::max(0.0, closest.value + spec.scale)), spec.centre, std::sqrt(spec.scale)});
+  }
+  return out;
+}
+
+// The optimum of cost + mu/2 sum |p(tau_i) - w_i|^2: the cheapest path through anchor points,
+// softly, so that too many anchors for a low degree still give a least-squares compromise.
+Eigen::VectorXd through_anchors(const ReducedNlp& nlp, const std::vector<std::pair<double, Eigen::Vector2d>>& anchors) {
+  const int nf = nlp.num_free() / 2;
+  const Eigen::MatrixXd& H = nlp.cost_hessian();
+  const double mu = 1e3 * H.diagonal().maxCoeff();
+  Eigen::MatrixXd system = H;
+  Eigen::VectorXd rhs(2 * nf);
+  nlp.cost_gradient(Eigen::VectorXd::Zero(2 * nf), rhs);
+  rhs = -rhs;
+  Eigen::VectorXd basis(nf);
+  Eigen::Vector2d offset;
+  for (const auto& [tau, point] : anchors) {
+    nlp.position_map(tau, basis, offset);
+    const Eigen::MatrixXd outer = mu * basis * basis.transpose();
+    system.topLeftCorner(nf, nf) += outer;
+    system.bottomRightCorner(nf, nf) += outer;
+    rhs.head(nf) += mu * (point(0) - offset(0)) * basis;
+    rhs.tail(nf) += mu * (point(1) - offset(1)) * basis;
+  }
+  return system.ldlt().solve(rhs);
+}
+
+}  // namespace
+
+std::vector<Eigen::VectorXd> starting_points(const ReducedNlp& nlp, const Problem& problem) {
+  const Eigen::VectorXd straight = nlp.unconstrained_optimum();
+  std::vector<Eigen::VectorXd> points;
+  const Trajectory path = nlp.trajectory(straight);
+  const std::vector<Closest> approaches = closest_approaches(path, problem);
+
+  // First: the unconstrained path pushed out of every obstacle it enters, each on the side it
+  // already leans to. Anchors at 1.2 r on the line from the centre through the closest point
+  // accumulate over a few rounds, as pushing one obstacle's crossing may create another's.
+  std::vector<std::pair<double, Eigen::Vector2d>> anchors;
+  Eigen::VectorXd pushed = straight;
+  for (int round = 0; round < 4; ++round) {
+    const Trajectory current = nlp.trajectory(pushed);
+    bool added = false;
+    for (const Closest& c : closest_approaches(current, problem)) {
+      if (c.distance >= c.radius) continue;
+      const Eigen::Vector2d at = current.position(c.tau * problem.tf);
+      Eigen::Vector2d direction = at - c.centre;
+      if (direction.norm() < 1e-9 * c.radius) {
+        const Eigen::Vector2d v = current.velocity(c.tau * problem.tf);
+        direction = v.norm() > 0.0 ? Eigen::Vector2d(-v(1), v(0)) : Eigen::Vector2d::UnitY();
+      }
+      anchors.emplace_back(c.tau, c.centre + 1.2 * c.radius * direction.normalized());
+      added = true;
+    }
+    if (!added) break;
+    pushed = through_anchors(nlp, anchors);
+  }
+  if (!anchors.empty()) points.push_back(pushed);
+  points.push_back(straight);
+
+  // Then the unconstrained path bent to either side of the motion as a whole.
+  const Eigen::Vector2d chord = problem.goal.head<2>() - problem.start.head<2>();
+  const Eigen::Vector2d along = chord.norm() > 0.0 ? Eigen::Vector2d(chord.normalized()) : Eigen::Vector2d::UnitX();
+  const Eigen::Vector2d normal(-along(1), along(0));
+  double height[2] = {0.0, 0.0};  // bump needed on the side of +normal and of -normal
+  for (const Closest& c : approaches) {
+    if (c.distance >= c.radius) continue;  // the path already clears it
+    const double offset = (c.centre - path.position(c.tau * problem.tf)).dot(normal);
     // The bump is 16 tau^2 (1 - tau)^2 h at the closest approach; at least a tenth of its peak
     // there, so that obstacles near an end do not ask for an unbounded bend.
-    const double shape = std::max(0.1, 16.0 * std::pow(closest.tau * (1.0 - closest.tau), 2));
-    height[0] = std::max(height[0], 1.2 * (offset + radius) / shape);
-    height[1] = std::max(height[1], 1.2 * (radius - offset) / shape);
+    const double shape = std::max(0.1, 16.0 * std::pow(c.tau * (1.0 - c.tau), 2));
+    height[0] = std::max(height[0], 1.2 * (offset + c.radius) / shape);
+    height[1] = std::max(height[1], 1.2 * (c.radius - offset) / shape);
   }
   const int nf = nlp.num_free() / 2;
   for (int side = 0; side < 2; ++side) {
@@ -44,7 +112,19 @@ std::vector<Eigen::VectorXd> starting_points(const ReducedNlp& nlp, const Proble
     z(nf) += bump(1);  // exactly 16 tau^2 (1 - tau)^2 times the bump vector
     points.push_back(z);
   }
-  return points;
+  // Least violation first: Ipopt converges in a few iterations from a nearly feasible point, but
+  // from deep inside an obstacle its linearized constraints conflict and it needs many.
+  std::vector<std::pair<double, int>> order;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    double violation = 0.0;
+    for (const ConstraintMargin& c : certify(problem, nlp.trajectory(points[i])).constraints)
+      violation += std::max(0.0, -c.relative_margin());
+    order.emplace_back(violation, static_cast<int>(i));
+  }
+  std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<Eigen::VectorXd> sorted;
+  for (const auto& [violation, i] : order) sorted.push_back(points[i]);
+  return sorted;
 }
 
 }  // namespace omnitraj::detail

@@ -1,0 +1,231 @@
+// omnitraj::poly: evaluation, derivatives, products and the shift [0, 1] -> [-1, 1], against
+// hand-computed values and against references computed independently in long double.
+
+#include <cmath>
+
+#include "check.hpp"
+
+#include <omnitraj/polynomial.hpp>
+
+#include <Eigen/Core>
+
+#include <random>
+
+namespace poly = omnitraj::poly;
+using Eigen::VectorXd;
+
+namespace {
+
+std::mt19937 rng(20240611);
+
+double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
+
+// Coefficients of mixed sign and magnitude: a common factor 10^[-3, 3] so that tolerances
+// that are relative to the polynomial's size get exercised, not just absolute ones.
+VectorXd random_poly(int degree) {
+  const double scale = std::pow(10.0, uniform(-3.0, 3.0));
+  VectorXd c(degree + 1);
+  for (int m = 0; m <= degree; ++m) c(m) = scale * uniform(-1.0, 1.0);
+  return c;
+}
+
+// sum |c_m| |x|^m: bounds the value and, times n eps, the rounding error of Horner's rule.
+double magnitude(const VectorXd& c, double x) {
+  double sum = 0.0, power = 1.0;
+  for (Eigen::Index m = 0; m < c.size(); ++m, power *= std::abs(x)) sum += std::abs(c(m)) * power;
+  return sum;
+}
+
+// p^(k)(x) as a plain sum of monomials in long double: no Horner, no shared code with the library.
+double reference_derivative(const VectorXd& c, double x, int k) {
+  long double sum = 0.0L;
+  for (Eigen::Index m = k; m < c.size(); ++m) {
+    long double term = c(m);
+    for (int j = 0; j < k; ++j) term *= static_cast<long double>(m - j);
+    for (Eigen::Index j = 0; j < m - k; ++j) term *= x;
+    sum += term;
+  }
+  return static_cast<double>(sum);
+}
+
+// The same size bound for p^(k): sum m!/(m-k)! |c_m| |x|^(m-k).
+double derivative_magnitude(const VectorXd& c, double x, int k) {
+  double sum = 0.0;
+  for (Eigen::Index m = k; m < c.size(); ++m) {
+    double term = std::abs(c(m));
+    for (int j = 0; j < k; ++j) term *= static_cast<double>(m - j);
+    sum += term * std::pow(std::abs(x), static_cast<double>(m - k));
+  }
+  return sum;
+}
+
+constexpr double eps = 2.220446049250313e-16;
+
+void test_hand_computed() {
+  VectorXd c(4);
+  c << 1.0, 2.0, 3.0, 4.0;  // 1 + 2x + 3x^2 + 4x^3
+  CHECK(poly::evaluate(c, 0.0) == 1.0);
+  CHECK(poly::evaluate(c, 1.0) == 10.0);
+  CHECK(poly::evaluate(c, -1.0) == -2.0);
+  CHECK(poly::evaluate(c, 2.0) == 49.0);
+  CHECK(poly::evaluate(c, 0.5) == 3.25);
+  // p' = 2 + 6x + 12x^2, p'' = 6 + 24x, p''' = 24, p'''' = 0.
+  CHECK(poly::evaluate_derivative(c, 2.0, 0) == 49.0);
+  CHECK(poly::evaluate_derivative(c, 2.0, 1) == 62.0);
+  CHECK(poly::evaluate_derivative(c, 2.0, 2) == 54.0);
+  CHECK(poly::evaluate_derivative(c, 2.0, 3) == 24.0);
+  CHECK(poly::evaluate_derivative(c, 2.0, 4) == 0.0);
+  CHECK(poly::evaluate_derivative(c, 2.0, 7) == 0.0);
+
+  VectorXd d1(3), d2(2), d3(1), d4(1), d9(1), d0(4);
+  poly::derivative(c, 1, d1);
+  poly::derivative(c, 2, d2);
+  poly::derivative(c, 3, d3);
+  poly::derivative(c, 4, d4);  // beyond the degree: the zero polynomial, one coefficient
+  d9.setConstant(5.0);         // stale content must be overwritten
+  poly::derivative(c, 9, d9);
+  poly::derivative(c, 0, d0);
+  CHECK(d1 == (VectorXd(3) << 2.0, 6.0, 12.0).finished());
+  CHECK(d2 == (VectorXd(2) << 6.0, 24.0).finished());
+  CHECK(d3(0) == 24.0);
+  CHECK(d4(0) == 0.0);
+  CHECK(d9(0) == 0.0);
+  CHECK(d0 == c);
+
+  // A constant: its value everywhere, derivative zero.
+  VectorXd k(1);
+  k << -7.5;
+  CHECK(poly::evaluate(k, 123.0) == -7.5);
+  CHECK(poly::evaluate_derivative(k, 123.0, 1) == 0.0);
+  VectorXd dk(1);
+  dk.setConstant(3.0);
+  poly::derivative(k, 1, dk);
+  CHECK(dk(0) == 0.0);
+
+  // (1 + 2x)(3 + x) = 3 + 7x + 2x^2, scaled by 2 and added to what is there.
+  VectorXd p(2), q(2), out(4);
+  p << 1.0, 2.0;
+  q << 3.0, 1.0;
+  out << 1.0, 1.0, 1.0, 1.0;
+  poly::multiply_add(p, q, 2.0, out.head(3));
+  CHECK(out == (VectorXd(4) << 7.0, 15.0, 5.0, 1.0).finished());
+  // Storage beyond p.size() + q.size() - 1 is left alone.
+  poly::multiply_add(p, q, -2.0, out);
+  CHECK(out == (VectorXd(4) << 1.0, 1.0, 1.0, 1.0).finished());
+
+  // Shift: p(tau) = tau on [0, 1] is (s + 1) / 2; p = tau^2 is (s^2 + 2s + 1) / 4; 1 + tau^3 - tau.
+  VectorXd s1(2);
+  s1 << 0.0, 1.0;
+  poly::shift_unit_to_symmetric(s1);
+  CHECK(s1 == (VectorXd(2) << 0.5, 0.5).finished());
+  VectorXd s2(3);
+  s2 << 0.0, 0.0, 1.0;
+  poly::shift_unit_to_symmetric(s2);
+  CHECK(s2 == (VectorXd(3) << 0.25, 0.5, 0.25).finished());
+  VectorXd s3(4);
+  s3 << 1.0, -1.0, 0.0, 1.0;  // ((s+1)^3 / 8) - (s+1)/2 + 1 = 5/8 - 1/8 s + 3/8 s^2 + 1/8 s^3
+  poly::shift_unit_to_symmetric(s3);
+  CHECK(s3 == (VectorXd(4) << 0.625, -0.125, 0.375, 0.125).finished());
+  VectorXd s0(1);
+  s0 << 4.0;
+  poly::shift_unit_to_symmetric(s0);
+  CHECK(s0(0) == 4.0);
+}
+
+// tau^m shifts to binomial(m, j) / 2^m: dyadic numbers with at most 53 significant bits for
+// m <= 40, and the shift's additions and halvings of such numbers are exact, so equality is exact.
+void test_shift_monomials_exact() {
+  for (int m = 0; m <= 40; ++m) {
+    VectorXd c = VectorXd::Zero(m + 1);
+    c(m) = 1.0;
+    poly::shift_unit_to_symmetric(c);
+    bool exact = true;
+    double binomial = 1.0;  // binomial(m, j), exact in double for m <= 40
+    for (int j = 0; j <= m; ++j) {
+      exact &= c(j) == std::ldexp(binomial, -m);
+      binomial = binomial * (m - j) / (j + 1);
+    }
+    CHECK(exact);
+  }
+}
+
+void test_random_evaluation() {
+  int cases = 0;
+  for (int degree = 0; degree <= 40; ++degree) {
+    for (int trial = 0; trial < 25; ++trial, ++cases) {
+      const VectorXd c = random_poly(degree);
+      const double x = trial < 20 ? uniform(-1.0, 1.0) : uniform(-2.0, 2.0);
+      // Horner's rule has a backward error of 2n eps per coefficient.
+      const double value_tolerance = 4.0 * (degree + 1) * eps * magnitude(c, x);
+      CHECK_NEAR(poly::evaluate(c, x), reference_derivative(c, x, 0), value_tolerance);
+      for (int k = 0; k <= 4; ++k) {
+        const double tolerance = 4.0 * (degree + 1) * eps * derivative_magnitude(c, x, k) + 1e-300;
+        CHECK_NEAR(poly::evaluate_derivative(c, x, k), reference_derivative(c, x, k), tolerance);
+        // derivative() and evaluate() give the same p^(k): both build the same coefficients.
+        VectorXd d(std::max<Eigen::Index>(1, c.size() - k));
+        poly::derivative(c, k, d);
+        CHECK_NEAR(poly::evaluate(d, x), reference_derivative(c, x, k), tolerance);
+      }
+    }
+  }
+  std::printf("evaluation: %d random polynomials, degrees 0..40, k = 0..4\n", cases);
+}
+
+void test_random_multiply_add() {
+  for (int trial = 0; trial < 400; ++trial) {
+    const int dp = trial % 21, dq = (7 * trial) % 21;
+    const VectorXd p = random_poly(dp), q = random_poly(dq), before = random_poly(dp + dq + 2);
+    const double scale = uniform(-3.0, 3.0);
+    VectorXd out = before;
+    poly::multiply_add(p, q, scale, out);
+    // Coefficientwise: out_k = before_k + scale sum_{i+j=k} p_i q_j, each summed in long double.
+    bool match = true;
+    for (int k = 0; k < out.size(); ++k) {
+      long double sum = before(k), size = std::abs(before(k));
+      for (int i = 0; i <= dp; ++i)
+        if (k - i >= 0 && k - i <= dq) {
+          sum += static_cast<long double>(scale) * p(i) * q(k - i);
+          size += std::abs(scale * p(i) * q(k - i));
+        }
+      match &= std::abs(out(k) - static_cast<double>(sum)) <= 4.0 * (dp + 2) * eps * static_cast<double>(size);
+    }
+    CHECK(match);
+    // The defining property at a random point: (out - before)(x) == scale p(x) q(x).
+    const double x = uniform(-1.0, 1.0);
+    const VectorXd added = out - before;
+    const double size = std::abs(scale) * magnitude(p, x) * magnitude(q, x);
+    CHECK_NEAR(poly::evaluate(added, x), scale * poly::evaluate(p, x) * poly::evaluate(q, x),
+               8.0 * (dp + dq + 2) * eps * size + 8.0 * (dp + dq + 2) * eps * magnitude(before, x));
+  }
+}
+
+void test_random_shift() {
+  int cases = 0;
+  for (int degree = 0; degree <= 40; ++degree) {
+    for (int trial = 0; trial < 25; ++trial) {
+      const VectorXd c = random_poly(degree);
+      VectorXd shifted = c;
+      poly::shift_unit_to_symmetric(shifted);
+      // On [0, 1] |p| <= sum |c_m| =: S, and the shifted coefficients also sum to at most S in
+      // absolute value (each monomial's sum to exactly 1), so errors are judged relative to S.
+      const double size = c.cwiseAbs().sum();
+      CHECK(shifted.cwiseAbs().sum() <= size * (1.0 + 1e-13));
+      for (int point = 0; point < 8; ++point, ++cases) {
+        const double tau = point == 0 ? 0.0 : point == 1 ? 1.0 : point == 2 ? 0.5 : uniform(0.0, 1.0);
+        CHECK_NEAR(poly::evaluate(c, tau), poly::evaluate(shifted, 2.0 * tau - 1.0), 8.0 * (degree + 1) * eps * size);
+      }
+    }
+  }
+  std::printf("shift: %d point comparisons, degrees 0..40\n", cases);
+}
+
+}  // namespace
+
+int main() {
+  test_hand_computed();
+  test_shift_monomials_exact();
+  test_random_evaluation();
+  test_random_multiply_add();
+  test_random_shift();
+  return check::report();
+}
