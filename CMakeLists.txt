@@ -17,6 +17,8 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+find_package(Threads REQUIRED)
+find_package(LAPACK REQUIRED)
 
 configure_file(cmake/version_config.hpp.in ${PROJECT_BINARY_DIR}/include/omnitraj/version_config.hpp)
 
@@ -40,13 +42,14 @@ add_library(omnitraj::trajectory ALIAS omnitraj_trajectory)
 
 # The solver layer: the reduced NLP and Ipopt, which appears nowhere else.
 add_library(omnitraj STATIC
+  cpp/src/dense_ma27.cpp
   cpp/src/ipopt_adapter.cpp
   cpp/src/paper.cpp
   cpp/src/reduced_nlp.cpp
   cpp/src/solver.cpp
   cpp/src/starting_points.cpp
   cpp/src/status.cpp)
-target_link_libraries(omnitraj PUBLIC omnitraj_trajectory PRIVATE PkgConfig::IPOPT)
+target_link_libraries(omnitraj PUBLIC omnitraj_trajectory PRIVATE PkgConfig::IPOPT LAPACK::LAPACK Threads::Threads)
 set_target_properties(omnitraj PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(omnitraj::omnitraj ALIAS omnitraj)
 

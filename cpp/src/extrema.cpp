@@ -54,7 +54,8 @@ IntervalMinimizer::IntervalMinimizer(int max_degree)
       derivative_(std::max(1, max_degree)),
       shifted_(std::max(1, max_degree)),
       companion_(std::max(1, max_degree - 1), std::max(1, max_degree - 1)),
-      eigen_(std::max(1, max_degree - 1)),
+      unused_q_(Eigen::MatrixXd::Identity(companion_.rows(), companion_.rows())),
+      schur_(companion_.rows()),
       critical_(std::max(1, max_degree)) {
   if (max_degree < 0) throw std::invalid_argument("max_degree: must be >= 0");
 }
@@ -96,13 +97,30 @@ int IntervalMinimizer::find_critical_points(const Eigen::Ref<const Eigen::Vector
   for (Eigen::Index j = 1; j < m; ++j) companion_(j, j - 1) = 1.0;
   for (Eigen::Index j = m; j < size_n; ++j) companion_(j, j) = 4.0;
   balance(companion_.topLeftCorner(m, m));
-  eigen_.compute(companion_, /*computeEigenvectors=*/false);
-  if (eigen_.info() != Eigen::Success) throw std::runtime_error("companion eigenvalues did not converge");
-  const auto& lambda = eigen_.eigenvalues();
-  for (Eigen::Index j = 0; j < size_n; ++j) {
-    // A double root of p' may come out as a pair with an imaginary part near sqrt(eps): keep the
-    // real part of near-real pairs too; an extra candidate can only refine the minimum.
-    if (std::abs(lambda(j).imag()) <= 1e-4 * (1.0 + std::abs(lambda(j).real()))) add(lambda(j).real());
+  // A companion matrix is upper Hessenberg already (balancing by a diagonal keeps it so), so the
+  // QR iteration starts right away, without the Householder reduction a general solver does.
+  schur_.computeFromHessenberg(companion_, unused_q_, /*computeU=*/false);
+  if (schur_.info() != Eigen::Success) throw std::runtime_error("companion eigenvalues did not converge");
+  const Eigen::MatrixXd& t = schur_.matrixT();
+  for (Eigen::Index j = 0; j < size_n;) {
+    if (j + 1 == size_n || t(j + 1, j) == 0.0) {
+      add(t(j, j));
+      j += 1;
+      continue;
+    }
+    // A 2x2 block: a complex pair, or two real eigenvalues the iteration has not split.
+    // A double root of p' may come out as a pair with an imaginary part near sqrt(eps): keep
+    // the real part of near-real pairs too; an extra candidate can only refine the minimum.
+    const double mean = 0.5 * (t(j, j) + t(j + 1, j + 1));
+    const double half = 0.5 * (t(j, j) - t(j + 1, j + 1));
+    const double discriminant = half * half + t(j, j + 1) * t(j + 1, j);
+    if (discriminant >= 0.0) {
+      add(mean + std::sqrt(discriminant));
+      add(mean - std::sqrt(discriminant));
+    } else if (std::sqrt(-discriminant) <= 1e-4 * (1.0 + std::abs(mean))) {
+      add(mean);
+    }
+    j += 2;
   }
   return count_;
 }

@@ -1,6 +1,7 @@
 #include <omnitraj/invalid_input.hpp>
 #include <omnitraj/solver.hpp>
 
+#include "dense_ma27.hpp"
 #include "format.hpp"
 #include "ipopt_adapter.hpp"
 #include "reduced_nlp.hpp"
@@ -9,8 +10,14 @@
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <exception>
+#include <mutex>
+#include <thread>
 #include <cmath>
+#include <stdexcept>
 
 namespace omnitraj {
 
@@ -64,25 +71,51 @@ std::string message_of(Ipopt::ApplicationReturnStatus status) {
   }
 }
 
+// One IpoptApplication per thread, reused by every solve on it: creating and initializing one
+// costs more than a small solve. Options that never change are set once here.
+Ipopt::IpoptApplication& thread_application(int verbosity) {
+  thread_local Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+  thread_local int initialized_for = -1;
+  if (Ipopt::IsNull(app)) {
+    app = IpoptApplicationFactory();
+    Ipopt::OptionsList& o = *app->Options();
+    o.SetStringValue("sb", "yes");
+    // Constraints are relative: 1e-10 leaves room below the certificate's 1e-9, and without the
+    // default relaxation of bounds by 1e-8 a converged point cannot sit below zero by that much.
+    o.SetNumericValue("constr_viol_tol", 1e-10);
+    o.SetNumericValue("bound_relax_factor", 0.0);
+    o.SetStringValue("mu_strategy", "adaptive");
+  }
+  // The print level is read when the journalist is made, in Initialize; "" reads no options
+  // file, so a stray ipopt.opt in the working directory cannot change a solve.
+  if (verbosity != initialized_for) {
+    app->Options()->SetIntegerValue("print_level", verbosity);
+    if (app->Initialize("") != Ipopt::Solve_Succeeded) throw std::runtime_error("Ipopt failed to initialize");
+    initialized_for = verbosity;
+  }
+  return *app;
+}
+
 // One Ipopt run from z0; the caller sums iterations and sets the wall time.
 Result solve_from(const Problem& problem, const Options& options, detail::ReducedNlp& nlp, const Eigen::VectorXd& z0) {
   Ipopt::SmartPtr<detail::IpoptAdapter> adapter = new detail::IpoptAdapter(nlp, z0);
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  Ipopt::OptionsList& o = *app->Options();
-  o.SetIntegerValue("print_level", options.verbosity);
-  o.SetStringValue("sb", "yes");
-  o.SetNumericValue("tol", options.tolerance);
-  o.SetIntegerValue("max_iter", options.max_iterations);
-  // Constraints are g / scale: 1e-10 leaves room below the certificate's 1e-9, and without the
-  // default relaxation of bounds by 1e-8 a converged point cannot sit below zero by that much.
-  o.SetNumericValue("constr_viol_tol", 1e-10);
-  o.SetNumericValue("bound_relax_factor", 0.0);
-  o.SetStringValue("mu_strategy", "adaptive");
+  Ipopt::IpoptApplication& app = thread_application(options.verbosity);
+  app.Options()->SetNumericValue("tol", options.tolerance);
+  app.Options()->SetIntegerValue("max_iter", options.max_iterations);
+  // Debian's sequential MUMPS keeps global state and crashes when two threads factorize at once.
+  static std::mutex mumps;
+  std::unique_lock<std::mutex> lock(mumps, std::defer_lock);
+  if (options.linear_solver == LinearSolver::mumps) {
+    app.Options()->SetStringValue("linear_solver", "mumps");
+    lock.lock();
+  } else {
+    register_dense_ma27();
+    app.Options()->SetStringValue("linear_solver", "ma27");
+  }
 
   Result result;
-  Ipopt::ApplicationReturnStatus ipopt = app->Initialize();
-  if (ipopt == Ipopt::Solve_Succeeded) ipopt = app->OptimizeTNLP(adapter);
-  if (Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics(); Ipopt::IsValid(stats))
+  const Ipopt::ApplicationReturnStatus ipopt = app.OptimizeTNLP(adapter);
+  if (Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app.Statistics(); Ipopt::IsValid(stats))
     result.iterations = stats->IterationCount();
   const Eigen::VectorXd& z = adapter->solution();
   result.trajectory = nlp.trajectory(z);
@@ -126,6 +159,40 @@ Result solve(const Problem& problem, const Options& options) {
   best.iterations = iterations;
   best.solve_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return best;
+}
+
+std::vector<Result> solve_many(const std::vector<Problem>& problems, const Options& options, int threads) {
+  if (threads < 0) throw InvalidInput("threads", "must be >= 0 (0: one per core)");
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    try {
+      validate(problems[i]);
+      validate(options, problems[i]);
+    } catch (const InvalidInput& e) {
+      throw InvalidInput("problems[" + std::to_string(i) + "]." + e.field(), e.reason());
+    }
+  }
+  const unsigned workers = std::min<std::size_t>(threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency()),
+                                                 std::max<std::size_t>(problems.size(), 1));
+  std::vector<Result> results(problems.size());
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  auto work = [&] {
+    for (std::size_t i; (i = next++) < problems.size();) {
+      try {
+        results[i] = solve(problems[i], options);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+  return results;
 }
 
 }  // namespace omnitraj

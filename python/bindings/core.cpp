@@ -225,6 +225,11 @@ NB_MODULE(_core, m) {
       "Solves the reduced NLP with Ipopt (eqs. 22-25). initial_guess: (x_coeffs, y_coeffs) in ascending powers "
       "of t, only a_4.. and b_4.. are used. Raises ValueError for invalid input; the outcome is in Result.status.");
 
+  m.def("solve_many", &solve_many, "problems"_a, "options"_a = Options{}, "threads"_a = 0,
+        nb::call_guard<nb::gil_scoped_release>(),
+        "Solves a list of problems in parallel C++ threads (0: one per core); results in order, each identical "
+        "to solve(problem, options=options).");
+
   m.def("certify", &certify, "problem"_a, "trajectory"_a,
         "Exact worst margins of every constraint of the problem over [0, tf] for a trajectory.");
   m.def("trajectory_cost", &trajectory_cost, "problem"_a, "trajectory"_a, "J (eq. 2) of a trajectory, exact.");

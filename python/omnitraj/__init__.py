@@ -16,6 +16,7 @@ from ._core import (
     paper_scenario,
     peak_norm,
     solve,
+    solve_many,
     trajectory_cost,
 )
 
@@ -35,5 +36,6 @@ __all__ = [
     "paper_scenario",
     "peak_norm",
     "solve",
+    "solve_many",
     "trajectory_cost",
 ]

@@ -15,7 +15,8 @@ struct Extremum {
 /// Finds the critical points and the minimum of polynomials in tau on [0, 1].
 ///
 /// Critical points are the real roots of p', computed as eigenvalues of the companion matrix of
-/// p'((s + 1) / 2) on s in [-1, 1] (balanced), then polished by Newton steps on p' itself.
+/// p'((s + 1) / 2) on s in [-1, 1] (balanced; the real Schur form of an upper Hessenberg matrix),
+/// then polished by Newton steps on p' itself.
 /// The constructor is the only function that allocates; one instance serves one thread.
 class IntervalMinimizer {
  public:
@@ -37,7 +38,8 @@ class IntervalMinimizer {
   Eigen::VectorXd derivative_;  // p' in tau
   Eigen::VectorXd shifted_;     // p' in s
   Eigen::MatrixXd companion_;
-  Eigen::EigenSolver<Eigen::MatrixXd> eigen_;
+  Eigen::MatrixXd unused_q_;  // RealSchur's interface takes a Q, which is not computed here
+  Eigen::RealSchur<Eigen::MatrixXd> schur_;
   Eigen::VectorXd critical_;
   int count_ = 0;
 };

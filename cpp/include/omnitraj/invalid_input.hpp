@@ -10,12 +10,15 @@ namespace omnitraj {
 class InvalidInput : public std::invalid_argument {
  public:
   InvalidInput(std::string field, const std::string& reason)
-      : std::invalid_argument(field + ": " + reason), field_(std::move(field)) {}
+      : std::invalid_argument(field + ": " + reason), field_(std::move(field)), reason_(reason) {}
   /// The offending field, e.g. "obstacles[2].radius".
   const std::string& field() const { return field_; }
+  /// Why it is rejected.
+  const std::string& reason() const { return reason_; }
 
  private:
   std::string field_;
+  std::string reason_;
 };
 
 }  // namespace omnitraj

@@ -4,6 +4,12 @@
 
 namespace omnitraj {
 
+/// The linear solver Ipopt factorizes its KKT systems with.
+enum class LinearSolver {
+  dense,  ///< dense Bunch-Kaufman (LAPACK) behind Ipopt's MA27 interface: fast on small NLPs, reentrant
+  mumps,  ///< Debian Ipopt's MUMPS; not reentrant, so solves with it are serialized process-wide
+};
+
 /// How to solve; every field has a default that suits the paper's problems.
 struct Options {
   /// Initial guess for x(t): a_0, a_1, ... in ascending powers of t, as in Result. Only a_4..a_n
@@ -21,6 +27,8 @@ struct Options {
   int verbosity = 0;
   /// How many local minima of each constraint polynomial become NLP constraints, >= 1 (solver.hpp).
   int minima_per_constraint = 2;
+  /// Ipopt's linear solver.
+  LinearSolver linear_solver = LinearSolver::dense;
 };
 
 }  // namespace omnitraj
