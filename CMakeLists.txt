@@ -25,6 +25,7 @@ configure_file(cmake/version_config.hpp.in ${PROJECT_BINARY_DIR}/include/omnitra
 # The light layer: polynomials, exact extrema, trajectories, certificates. Eigen only, no Ipopt.
 add_library(omnitraj_trajectory STATIC
   cpp/src/certificate.cpp
+  cpp/src/chebyshev.cpp
   cpp/src/constraint.cpp
   cpp/src/cost.cpp
   cpp/src/extrema.cpp

@@ -1,6 +1,5 @@
 #include <omnitraj/certificate.hpp>
 #include <omnitraj/extrema.hpp>
-#include <omnitraj/polynomial.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -43,13 +42,13 @@ Certificate certify(const Problem& problem, const Trajectory& trajectory) {
   certificate.boundary_error = boundary_error(problem, trajectory);
   const int n = trajectory.degree();
   IntervalMinimizer minimizer(2 * n);
-  Eigen::VectorXd work_x(n + 1), work_y(n + 1), g(2 * n + 1);
+  Eigen::VectorXd g(2 * n + 1);
   for (const ConstraintSpec& spec : constraint_specs(problem)) {
-    const int length = 2 * (n - spec.order) + 1;
-    if (length < 1) continue;
-    constraint_polynomial(spec, trajectory.x_normalized(), trajectory.y_normalized(), work_x.head(n + 1 - spec.order),
-                          work_y.head(n + 1 - spec.order), g.head(length));
-    const Extremum worst = minimizer.minimize(g.head(length));
+    const int k = spec.order;
+    if (k > n) continue;
+    auto gk = g.head(2 * (n - k) + 1);
+    constraint_polynomial(spec, trajectory.x_chebyshev(k), trajectory.y_chebyshev(k), gk);
+    const Extremum worst = minimizer.minimize(gk);
     certificate.constraints.push_back(
         {spec.name(), spec.kind, spec.index, worst.value, spec.scale, worst.tau * trajectory.duration()});
   }
@@ -62,8 +61,8 @@ double peak_norm(const Trajectory& trajectory, int k) {
   ConstraintSpec spec;
   spec.order = k;
   spec.weight = -std::pow(trajectory.duration(), -2 * k);
-  Eigen::VectorXd work_x(n + 1 - k), work_y(n + 1 - k), g(2 * (n - k) + 1);
-  constraint_polynomial(spec, trajectory.x_normalized(), trajectory.y_normalized(), work_x, work_y, g);
+  Eigen::VectorXd g(2 * (n - k) + 1);
+  constraint_polynomial(spec, trajectory.x_chebyshev(k), trajectory.y_chebyshev(k), g);
   IntervalMinimizer minimizer(2 * (n - k));
   return std::sqrt(std::max(0.0, -minimizer.minimize(g).value));
 }

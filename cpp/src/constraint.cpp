@@ -1,5 +1,5 @@
 #include <omnitraj/constraint.hpp>
-#include <omnitraj/polynomial.hpp>
+#include <omnitraj/chebyshev.hpp>
 
 #include <cmath>
 
@@ -32,17 +32,14 @@ std::vector<ConstraintSpec> constraint_specs(const Problem& p) {
   return specs;
 }
 
-void constraint_polynomial(const ConstraintSpec& spec, const Eigen::Ref<const Eigen::VectorXd>& x_tau,
-                           const Eigen::Ref<const Eigen::VectorXd>& y_tau, Eigen::Ref<Eigen::VectorXd> work_x,
-                           Eigen::Ref<Eigen::VectorXd> work_y, Eigen::Ref<Eigen::VectorXd> out) {
-  poly::derivative(x_tau, spec.order, work_x);
-  poly::derivative(y_tau, spec.order, work_y);
-  work_x(0) -= spec.centre(0);
-  work_y(0) -= spec.centre(1);
+void constraint_polynomial(const ConstraintSpec& spec, const Eigen::Ref<const Eigen::VectorXd>& dx,
+                           const Eigen::Ref<const Eigen::VectorXd>& dy, Eigen::Ref<Eigen::VectorXd> out) {
+  // |p - c|^2 = |p|^2 - 2 c.p + |c|^2, so the centre needs no copy of p.
   out.setZero();
-  poly::multiply_add(work_x, work_x, spec.weight, out);
-  poly::multiply_add(work_y, work_y, spec.weight, out);
-  out(0) += spec.offset;
+  cheb::multiply_add(dx, dx, spec.weight, out);
+  cheb::multiply_add(dy, dy, spec.weight, out);
+  out.head(dx.size()) -= (2.0 * spec.weight * spec.centre(0)) * dx + (2.0 * spec.weight * spec.centre(1)) * dy;
+  out(0) += spec.weight * spec.centre.squaredNorm() + spec.offset;
 }
 
 }  // namespace omnitraj

@@ -1,29 +1,33 @@
+#include <omnitraj/chebyshev.hpp>
 #include <omnitraj/cost.hpp>
 
 #include <cmath>
+#include <cstdlib>
 
 namespace omnitraj {
 
 Eigen::MatrixXd cost_matrix(int degree, double tf, const Eigen::Matrix4d& Q, const Eigen::Matrix2d& R) {
   const int m = degree + 1;
-  // Signals in the order of (X, U): x, y, vx, vy, ax, ay; signal i is tf^-k D^k of one axis.
+  // Signals in the order of (X, U): x, y, vx, vy, ax, ay; signal i is tf^-k d^k/dtau^k of one axis.
   Eigen::Matrix<double, 6, 6> W = Eigen::Matrix<double, 6, 6>::Zero();
   W.topLeftCorner<4, 4>() = Q;
   W.bottomRightCorner<2, 2>() = R;
   const int order[6] = {0, 0, 1, 1, 2, 2};
   const int axis[6] = {0, 1, 0, 1, 0, 1};
-  Eigen::MatrixXd gram(m, m);  // integral_0^1 tau^k tau^l dtau
+  // integral_0^1 T_k T_l dtau = (I(k + l) + I(|k - l|)) / 4 with I(j) = integral_-1^1 T_j ds,
+  // 2 / (1 - j^2) for even j and 0 for odd j.
+  const auto integral = [](int j) { return j % 2 == 1 ? 0.0 : 2.0 / (1.0 - double(j) * j); };
+  Eigen::MatrixXd gram(m, m);
   for (int k = 0; k < m; ++k)
-    for (int l = 0; l < m; ++l) gram(k, l) = 1.0 / (k + l + 1);
+    for (int l = 0; l < m; ++l) gram(k, l) = 0.25 * (integral(k + l) + integral(std::abs(k - l)));
+  Eigen::MatrixXd D = Eigen::MatrixXd::Zero(m, m);  // d/dtau on Chebyshev coefficients
+  for (int j = 0; j < m; ++j)
+    cheb::derivative(Eigen::VectorXd::Unit(m, j), D.col(j).head(std::max(1, m - 1)));
+  const Eigen::MatrixXd power[3] = {Eigen::MatrixXd::Identity(m, m), D, D * D};
   Eigen::MatrixXd L[6];
   for (int i = 0; i < 6; ++i) {
     L[i] = Eigen::MatrixXd::Zero(m, 2 * m);
-    const double chain = std::pow(tf, -order[i]);
-    for (int p = order[i]; p < m; ++p) {
-      double falling = 1.0;
-      for (int j = 0; j < order[i]; ++j) falling *= p - j;
-      L[i](p - order[i], axis[i] * m + p) = chain * falling;
-    }
+    L[i].middleCols(axis[i] * m, m) = std::pow(tf, -order[i]) * power[order[i]];
   }
   Eigen::MatrixXd P = Eigen::MatrixXd::Zero(2 * m, 2 * m);
   for (int i = 0; i < 6; ++i)
@@ -35,7 +39,7 @@ Eigen::MatrixXd cost_matrix(int degree, double tf, const Eigen::Matrix4d& Q, con
 double trajectory_cost(const Problem& problem, const Trajectory& trajectory) {
   const Eigen::MatrixXd P = cost_matrix(trajectory.degree(), trajectory.duration(), problem.Q, problem.R);
   Eigen::VectorXd c(2 * (trajectory.degree() + 1));
-  c << trajectory.x_normalized(), trajectory.y_normalized();
+  c << trajectory.x_chebyshev(), trajectory.y_chebyshev();
   return 0.5 * c.dot(P * c);
 }
 

@@ -1,5 +1,5 @@
 #include <omnitraj/extrema.hpp>
-#include <omnitraj/polynomial.hpp>
+#include <omnitraj/chebyshev.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -31,15 +31,15 @@ void balance(Eigen::Ref<Eigen::MatrixXd> a) {
   }
 }
 
-// Newton steps on q = p' at tau, kept only while they shrink |q|: a polished root is never worse
-// than the eigenvalue it started from, also at multiple roots where Newton converges slowly.
-double polish(poly::ConstRef q, double tau) {
-  double best = tau, best_residual = std::abs(poly::evaluate(q, tau));
+// Newton steps on q = p' (q_tau = q') at tau, kept only while they shrink |q|: a polished root is
+// never worse than the eigenvalue it started from, also at multiple roots where Newton is slow.
+double polish(cheb::ConstRef q, cheb::ConstRef q_tau, double tau) {
+  double best = tau, best_residual = std::abs(cheb::evaluate(q, tau));
   for (int iteration = 0; iteration < 4 && best_residual > 0.0; ++iteration) {
-    const double slope = poly::evaluate_derivative(q, best, 1);
+    const double slope = cheb::evaluate(q_tau, best);
     if (slope == 0.0) break;
-    const double next = std::clamp(best - poly::evaluate(q, best) / slope, 0.0, 1.0);
-    const double residual = std::abs(poly::evaluate(q, next));
+    const double next = std::clamp(best - cheb::evaluate(q, best) / slope, 0.0, 1.0);
+    const double residual = std::abs(cheb::evaluate(q, next));
     if (residual >= best_residual) break;
     best = next;
     best_residual = residual;
@@ -52,10 +52,10 @@ double polish(poly::ConstRef q, double tau) {
 IntervalMinimizer::IntervalMinimizer(int max_degree)
     : max_degree_(max_degree),
       derivative_(std::max(1, max_degree)),
-      shifted_(std::max(1, max_degree)),
-      companion_(std::max(1, max_degree - 1), std::max(1, max_degree - 1)),
-      unused_q_(Eigen::MatrixXd::Identity(companion_.rows(), companion_.rows())),
-      schur_(companion_.rows()),
+      curvature_(std::max(1, max_degree)),
+      colleague_(std::max(1, max_degree - 1), std::max(1, max_degree - 1)),
+      unused_q_(Eigen::MatrixXd::Identity(colleague_.rows(), colleague_.rows())),
+      schur_(colleague_.rows()),
       critical_(std::max(1, max_degree)) {
   if (max_degree < 0) throw std::invalid_argument("max_degree: must be >= 0");
 }
@@ -64,43 +64,45 @@ int IntervalMinimizer::find_critical_points(const Eigen::Ref<const Eigen::Vector
   count_ = 0;
   const Eigen::Index degree = p.size() - 1;
   if (degree > max_degree_) throw std::invalid_argument("p: degree exceeds the workspace");
-  if (degree < 2) {
-    return 0;  // constant or linear: extrema only at the end points
-  }
+  if (degree < 2) return 0;  // constant or linear: extrema only at the end points
   auto q = derivative_.head(degree);
-  poly::derivative(p, 1, q);
-  auto e = shifted_.head(degree);
-  e = q;
-  poly::shift_unit_to_symmetric(e);
+  cheb::derivative(p, q);
+  auto q_tau = curvature_.head(std::max<Eigen::Index>(1, degree - 1));
+  cheb::derivative(q, q_tau);
 
-  // On s in [-1, 1] dropping a top coefficient changes p' by at most its size, so coefficients
-  // below rounding level relative to the whole are no roots of p' in the interval, only noise
-  // that would put huge eigenvalues into the companion matrix.
-  const double size = e.cwiseAbs().sum();
+  // |T_k| <= 1, so dropping a top coefficient changes p' by at most its size: coefficients below
+  // rounding level relative to the whole are no roots in the interval, only noise that would put
+  // huge eigenvalues into the colleague matrix.
+  const double size = q.cwiseAbs().sum();
   if (size == 0.0) return 0;
-  Eigen::Index m = degree - 1;  // degree of p' in s
-  while (m > 0 && std::abs(e(m)) <= 1e-14 * size) --m;
+  Eigen::Index m = degree - 1;  // degree of p'
+  while (m > 0 && std::abs(q(m)) <= 1e-14 * size) --m;
   auto add = [&](double s) {
     if (s < -1.0 - 1e-9 || s > 1.0 + 1e-9) return;
-    critical_(count_++) = polish(q, std::clamp(0.5 * (s + 1.0), 0.0, 1.0));
+    critical_(count_++) = polish(q, q_tau, std::clamp(0.5 * (s + 1.0), 0.0, 1.0));
   };
   if (m == 0) return 0;
   if (m == 1) {
-    add(-e(0) / e(1));
+    add(-q(0) / q(1));
     return count_;
   }
-  // The companion block is m x m; the rest of the fixed-size workspace is a diagonal of values
-  // outside the interval, so the eigen solver always sees one size and never reallocates.
-  const Eigen::Index size_n = companion_.rows();
-  companion_.setZero();
-  for (Eigen::Index j = 0; j < m; ++j) companion_(0, j) = -e(m - 1 - j) / e(m);
-  for (Eigen::Index j = 1; j < m; ++j) companion_(j, j - 1) = 1.0;
-  for (Eigen::Index j = m; j < size_n; ++j) companion_(j, j) = 4.0;
-  balance(companion_.topLeftCorner(m, m));
-  // A companion matrix is upper Hessenberg already (balancing by a diagonal keeps it so), so the
-  // QR iteration starts right away, without the Householder reduction a general solver does.
-  schur_.computeFromHessenberg(companion_, unused_q_, /*computeU=*/false);
-  if (schur_.info() != Eigen::Success) throw std::runtime_error("companion eigenvalues did not converge");
+  // The colleague matrix A has s A's rows from s T_0 = T_1, s T_k = (T_{k+1} + T_{k-1}) / 2 and,
+  // in its last row, T_m eliminated by p' = 0. A is lower Hessenberg; its transpose (same
+  // eigenvalues) is upper Hessenberg. The block is m x m; the rest of the fixed-size workspace is
+  // a diagonal of values outside the interval, so the solver always sees one size, never reallocating.
+  const Eigen::Index size_n = colleague_.rows();
+  colleague_.setZero();
+  colleague_(1, 0) = 1.0;
+  for (Eigen::Index k = 1; k + 1 < m; ++k) {
+    colleague_(k - 1, k) = 0.5;
+    colleague_(k + 1, k) = 0.5;
+  }
+  colleague_(m - 2, m - 1) += 0.5;
+  for (Eigen::Index j = 0; j < m; ++j) colleague_(j, m - 1) -= q(j) / (2.0 * q(m));
+  for (Eigen::Index j = m; j < size_n; ++j) colleague_(j, j) = 4.0;
+  balance(colleague_.topLeftCorner(m, m));
+  schur_.computeFromHessenberg(colleague_, unused_q_, /*computeU=*/false);
+  if (schur_.info() != Eigen::Success) throw std::runtime_error("colleague matrix eigenvalues did not converge");
   const Eigen::MatrixXd& t = schur_.matrixT();
   for (Eigen::Index j = 0; j < size_n;) {
     if (j + 1 == size_n || t(j + 1, j) == 0.0) {
@@ -126,12 +128,12 @@ int IntervalMinimizer::find_critical_points(const Eigen::Ref<const Eigen::Vector
 }
 
 Extremum IntervalMinimizer::minimize(const Eigen::Ref<const Eigen::VectorXd>& p) {
-  Extremum best{poly::evaluate(p, 0.0), 0.0};
-  const double at_one = poly::evaluate(p, 1.0);
+  Extremum best{cheb::evaluate(p, 0.0), 0.0};
+  const double at_one = cheb::evaluate(p, 1.0);
   if (at_one < best.value) best = {at_one, 1.0};
   const int n = find_critical_points(p);
   for (int i = 0; i < n; ++i) {
-    const double value = poly::evaluate(p, critical_(i));
+    const double value = cheb::evaluate(p, critical_(i));
     if (value < best.value) best = {value, critical_(i)};
   }
   return best;

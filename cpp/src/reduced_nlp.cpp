@@ -1,9 +1,10 @@
 #include "reduced_nlp.hpp"
 
 #include <omnitraj/cost.hpp>
-#include <omnitraj/polynomial.hpp>
+#include <omnitraj/chebyshev.hpp>
 
 #include <Eigen/Cholesky>
+#include <Eigen/QR>
 
 #include <algorithm>
 #include <cmath>
@@ -11,43 +12,54 @@
 namespace omnitraj::detail {
 namespace {
 
-// alpha_0..alpha_3 at z = 0 from x(0), x'(0) tf, x(tf), x'(tf) tf: in tau the conditions read
-// alpha_0 = p0, alpha_1 = v0 tf, sum alpha_m = pf, sum m alpha_m = vf tf.
-Eigen::VectorXd boundary_offset(double p0, double v0, double pf, double vf, double tf, int n) {
+// The cubic h with h(0) = p0, h'(0) = v0 tf, h(1) = pf, h'(1) = vf tf in tau, as a Chebyshev series
+// of n + 1 values. In powers of tau: p0 + v0 tf tau + (3a - b) tau^2 + (b - 2a) tau^3 with
+// a = pf - p0 - v0 tf and b = (vf - v0) tf.
+Eigen::VectorXd boundary_cubic(double p0, double v0, double pf, double vf, double tf, int n) {
+  const double a = pf - p0 - v0 * tf;
+  const double b = (vf - v0) * tf;
+  Eigen::VectorXd monomial(4);
+  monomial << p0, v0 * tf, 3.0 * a - b, b - 2.0 * a;
   Eigen::VectorXd c = Eigen::VectorXd::Zero(n + 1);
-  const double a = pf - p0 - v0 * tf;  // alpha_2 + alpha_3
-  const double b = (vf - v0) * tf;     // 2 alpha_2 + 3 alpha_3
-  c(0) = p0;
-  c(1) = v0 * tf;
-  c(2) = 3.0 * a - b;
-  c(3) = b - 2.0 * a;
+  c.head(4) = cheb::from_monomial(monomial);
   return c;
+}
+
+// Columns of successive derivatives, zero-padded to the same length.
+void differentiate(const Eigen::Ref<const Eigen::VectorXd>& c, Eigen::Ref<Eigen::VectorXd> out) {
+  out.setZero();
+  cheb::derivative(c, out.head(std::max<Eigen::Index>(1, c.size() - 1)));
 }
 
 }  // namespace
 
 ReducedNlp::ReducedNlp(const Problem& problem, int minima_per_constraint)
     : n_(problem.degree), nf_(problem.degree - 3), tf_(problem.tf), minima_per_constraint_(minima_per_constraint) {
-  // Column j is tau^m with m = j + 4 plus the change of alpha_2, alpha_3 that keeps the four
-  // conditions at tau = 1 met: (m - 3) tau^2 + (2 - m) tau^3.
-  psi_ = Eigen::MatrixXd::Zero(n_ + 1, nf_);
-  for (int j = 0; j < nf_; ++j) {
-    const int m = j + 4;
-    psi_(m, j) = 1.0;
-    psi_(2, j) = m - 3.0;
-    psi_(3, j) = 2.0 - m;
-  }
+  Eigen::VectorXd bubble_monomial(5);  // tau^2 (1 - tau)^2
+  bubble_monomial << 0.0, 0.0, 1.0, -2.0, 1.0;
+  const Eigen::VectorXd bubble = cheb::from_monomial(bubble_monomial);
+  basis_[0] = Eigen::MatrixXd::Zero(n_ + 1, nf_);
+  for (int j = 0; j < nf_; ++j)
+    cheb::multiply_add(bubble, Eigen::VectorXd::Unit(j + 1, j), 1.0, basis_[0].col(j).head(j + 5));
   const Eigen::Vector4d& s = problem.start;
   const Eigen::Vector4d& f = problem.goal;
-  x_offset_ = boundary_offset(s(0), s(2), f(0), f(2), tf_, n_);
-  y_offset_ = boundary_offset(s(1), s(3), f(1), f(3), tf_, n_);
+  x_offset_[0] = boundary_cubic(s(0), s(2), f(0), f(2), tf_, n_);
+  y_offset_[0] = boundary_cubic(s(1), s(3), f(1), f(3), tf_, n_);
+  for (int k = 1; k < 4; ++k) {
+    basis_[k].resize(n_ + 1, nf_);
+    for (int j = 0; j < nf_; ++j) differentiate(basis_[k - 1].col(j), basis_[k].col(j));
+    x_offset_[k].resize(n_ + 1);
+    y_offset_[k].resize(n_ + 1);
+    differentiate(x_offset_[k - 1], x_offset_[k]);
+    differentiate(y_offset_[k - 1], y_offset_[k]);
+  }
 
   const Eigen::MatrixXd P = cost_matrix(n_, tf_, problem.Q, problem.R);
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * (n_ + 1), 2 * nf_);
-  A.topLeftCorner(n_ + 1, nf_) = psi_;
-  A.bottomRightCorner(n_ + 1, nf_) = psi_;
+  A.topLeftCorner(n_ + 1, nf_) = basis_[0];
+  A.bottomRightCorner(n_ + 1, nf_) = basis_[0];
   Eigen::VectorXd c0(2 * (n_ + 1));
-  c0 << x_offset_, y_offset_;
+  c0 << x_offset_[0], y_offset_[0];
   H_ = A.transpose() * P * A;
   H_ = 0.5 * (H_ + H_.transpose());
   g_ = A.transpose() * (P * c0);
@@ -69,40 +81,56 @@ ReducedNlp::ReducedNlp(const Problem& problem, int minima_per_constraint)
   grad_g_ = Eigen::MatrixXd::Zero(count, 2 * nf_);
   u_ = Eigen::MatrixXd::Zero(count, nf_);
   w_ = Eigen::MatrixXd::Zero(count, 2 * nf_);
-  x_tau_.resize(n_ + 1);
-  y_tau_.resize(n_ + 1);
-  work_x_.resize(n_ + 1);
-  work_y_.resize(n_ + 1);
+  for (int k = 0; k < 4; ++k) {
+    x_[k].resize(n_ + 1);
+    y_[k].resize(n_ + 1);
+  }
   poly_.resize(2 * n_ + 1);
+  poly_d1_.resize(2 * n_ + 1);
+  poly_d2_.resize(2 * n_ + 1);
   for (int k = 0; k <= 2; ++k) minimizers_.emplace_back(2 * (n_ - k));
   minima_.reserve(2 * n_ + 2);
 }
 
-void ReducedNlp::coefficients(const Eigen::Ref<const Eigen::VectorXd>& z, Eigen::Ref<Eigen::VectorXd> x_tau,
-                              Eigen::Ref<Eigen::VectorXd> y_tau) const {
-  x_tau.noalias() = x_offset_ + psi_ * z.head(nf_);
-  y_tau.noalias() = y_offset_ + psi_ * z.tail(nf_);
+void ReducedNlp::coefficients(const Eigen::Ref<const Eigen::VectorXd>& z, Eigen::Ref<Eigen::VectorXd> x,
+                              Eigen::Ref<Eigen::VectorXd> y) const {
+  x.noalias() = x_offset_[0] + basis_[0] * z.head(nf_);
+  y.noalias() = y_offset_[0] + basis_[0] * z.tail(nf_);
 }
 
 Trajectory ReducedNlp::trajectory(const Eigen::Ref<const Eigen::VectorXd>& z) const {
   Eigen::VectorXd x(n_ + 1), y(n_ + 1);
   coefficients(z, x, y);
-  return Trajectory::from_normalized(x, y, tf_);
+  return Trajectory::from_chebyshev(std::move(x), std::move(y), tf_);
 }
 
 Eigen::VectorXd ReducedNlp::free_from_physical(const Eigen::VectorXd& x, const Eigen::VectorXd& y) const {
-  Eigen::VectorXd z = Eigen::VectorXd::Zero(2 * nf_);
-  for (int j = 0; j < nf_; ++j) {
-    const double power = std::pow(tf_, j + 4);
-    if (j + 4 < x.size()) z(j) = x(j + 4) * power;
-    if (j + 4 < y.size()) z(nf_ + j) = y(j + 4) * power;
-  }
+  // a_4.. (missing ones zero) with a_0..a_3 completed from the boundary conditions, as in the
+  // paper: in tau, alpha_m = a_m tf^m with m >= 4 adds alpha_m (tau^m + (m - 3) tau^2 + (2 - m) tau^3)
+  // to h, which vanishes with its derivative at both ends: it is tau^2 (1 - tau)^2 q for some q,
+  // so the least-squares fit of z reproduces it exactly.
+  const Eigen::Index length = n_ + 1;
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(basis_[0]);
+  Eigen::VectorXd z(2 * nf_);
+  const auto fit = [&](const Eigen::VectorXd& guess, Eigen::Ref<Eigen::VectorXd> out) {
+    Eigen::VectorXd high = Eigen::VectorXd::Zero(length);
+    double power = std::pow(tf_, 4);
+    for (Eigen::Index m = 4; m < length; ++m, power *= tf_) {
+      const double alpha = m < guess.size() ? guess(m) * power : 0.0;
+      high(m) += alpha;
+      high(2) += (m - 3.0) * alpha;
+      high(3) += (2.0 - m) * alpha;
+    }
+    out = qr.solve(cheb::from_monomial(high));
+  };
+  fit(x, z.head(nf_));
+  fit(y, z.tail(nf_));
   return z;
 }
 
 void ReducedNlp::position_map(double tau, Eigen::Ref<Eigen::VectorXd> basis, Eigen::Vector2d& offset) const {
-  for (int j = 0; j < nf_; ++j) basis(j) = poly::evaluate(psi_.col(j), tau);
-  offset << poly::evaluate(x_offset_, tau), poly::evaluate(y_offset_, tau);
+  for (int j = 0; j < nf_; ++j) basis(j) = cheb::evaluate(basis_[0].col(j), tau);
+  offset << cheb::evaluate(x_offset_[0], tau), cheb::evaluate(y_offset_[0], tau);
 }
 
 Eigen::VectorXd ReducedNlp::unconstrained_optimum() const { return H_.llt().solve(-g_); }
@@ -117,25 +145,32 @@ void ReducedNlp::cost_gradient(const Eigen::Ref<const Eigen::VectorXd>& z, Eigen
 }
 
 void ReducedNlp::evaluate(const Eigen::Ref<const Eigen::VectorXd>& z) {
-  coefficients(z, x_tau_, y_tau_);
+  for (int k = 0; k < 4; ++k) {
+    x_[k].noalias() = x_offset_[k] + basis_[k] * z.head(nf_);
+    y_[k].noalias() = y_offset_[k] + basis_[k] * z.tail(nf_);
+  }
   for (std::size_t j = 0; j < specs_.size(); ++j) {
     const ConstraintSpec& spec = specs_[j];
     const int k = spec.order;
     const Eigen::Index length = 2 * (n_ - k) + 1;
     auto g = poly_.head(length);
-    constraint_polynomial(spec, x_tau_, y_tau_, work_x_.head(n_ + 1 - k), work_y_.head(n_ + 1 - k), g);
+    constraint_polynomial(spec, x_[k].head(n_ + 1 - k), y_[k].head(n_ + 1 - k), g);
+    auto g1 = poly_d1_.head(length - 1);
+    cheb::derivative(g, g1);
+    auto g2 = poly_d2_.head(std::max<Eigen::Index>(1, length - 2));
+    cheb::derivative(g1, g2);
     IntervalMinimizer& minimizer = minimizers_[k];
     const int count = minimizer.find_critical_points(g);
     // Strict local minima, plus the lowest critical point if it is a degenerate minimum below
     // both ends: that one decides feasibility even where g_tautau vanishes.
-    const double at_ends = std::min(g(0), g.sum());
+    const double at_ends = std::min(cheb::evaluate(g, 0.0), cheb::evaluate(g, 1.0));
     minima_.clear();
     int lowest = -1;
     double lowest_value = at_ends;
     for (int i = 0; i < count; ++i) {
       const double tau = minimizer.critical_point(i);
-      const double value = poly::evaluate(g, tau);
-      if (poly::evaluate_derivative(g, tau, 2) > 0.0) minima_.push_back({value, tau});
+      const double value = cheb::evaluate(g, tau);
+      if (cheb::evaluate(g2, tau) > 0.0) minima_.push_back({value, tau});
       else if (value < lowest_value) { lowest = i; lowest_value = value; }
     }
     if (lowest >= 0 && (minima_.empty() || lowest_value < std::min_element(minima_.begin(), minima_.end())->first))
@@ -149,7 +184,7 @@ void ReducedNlp::evaluate(const Eigen::Ref<const Eigen::VectorXd>& z) {
       if (duplicate) continue;
       minima_[kept] = minima_[i];
       const double tau = minima_[kept].second;
-      fill_slot(first_slot_[j] + kept, tau, x_tau_, y_tau_, poly::evaluate_derivative(g, tau, 2) / spec.scale);
+      fill_slot(first_slot_[j] + kept, tau, cheb::evaluate(g2, tau) / spec.scale);
       ++kept;
     }
     for (int q = kept; q < minima_per_constraint_; ++q) {
@@ -160,24 +195,23 @@ void ReducedNlp::evaluate(const Eigen::Ref<const Eigen::VectorXd>& z) {
     }
     for (int e = 0; k >= 2 && e < 2; ++e) {
       const int s = first_slot_[j] + minima_per_constraint_ + e;
-      fill_slot(s, slots_[s].end_tau, x_tau_, y_tau_, 0.0);
+      fill_slot(s, slots_[s].end_tau, 0.0);
     }
   }
 }
 
-void ReducedNlp::fill_slot(int s, double tau, const Eigen::VectorXd& x_tau, const Eigen::VectorXd& y_tau,
-                           double curvature) {
+void ReducedNlp::fill_slot(int s, double tau, double curvature) {
   Slot& slot = slots_[s];
   const ConstraintSpec& spec = specs_[slot.spec];
   const int k = spec.order;
-  const double px = poly::evaluate_derivative(x_tau, tau, k) - spec.centre(0);
-  const double py = poly::evaluate_derivative(y_tau, tau, k) - spec.centre(1);
-  const double px_tau = poly::evaluate_derivative(x_tau, tau, k + 1);
-  const double py_tau = poly::evaluate_derivative(y_tau, tau, k + 1);
+  const double px = cheb::evaluate(x_[k], tau) - spec.centre(0);
+  const double py = cheb::evaluate(y_[k], tau) - spec.centre(1);
+  const double px_tau = cheb::evaluate(x_[k + 1], tau);
+  const double py_tau = cheb::evaluate(y_[k + 1], tau);
   const double factor = 2.0 * spec.weight / spec.scale;
   for (int j = 0; j < nf_; ++j) {
-    const double u = poly::evaluate_derivative(psi_.col(j), tau, k);
-    const double u_tau = poly::evaluate_derivative(psi_.col(j), tau, k + 1);
+    const double u = cheb::evaluate(basis_[k].col(j), tau);
+    const double u_tau = cheb::evaluate(basis_[k + 1].col(j), tau);
     u_(s, j) = u;
     grad_g_(s, j) = factor * px * u;
     grad_g_(s, nf_ + j) = factor * py * u;

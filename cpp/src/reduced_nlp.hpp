@@ -11,11 +11,12 @@
 
 namespace omnitraj::detail {
 
-/// The reduced NLP (paper eqs. 18-25) in the free normalized coefficients
-/// z = (alpha_4..alpha_n, beta_4..beta_n) [m], alpha_m = a_m tf^m.
-///
-/// The boundary conditions fix alpha_0..alpha_3 as an affine function of z, exactly for every z;
-/// the cost is the exact quadratic 1/2 z'Hz + g'z + c. Constraints are "slots": values of a
+/// The reduced NLP (paper eqs. 18-25). Each axis is p(tau) = h(tau) + tau^2 (1 - tau)^2 q(tau) in
+/// tau = t / tf: h is the cubic that meets the four boundary conditions of the axis, and the
+/// second term meets their homogeneous form for every q of degree n - 4. The variables z are the
+/// Chebyshev coefficients of q for x, then for y [m]: the same affine space as the paper's free
+/// a_4..a_n, b_4..b_n (one invertible linear change of variables), in a basis that stays well
+/// conditioned at high degree. The cost is the exact quadratic 1/2 z'Hz + g'z + c. Constraints are "slots": values of a
 /// constraint polynomial at its lowest local minima (and at the ends where the boundary conditions
 /// leave it free), in distance form: (d - r) / r, (vmax - |v|) / vmax, (amax - |a|) / amax. The constructor allocates everything;
 /// evaluate() and the accessors do not allocate.
@@ -26,13 +27,13 @@ class ReducedNlp {
   int num_free() const { return 2 * nf_; }
   int num_slots() const { return static_cast<int>(slots_.size()); }
 
-  /// Normalized coefficients of x and y (n + 1 each) for z.
-  void coefficients(const Eigen::Ref<const Eigen::VectorXd>& z, Eigen::Ref<Eigen::VectorXd> x_tau,
-                    Eigen::Ref<Eigen::VectorXd> y_tau) const;
+  /// Chebyshev series in tau of x and y (n + 1 values each) for z.
+  void coefficients(const Eigen::Ref<const Eigen::VectorXd>& z, Eigen::Ref<Eigen::VectorXd> x,
+                    Eigen::Ref<Eigen::VectorXd> y) const;
   Trajectory trajectory(const Eigen::Ref<const Eigen::VectorXd>& z) const;
   /// z from physical coefficients: a_4..a_n and b_4..b_n are used, missing ones are zero.
   Eigen::VectorXd free_from_physical(const Eigen::VectorXd& x, const Eigen::VectorXd& y) const;
-  /// Position at tau as offset + (basis' z_x, basis' z_y): basis holds psi_j(tau), nf values.
+  /// Position at tau as offset + (basis' z_x, basis' z_y): basis holds the nf basis functions at tau.
   void position_map(double tau, Eigen::Ref<Eigen::VectorXd> basis, Eigen::Vector2d& offset) const;
   /// argmin of the cost without constraints: one linear solve.
   Eigen::VectorXd unconstrained_optimum() const;
@@ -61,12 +62,13 @@ class ReducedNlp {
     double first = 0;      // dc/dg times scale, for the chain rule from g / scale to the slot c
     double second = 0;     // d2c/dg2 times scale^2
   };
-  void fill_slot(int s, double tau, const Eigen::VectorXd& x_tau, const Eigen::VectorXd& y_tau, double curvature);
+  void fill_slot(int s, double tau, double curvature);
 
   int n_ = 0, nf_ = 0;
   double tf_ = 1.0;
-  Eigen::MatrixXd psi_;                 // (n+1) x nf: basis of the free part, columns in tau
-  Eigen::VectorXd x_offset_, y_offset_; // coefficients at z = 0
+  // Index k = 0..3: the k-th derivative in tau, as Chebyshev series of n + 1 values (zero-padded).
+  Eigen::MatrixXd basis_[4];            // (n + 1) x nf: tau^2 (1 - tau)^2 T_j(2 tau - 1)
+  Eigen::VectorXd x_offset_[4], y_offset_[4];  // the boundary cubic h of each axis
   Eigen::MatrixXd H_;
   Eigen::VectorXd g_;
   double c_ = 0.0;
@@ -80,8 +82,9 @@ class ReducedNlp {
   Eigen::MatrixXd u_;                   // per slot: d p^(k) / dz_axis at the slot's tau (nf)
   Eigen::MatrixXd grad_g_;              // per slot: d g / dz (2 nf), scaled
   Eigen::MatrixXd w_;                   // per slot: d g_tau / dz (2 nf), scaled
-  // Work space for evaluate()
-  Eigen::VectorXd x_tau_, y_tau_, work_x_, work_y_, poly_;
+  // Work space for evaluate(): x and y and their derivatives at the current z; g, g', g''.
+  Eigen::VectorXd x_[4], y_[4];
+  Eigen::VectorXd poly_, poly_d1_, poly_d2_;
   std::vector<IntervalMinimizer> minimizers_;  // one per derivative order 0..2
   std::vector<std::pair<double, double>> minima_;  // (value, tau) candidates of one spec
 };

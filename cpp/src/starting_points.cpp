@@ -22,11 +22,11 @@ struct Closest {
 std::vector<Closest> closest_approaches(const Trajectory& path, const Problem& problem) {
   const int n = path.degree();
   IntervalMinimizer minimizer(2 * n);
-  Eigen::VectorXd work_x(n + 1), work_y(n + 1), g(2 * n + 1);
+  Eigen::VectorXd g(2 * n + 1);
   std::vector<Closest> out;
   for (const ConstraintSpec& spec : constraint_specs(problem)) {
     if (spec.kind != ConstraintKind::obstacle) continue;
-    constraint_polynomial(spec, path.x_normalized(), path.y_normalized(), work_x, work_y, g);
+    constraint_polynomial(spec, path.x_chebyshev(), path.y_chebyshev(), g);
     const Extremum closest = minimizer.minimize(g);
     out.push_back({closest.tau, std::sqrt(std::max(0.0, closest.value + spec.scale)), spec.centre, std::sqrt(spec.scale)});
   }

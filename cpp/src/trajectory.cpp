@@ -1,4 +1,4 @@
-#include <omnitraj/polynomial.hpp>
+#include <omnitraj/chebyshev.hpp>
 #include <omnitraj/trajectory.hpp>
 
 #include <cmath>
@@ -7,7 +7,7 @@
 namespace omnitraj {
 namespace {
 
-// c_m * tf^(+-m): between the physical coefficients and those in tau = t / tf.
+// c_m * tf^(+-m): between the coefficients in t and those in tau = t / tf.
 Eigen::VectorXd rescale(const Eigen::VectorXd& c, double factor) {
   Eigen::VectorXd out(c.size());
   double power = 1.0;
@@ -15,29 +15,49 @@ Eigen::VectorXd rescale(const Eigen::VectorXd& c, double factor) {
   return out;
 }
 
+Eigen::MatrixXd derivative_table(const Eigen::VectorXd& c) {
+  Eigen::MatrixXd table = Eigen::MatrixXd::Zero(c.size(), c.size());
+  table.col(0) = c;
+  for (Eigen::Index k = 1; k < c.size(); ++k)
+    cheb::derivative(table.col(k - 1).head(c.size() - k + 1), table.col(k).head(c.size() - k));
+  return table;
+}
+
+void require(bool ok, const char* message) {
+  if (!ok) throw std::invalid_argument(message);
+}
+
 }  // namespace
 
 Trajectory::Trajectory(Eigen::VectorXd x_coeffs, Eigen::VectorXd y_coeffs, double tf)
-    : x_(std::move(x_coeffs)), y_(std::move(y_coeffs)), tf_(tf) {
-  if (!(tf > 0.0) || !std::isfinite(tf)) throw std::invalid_argument("tf: must be finite and > 0");
-  if (x_.size() == 0 || x_.size() != y_.size())
-    throw std::invalid_argument("y_coeffs: must have as many coefficients as x_coeffs, at least one");
-  x_tau_ = rescale(x_, tf);
-  y_tau_ = rescale(y_, tf);
+    : Trajectory(x_coeffs, y_coeffs, Eigen::VectorXd(), Eigen::VectorXd(), tf) {}
+
+Trajectory Trajectory::from_chebyshev(Eigen::VectorXd x_chebyshev, Eigen::VectorXd y_chebyshev, double tf) {
+  require(std::isfinite(tf) && tf > 0.0, "tf: must be finite and > 0");
+  Eigen::VectorXd x = rescale(cheb::to_monomial(x_chebyshev), 1.0 / tf);
+  Eigen::VectorXd y = rescale(cheb::to_monomial(y_chebyshev), 1.0 / tf);
+  return Trajectory(std::move(x), std::move(y), std::move(x_chebyshev), std::move(y_chebyshev), tf);
 }
 
-Trajectory Trajectory::from_normalized(const Eigen::VectorXd& x_tau, const Eigen::VectorXd& y_tau, double tf) {
-  Trajectory trajectory(rescale(x_tau, 1.0 / tf), rescale(y_tau, 1.0 / tf), tf);
-  // Keep the normalized coefficients as given: rescaling them twice would round them.
-  trajectory.x_tau_ = x_tau;
-  trajectory.y_tau_ = y_tau;
-  return trajectory;
+Trajectory::Trajectory(Eigen::VectorXd x_coeffs, Eigen::VectorXd y_coeffs, Eigen::VectorXd x_chebyshev,
+                       Eigen::VectorXd y_chebyshev, double tf)
+    : x_(std::move(x_coeffs)), y_(std::move(y_coeffs)), tf_(tf) {
+  require(std::isfinite(tf) && tf > 0.0, "tf: must be finite and > 0");
+  require(x_.size() > 0 && x_.size() == y_.size(), "y_coeffs: must have as many coefficients as x_coeffs, at least one");
+  require(x_.allFinite() && y_.allFinite(), "x_coeffs, y_coeffs: must be finite");
+  // Given Chebyshev series are kept as they are: they are what the solver computed with, and a
+  // round trip through the monomial form would round them.
+  if (x_chebyshev.size() == 0) x_chebyshev = cheb::from_monomial(rescale(x_, tf));
+  if (y_chebyshev.size() == 0) y_chebyshev = cheb::from_monomial(rescale(y_, tf));
+  x_derivatives_ = derivative_table(x_chebyshev);
+  y_derivatives_ = derivative_table(y_chebyshev);
 }
 
 Eigen::Vector2d Trajectory::derivative(double t, int k) const {
+  if (k < 0 || k > degree()) return Eigen::Vector2d::Zero();
   const double tau = t / tf_;
   const double chain = std::pow(tf_, -k);  // d^k/dt^k = tf^-k d^k/dtau^k
-  return {chain * poly::evaluate_derivative(x_tau_, tau, k), chain * poly::evaluate_derivative(y_tau_, tau, k)};
+  return {chain * cheb::evaluate(x_derivatives_.col(k), tau), chain * cheb::evaluate(y_derivatives_.col(k), tau)};
 }
 
 Eigen::MatrixX2d Trajectory::derivative(const Eigen::Ref<const Eigen::VectorXd>& t, int k) const {

@@ -32,10 +32,9 @@ struct ConstraintSpec {
 /// The constraints of a problem: one per obstacle, then the speed and acceleration limits that are set.
 std::vector<ConstraintSpec> constraint_specs(const Problem& problem);
 
-/// Writes g's coefficients in tau (degree 2(n - k)) into out, sized 2(n - k) + 1, for a trajectory
-/// with normalized coefficients x_tau, y_tau of degree n; work_x and work_y hold n + 1 - k values.
-void constraint_polynomial(const ConstraintSpec& spec, const Eigen::Ref<const Eigen::VectorXd>& x_tau,
-                           const Eigen::Ref<const Eigen::VectorXd>& y_tau, Eigen::Ref<Eigen::VectorXd> work_x,
-                           Eigen::Ref<Eigen::VectorXd> work_y, Eigen::Ref<Eigen::VectorXd> out);
+/// Writes g as a Chebyshev series in tau (chebyshev.hpp) into out, sized 2 dx.size() - 1, from the
+/// Chebyshev series dx, dy of d^k x / dtau^k and d^k y / dtau^k (k = spec.order), equally long.
+void constraint_polynomial(const ConstraintSpec& spec, const Eigen::Ref<const Eigen::VectorXd>& dx,
+                           const Eigen::Ref<const Eigen::VectorXd>& dy, Eigen::Ref<Eigen::VectorXd> out);
 
 }  // namespace omnitraj

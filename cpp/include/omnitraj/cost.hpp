@@ -7,8 +7,8 @@
 
 namespace omnitraj {
 
-/// The matrix P of J = 1/2 c' P c (eq. 2) for c = (x_tau, y_tau), the 2(n + 1) coefficients of a
-/// degree-n trajectory in normalized time, with weights Q and R over the duration tf [s].
+/// The matrix P of J = 1/2 c' P c (eq. 2) for c = (x, y), the 2(n + 1) Chebyshev coefficients in
+/// tau = t / tf of a degree-n trajectory (chebyshev.hpp), with weights Q and R over tf [s].
 /// Exact: every product of two polynomials is integrated in closed form, cross terms of Q included.
 Eigen::MatrixXd cost_matrix(int degree, double tf, const Eigen::Matrix4d& Q, const Eigen::Matrix2d& R);
 

@@ -12,19 +12,20 @@ struct Extremum {
   double tau = 0.0;
 };
 
-/// Finds the critical points and the minimum of polynomials in tau on [0, 1].
+/// Finds the critical points and the minimum of polynomials given as Chebyshev series on [0, 1]
+/// (chebyshev.hpp).
 ///
-/// Critical points are the real roots of p', computed as eigenvalues of the companion matrix of
-/// p'((s + 1) / 2) on s in [-1, 1] (balanced; the real Schur form of an upper Hessenberg matrix),
-/// then polished by Newton steps on p' itself.
-/// The constructor is the only function that allocates; one instance serves one thread.
+/// Critical points are the real roots of p', the eigenvalues of its colleague matrix (the
+/// companion matrix of the Chebyshev basis; balanced, reduced to real Schur form as an upper
+/// Hessenberg matrix), then polished by Newton steps on p' itself. The constructor is the only
+/// function that allocates; one instance serves one thread.
 class IntervalMinimizer {
  public:
   /// Workspace for polynomials of degree <= max_degree (>= 0).
   explicit IntervalMinimizer(int max_degree);
 
-  /// Computes the critical points of p (coefficients in tau, ascending) inside [0, 1];
-  /// returns how many; read them with critical_point(i) until the next call.
+  /// Computes the critical points of p inside [0, 1]; returns how many; read them with
+  /// critical_point(i) until the next call.
   int find_critical_points(const Eigen::Ref<const Eigen::VectorXd>& p);
   double critical_point(int i) const { return critical_(i); }
 
@@ -35,10 +36,10 @@ class IntervalMinimizer {
 
  private:
   int max_degree_;
-  Eigen::VectorXd derivative_;  // p' in tau
-  Eigen::VectorXd shifted_;     // p' in s
-  Eigen::MatrixXd companion_;
-  Eigen::MatrixXd unused_q_;  // RealSchur's interface takes a Q, which is not computed here
+  Eigen::VectorXd derivative_;   // p'
+  Eigen::VectorXd curvature_;    // p'', for Newton's method on p'
+  Eigen::MatrixXd colleague_;
+  Eigen::MatrixXd unused_q_;     // RealSchur's interface takes a Q, which is not computed here
   Eigen::RealSchur<Eigen::MatrixXd> schur_;
   Eigen::VectorXd critical_;
   int count_ = 0;

@@ -3,6 +3,7 @@
 /// omnitraj: optimal, collision-free polynomial trajectories for omni-directional robots.
 
 #include <omnitraj/certificate.hpp>
+#include <omnitraj/chebyshev.hpp>
 #include <omnitraj/constraint.hpp>
 #include <omnitraj/cost.hpp>
 #include <omnitraj/extrema.hpp>
