@@ -117,25 +117,33 @@ NB_MODULE(_core, m) {
         return out.str();
       });
 
+  nb::enum_<LinearSolver>(m, "LinearSolver", "The linear solver Ipopt factorizes its KKT systems with.")
+      .value("dense", LinearSolver::dense, "Dense Bunch-Kaufman behind Ipopt's MA27 interface; reentrant.")
+      .value("mumps", LinearSolver::mumps, "Debian Ipopt's MUMPS; solves with it are serialized.");
+
   nb::class_<Options>(m, "Options", "How to solve; every field has a default.")
       .def(
           "__init__",
-          [](Options* o, double tolerance, int max_iterations, int verbosity, int minima_per_constraint) {
+          [](Options* o, double tolerance, int max_iterations, int verbosity, int minima_per_constraint,
+             LinearSolver linear_solver) {
             new (o) Options{};
             o->tolerance = tolerance;
             o->max_iterations = max_iterations;
             o->verbosity = verbosity;
             o->minima_per_constraint = minima_per_constraint;
+            o->linear_solver = linear_solver;
           },
           nb::kw_only(), "tolerance"_a = Options{}.tolerance, "max_iterations"_a = Options{}.max_iterations,
-          "verbosity"_a = Options{}.verbosity, "minima_per_constraint"_a = Options{}.minima_per_constraint)
+          "verbosity"_a = Options{}.verbosity, "minima_per_constraint"_a = Options{}.minima_per_constraint,
+          "linear_solver"_a = Options{}.linear_solver)
       .def_rw("initial_x", &Options::initial_x, "Guess a_0.. for x(t); only a_4..a_n are used.")
       .def_rw("initial_y", &Options::initial_y, "Guess b_0.. for y(t); only b_4..b_n are used.")
       .def_rw("tolerance", &Options::tolerance, "Ipopt's tol.")
       .def_rw("max_iterations", &Options::max_iterations, "Ipopt's max_iter.")
       .def_rw("verbosity", &Options::verbosity, "Ipopt's print_level, 0 to 12.")
       .def_rw("minima_per_constraint", &Options::minima_per_constraint,
-              "Local minima of each constraint polynomial that become NLP constraints.");
+              "Local minima of each constraint polynomial that become NLP constraints.")
+      .def_rw("linear_solver", &Options::linear_solver, "Ipopt's linear solver.");
 
   nb::class_<Trajectory>(m, "Trajectory", "x(t), y(t), polynomials of degree n on [0, tf] (eqs. 12-17).")
       .def(nb::init<Eigen::VectorXd, Eigen::VectorXd, double>(), "x_coeffs"_a, "y_coeffs"_a, "tf"_a,
