@@ -44,7 +44,10 @@ add_library(omnitraj::trajectory ALIAS omnitraj_trajectory)
 # The solver layer: the reduced NLP and Ipopt, which appears nowhere else.
 add_library(omnitraj STATIC
   cpp/src/dense_ma27.cpp
+  cpp/src/diagnosis.cpp
+  cpp/src/global_search.cpp
   cpp/src/ipopt_adapter.cpp
+  cpp/src/local_solve.cpp
   cpp/src/paper.cpp
   cpp/src/reduced_nlp.cpp
   cpp/src/solver.cpp

@@ -10,15 +10,7 @@
 #include <cmath>
 
 namespace omnitraj::detail {
-namespace {
 
-struct Closest {
-  double tau, distance;
-  Eigen::Vector2d centre;
-  double radius;
-};
-
-// Each obstacle's closest approach along the path, exact.
 std::vector<Closest> closest_approaches(const Trajectory& path, const Problem& problem) {
   const int n = path.degree();
   IntervalMinimizer minimizer(2 * n);
@@ -33,9 +25,7 @@ std::vector<Closest> closest_approaches(const Trajectory& path, const Problem& p
   return out;
 }
 
-// The optimum of cost + mu/2 sum |p(tau_i) - w_i|^2: the cheapest path through anchor points,
-// softly, so that too many anchors for a low degree still give a least-squares compromise.
-Eigen::VectorXd through_anchors(const ReducedNlp& nlp, const std::vector<std::pair<double, Eigen::Vector2d>>& anchors) {
+Eigen::VectorXd through_anchors(const ReducedNlp& nlp, const std::vector<Anchor>& anchors) {
   const int nf = nlp.num_free() / 2;
   const Eigen::MatrixXd& H = nlp.cost_hessian();
   const double mu = 1e3 * H.diagonal().maxCoeff();
@@ -56,8 +46,6 @@ Eigen::VectorXd through_anchors(const ReducedNlp& nlp, const std::vector<std::pa
   return system.ldlt().solve(rhs);
 }
 
-}  // namespace
-
 std::vector<Eigen::VectorXd> starting_points(const ReducedNlp& nlp, const Problem& problem) {
   const Eigen::VectorXd straight = nlp.unconstrained_optimum();
   std::vector<Eigen::VectorXd> points;
@@ -67,7 +55,7 @@ std::vector<Eigen::VectorXd> starting_points(const ReducedNlp& nlp, const Proble
   // First: the unconstrained path pushed out of every obstacle it enters, each on the side it
   // already leans to. Anchors at 1.2 r on the line from the centre through the closest point
   // accumulate over a few rounds, as pushing one obstacle's crossing may create another's.
-  std::vector<std::pair<double, Eigen::Vector2d>> anchors;
+  std::vector<Anchor> anchors;
   Eigen::VectorXd pushed = straight;
   for (int round = 0; round < 4; ++round) {
     const Trajectory current = nlp.trajectory(pushed);

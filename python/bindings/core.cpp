@@ -121,21 +121,35 @@ NB_MODULE(_core, m) {
       .value("dense", LinearSolver::dense, "Dense Bunch-Kaufman behind Ipopt's MA27 interface; reentrant.")
       .value("mumps", LinearSolver::mumps, "Debian Ipopt's MUMPS; solves with it are serialized.");
 
+  nb::enum_<Search>(m, "Search", "Which optimum to look for.")
+      .value("local", Search::local, "One local optimum.")
+      .value("global", Search::global, "Branch and bound over the sides the obstacles are passed on.");
+
+  const Options defaults;
   nb::class_<Options>(m, "Options", "How to solve; every field has a default.")
       .def(
           "__init__",
           [](Options* o, double tolerance, int max_iterations, int verbosity, int minima_per_constraint,
-             LinearSolver linear_solver) {
+             LinearSolver linear_solver, Search search, int threads, bool auto_degree, double degree_tolerance,
+             int max_degree, bool diagnose) {
             new (o) Options{};
             o->tolerance = tolerance;
             o->max_iterations = max_iterations;
             o->verbosity = verbosity;
             o->minima_per_constraint = minima_per_constraint;
             o->linear_solver = linear_solver;
+            o->search = search;
+            o->threads = threads;
+            o->auto_degree = auto_degree;
+            o->degree_tolerance = degree_tolerance;
+            o->max_degree = max_degree;
+            o->diagnose = diagnose;
           },
-          nb::kw_only(), "tolerance"_a = Options{}.tolerance, "max_iterations"_a = Options{}.max_iterations,
-          "verbosity"_a = Options{}.verbosity, "minima_per_constraint"_a = Options{}.minima_per_constraint,
-          "linear_solver"_a = Options{}.linear_solver)
+          nb::kw_only(), "tolerance"_a = defaults.tolerance, "max_iterations"_a = defaults.max_iterations,
+          "verbosity"_a = defaults.verbosity, "minima_per_constraint"_a = defaults.minima_per_constraint,
+          "linear_solver"_a = defaults.linear_solver, "search"_a = defaults.search, "threads"_a = defaults.threads,
+          "auto_degree"_a = defaults.auto_degree, "degree_tolerance"_a = defaults.degree_tolerance,
+          "max_degree"_a = defaults.max_degree, "diagnose"_a = defaults.diagnose)
       .def_rw("initial_x", &Options::initial_x, "Guess a_0.. for x(t); only a_4..a_n are used.")
       .def_rw("initial_y", &Options::initial_y, "Guess b_0.. for y(t); only b_4..b_n are used.")
       .def_rw("tolerance", &Options::tolerance, "Ipopt's tol.")
@@ -143,7 +157,13 @@ NB_MODULE(_core, m) {
       .def_rw("verbosity", &Options::verbosity, "Ipopt's print_level, 0 to 12.")
       .def_rw("minima_per_constraint", &Options::minima_per_constraint,
               "Local minima of each constraint polynomial that become NLP constraints.")
-      .def_rw("linear_solver", &Options::linear_solver, "Ipopt's linear solver.");
+      .def_rw("linear_solver", &Options::linear_solver, "Ipopt's linear solver.")
+      .def_rw("search", &Options::search, "Local or global search.")
+      .def_rw("threads", &Options::threads, "Threads of the global search (0: one per core).")
+      .def_rw("auto_degree", &Options::auto_degree, "Raise the degree while the cost improves.")
+      .def_rw("degree_tolerance", &Options::degree_tolerance, "Relative gain below which auto_degree stops.")
+      .def_rw("max_degree", &Options::max_degree, "The highest degree auto_degree tries.")
+      .def_rw("diagnose", &Options::diagnose, "On failure, probe for plain reasons (Result.hints).");
 
   nb::class_<Trajectory>(m, "Trajectory", "x(t), y(t), polynomials of degree n on [0, tf] (eqs. 12-17).")
       .def(nb::init<Eigen::VectorXd, Eigen::VectorXd, double>(), "x_coeffs"_a, "y_coeffs"_a, "tf"_a,
@@ -194,6 +214,25 @@ NB_MODULE(_core, m) {
         return out + ")";
       });
 
+  nb::class_<Hint>(m, "Hint", "A plain reason why a problem failed, found only where it can be shown.")
+      .def_ro("code", &Hint::code, "A stable identifier, e.g. 'distance_exceeds_vmax_tf'.")
+      .def_ro("message", &Hint::message, "The reason in words.")
+      .def_ro("value", &Hint::value, "The number it is about (margin, smallest tf [s], degree).")
+      .def("__repr__", [](const Hint& h) { return "Hint(" + h.code + ": " + h.message + ")"; });
+
+  nb::class_<LocalOptimum>(m, "LocalOptimum", "A distinct local optimum met by the global search.")
+      .def_ro("status", &LocalOptimum::status)
+      .def_ro("cost", &LocalOptimum::cost, "J (eq. 2).")
+      .def_ro("trajectory", &LocalOptimum::trajectory)
+      .def_ro("sides", &LocalOptimum::sides, "Per obstacle: +1 left of the motion, -1 right.")
+      .def("__repr__", [](const LocalOptimum& o) {
+        std::ostringstream out;
+        out << "LocalOptimum(cost=" << o.cost << ", sides=[";
+        for (std::size_t i = 0; i < o.sides.size(); ++i) out << (i ? ", " : "") << o.sides[i];
+        out << "])";
+        return out.str();
+      });
+
   nb::class_<Result>(m, "Result", "A solve's outcome: status, trajectory, cost, certificate.")
       .def_ro("status", &Result::status)
       .def_ro("trajectory", &Result::trajectory)
@@ -202,6 +241,8 @@ NB_MODULE(_core, m) {
       .def_ro("iterations", &Result::iterations, "Ipopt iterations.")
       .def_ro("solve_time", &Result::solve_time, "Wall time [s].")
       .def_ro("message", &Result::message, "Ipopt's word on how it stopped.")
+      .def_ro("hints", &Result::hints, "Why the problem failed, where that can be shown.")
+      .def_ro("optima", &Result::optima, "Global search: every distinct local optimum, cheapest first.")
       .def_prop_ro("success", &Result::success, "True only for status solved with a feasible certificate.")
       .def_prop_ro("x_coeffs", [](const Result& r) { return r.trajectory.x_coeffs(); }, "a_0..a_n (eq. 12).")
       .def_prop_ro("y_coeffs", [](const Result& r) { return r.trajectory.y_coeffs(); }, "b_0..b_n (eq. 13).")
@@ -223,15 +264,39 @@ NB_MODULE(_core, m) {
   m.def(
       "solve",
       [](const Problem& problem, std::optional<std::tuple<Eigen::VectorXd, Eigen::VectorXd>> initial_guess,
-         std::optional<Options> options) {
+         std::optional<Options> options, std::optional<std::string> search, std::optional<std::string> degree) {
         Options o = options.value_or(Options{});
         if (initial_guess) std::tie(o.initial_x, o.initial_y) = *initial_guess;
+        if (search) {
+          if (*search != "local" && *search != "global") throw InvalidInput("search", "must be 'local' or 'global'");
+          o.search = *search == "global" ? Search::global : Search::local;
+        }
+        if (degree) {
+          if (*degree != "auto") throw InvalidInput("degree", "must be 'auto' (set Problem.degree for a fixed degree)");
+          o.auto_degree = true;
+        }
         nb::gil_scoped_release release;
         return solve(problem, o);
       },
-      "problem"_a, "initial_guess"_a = nb::none(), "options"_a = nb::none(),
+      "problem"_a, "initial_guess"_a = nb::none(), "options"_a = nb::none(), nb::kw_only(), "search"_a = nb::none(),
+      "degree"_a = nb::none(),
       "Solves the reduced NLP with Ipopt (eqs. 22-25). initial_guess: (x_coeffs, y_coeffs) in ascending powers "
-      "of t, only a_4.. and b_4.. are used. Raises ValueError for invalid input; the outcome is in Result.status.");
+      "of t, only a_4.. and b_4.. are used. search: 'local' or 'global'; degree: 'auto' raises the degree from "
+      "problem.degree while the cost improves. Raises ValueError for invalid input; the outcome is in "
+      "Result.status.");
+
+  nb::class_<MinimumTime>(m, "MinimumTime", "The shortest duration found, with its certified trajectory.")
+      .def_ro("tf", &MinimumTime::tf, "The smallest tf [s] found (NaN if none).")
+      .def_ro("result", &MinimumTime::result, "The solve at that tf.")
+      .def_ro("solves", &MinimumTime::solves, "How many tf were tried.")
+      .def("__repr__", [](const MinimumTime& t) {
+        return "MinimumTime(tf=" + std::to_string(t.tf) + ", solves=" + std::to_string(t.solves) + ")";
+      });
+
+  m.def("minimum_time", &minimum_time, "problem"_a, "options"_a = Options{}, "tolerance"_a = 1e-3,
+        nb::call_guard<nb::gil_scoped_release>(),
+        "The smallest tf [s] (relative tolerance) at which the problem solves with a certified trajectory: "
+        "bisection on tf, starting from problem.tf as the upper bracket. Needs vmax or amax.");
 
   m.def("solve_many", &solve_many, "problems"_a, "options"_a = Options{}, "threads"_a = 0,
         nb::call_guard<nb::gil_scoped_release>(),

@@ -10,6 +10,12 @@ enum class LinearSolver {
   mumps,  ///< Debian Ipopt's MUMPS; not reentrant, so solves with it are serialized process-wide
 };
 
+/// Which optimum to look for.
+enum class Search {
+  local,   ///< one local optimum, from the initial guess or the default starting points
+  global,  ///< branch and bound over the sides on which the obstacles are passed (solver.hpp)
+};
+
 /// How to solve; every field has a default that suits the paper's problems.
 struct Options {
   /// Initial guess for x(t): a_0, a_1, ... in ascending powers of t, as in Result. Only a_4..a_n
@@ -29,6 +35,19 @@ struct Options {
   int minima_per_constraint = 2;
   /// Ipopt's linear solver.
   LinearSolver linear_solver = LinearSolver::dense;
+  /// Local or global search.
+  Search search = Search::local;
+  /// Threads for the global search's parallel local solves, >= 0 (0: one per core).
+  int threads = 0;
+  /// Raise the degree from Problem::degree, one at a time, each solve warm-started from the last,
+  /// until the cost improves by less than degree_tolerance (relative) or max_degree is reached.
+  bool auto_degree = false;
+  /// Relative improvement of J below which auto_degree stops, > 0.
+  double degree_tolerance = 1e-4;
+  /// The highest degree auto_degree tries, <= Problem::max_degree.
+  int max_degree = 16;
+  /// On failure, probe for plain reasons (Result::hints), at the price of a few more solves.
+  bool diagnose = true;
 };
 
 }  // namespace omnitraj

@@ -10,16 +10,42 @@ namespace omnitraj {
 
 /// Solves the reduced NLP of a problem (paper eqs. 22-25) with Ipopt, exact derivatives.
 ///
-/// Each constraint polynomial contributes the values at its lowest `minima_per_constraint` local
-/// minima over tau in (0, 1) (and, for the acceleration limit, its values at both ends), so the
-/// constraint "g(tau) >= 0 for all tau" is met exactly by the first of them. Throws InvalidInput
-/// for misuse; every other outcome is a Status in the returned Result.
+/// Each constraint polynomial contributes its values at its lowest `minima_per_constraint` local
+/// minima over tau in (0, 1) (and, for the acceleration limit, at both ends), so the constraint
+/// "g(tau) >= 0 for all tau" is met exactly when the first of them is. Throws InvalidInput for
+/// misuse; every other outcome is a Status in the returned Result.
+///
+/// Search::global explores the ways of passing the obstacles that the unconstrained optimum
+/// crosses: a branch and bound over their sides (left or right of the motion), in their order
+/// along the path. A node fixes the sides of the first j of them and is solved locally with only
+/// those and the obstacles the path already clears, from a guess through points beside each
+/// fixed obstacle; dropping obstacles can only lower the cost, so a node whose cost is not below
+/// the best complete solution is not expanded. It guarantees that every side assignment is either
+/// solved or pruned by such a bound; it does not guarantee the global optimum, since each node's
+/// local solve may miss its class's best point or leave its class.
 Result solve(const Problem& problem, const Options& options = {});
 
 /// Solves every problem with the same options on `threads` threads (0: one per core); results in
 /// the problems' order, each identical to what solve() returns for it alone. Every problem is
 /// validated first, so misuse throws (naming "problems[i]...") before any solve starts.
 std::vector<Result> solve_many(const std::vector<Problem>& problems, const Options& options = {}, int threads = 0);
+
+/// The shortest duration found for a problem, with its certified trajectory.
+struct MinimumTime {
+  /// The smallest tf [s] (within the tolerance) for which a certified trajectory was found; NaN if none.
+  double tf = 0.0;
+  /// The solve at that tf (or, without success, the last one tried).
+  Result result;
+  /// How many tf were tried.
+  int solves = 0;
+};
+
+/// Bisection on tf with the exact certificate: the smallest tf at which the problem (its degree,
+/// obstacles and limits) solves, to a relative tolerance; problem.tf is the first upper bracket,
+/// doubled until it solves. Bisection rather than tf as a variable: every bracket end is then a
+/// certified solve or a failed one, and the NLP keeps its fixed, well-scaled time normalization.
+/// Throws InvalidInput without vmax or amax, where every tf > 0 may work.
+MinimumTime minimum_time(const Problem& problem, const Options& options = {}, double tolerance = 1e-3);
 
 /// Throws InvalidInput naming the first field of the options out of its domain for the problem.
 void validate(const Options& options, const Problem& problem);

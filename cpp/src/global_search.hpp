@@ -1,0 +1,23 @@
+#pragma once
+
+#include "local_solve.hpp"
+
+#include <omnitraj/options.hpp>
+#include <omnitraj/problem.hpp>
+#include <omnitraj/trajectory.hpp>
+
+#include <vector>
+
+namespace omnitraj::detail {
+
+/// Search::global (documented at solve() in solver.hpp): the best certified local optimum over the
+/// side assignments of the obstacles the unconstrained optimum crosses, with every distinct one
+/// in Result::optima. At most max_global_solves local solves.
+LocalSolve global_search(const Problem& problem, const Options& options);
+
+inline constexpr int max_global_solves = 512;
+
+/// Per obstacle: +1 if it lies to the left of the motion at the closest approach, -1 if to the right.
+std::vector<int> passing_sides(const Problem& problem, const Trajectory& trajectory);
+
+}  // namespace omnitraj::detail

@@ -1,0 +1,33 @@
+#pragma once
+
+#include "reduced_nlp.hpp"
+
+#include <omnitraj/options.hpp>
+#include <omnitraj/problem.hpp>
+#include <omnitraj/result.hpp>
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace omnitraj::detail {
+
+/// A local solve's result with the point it ended at, for warm starts in the same z-space.
+struct LocalSolve {
+  Result result;
+  Eigen::VectorXd z;
+};
+
+/// Ipopt from each start in turn until one solves; the best attempt (better()) is returned, with
+/// the iterations of all of them. No validation, no timing, no hints: the callers add those.
+LocalSolve solve_local(const Problem& problem, const Options& options, ReducedNlp& nlp,
+                       const std::vector<Eigen::VectorXd>& starts);
+
+/// The user's guess if there is one, otherwise starting_points().
+std::vector<Eigen::VectorXd> default_starts(const Problem& problem, const Options& options, const ReducedNlp& nlp);
+
+/// Solved beats unsolved, then the lower cost among solved ones, the larger worst margin (less
+/// violation) among unsolved ones.
+bool better(const Result& a, const Result& b);
+
+}  // namespace omnitraj::detail
