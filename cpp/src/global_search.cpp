@@ -84,8 +84,10 @@ LocalSolve global_search(const Problem& problem, const Options& options) {
   };
 
   std::vector<Node> frontier;
-  if (!crossed.empty()) frontier.push_back(Node{{}, LocalSolve{}});
-  frontier.front().solve.result.cost = -std::numeric_limits<double>::infinity();
+  if (!crossed.empty()) {
+    frontier.push_back(Node{{}, LocalSolve{}});
+    frontier.front().solve.result.cost = -std::numeric_limits<double>::infinity();
+  }
   const std::size_t batch = std::max<std::size_t>(1, (options.threads > 0 ? options.threads : std::thread::hardware_concurrency() + 1) / 2);
   while (!frontier.empty() && solves < max_global_solves) {
     // Best-first: expand the nodes of lowest bound; drop those no leaf below can improve on.

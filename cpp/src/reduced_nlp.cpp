@@ -88,6 +88,7 @@ ReducedNlp::ReducedNlp(const Problem& problem, int minima_per_constraint)
   poly_.resize(2 * n_ + 1);
   poly_d1_.resize(2 * n_ + 1);
   poly_d2_.resize(2 * n_ + 1);
+  minimizers_.reserve(3);  // constructed in place: RealSchur's copy reads its unset status
   for (int k = 0; k <= 2; ++k) minimizers_.emplace_back(2 * (n_ - k));
   minima_.reserve(2 * n_ + 2);
 }
