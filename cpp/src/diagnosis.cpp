@@ -14,14 +14,14 @@ namespace {
 
 using detail::format;
 
-bool solves(const Problem& problem, const Options& options) {
+bool solves(const Problem& problem, const Options& options, Deadline deadline) {
   ReducedNlp nlp(problem, options.minima_per_constraint);
-  return solve_local(problem, options, nlp, default_starts(problem, options, nlp)).result.success();
+  return solve_local(problem, options, nlp, default_starts(problem, options, nlp), deadline).result.success();
 }
 
 }  // namespace
 
-std::vector<Hint> diagnose(const Problem& problem, const Options& options, const Result& result) {
+std::vector<Hint> diagnose(const Problem& problem, const Options& options, const Result& result, Deadline deadline) {
   std::vector<Hint> hints;
   for (const ConstraintMargin& c : result.certificate.constraints) {
     if (c.relative_margin() >= -1e-9) continue;
@@ -72,16 +72,19 @@ std::vector<Hint> diagnose(const Problem& problem, const Options& options, const
   probe.diagnose = false;
   probe.initial_x.resize(0);
   probe.initial_y.resize(0);
+  if (result.status == Status::time_limit) return hints;  // no time left for probes
   if (!proven && problem.degree < Problem::max_degree) {
     Problem higher = problem;
     higher.degree = std::min(Problem::max_degree, problem.degree + 4);
-    if (solves(higher, probe))
+    if (solves(higher, probe, deadline))
       hints.push_back({"higher_degree_solves", "degree " + std::to_string(higher.degree) + " solves", double(higher.degree)});
   }
   if (problem.vmax != no_limit || problem.amax != no_limit) {
     Problem longer = problem;
     longer.tf = 2.0 * needed_tf;
-    if (solves(longer, probe)) {
+    const double remaining = std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
+    if (remaining > 0.0 && solves(longer, probe, deadline)) {
+      probe.max_time = remaining;
       const MinimumTime shortest = minimum_time(longer, probe, 1e-2);
       hints.push_back({"longer_tf_solves",
                        "a longer tf solves; the smallest found is tf = " + format(shortest.tf) + " s (within 1%)",

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "local_solve.hpp"
+
 #include <omnitraj/options.hpp>
 #include <omnitraj/problem.hpp>
 #include <omnitraj/result.hpp>
@@ -12,6 +14,6 @@ namespace omnitraj::detail {
 /// impossible (the distance against vmax * tf, the end speeds against vmax, a rest-to-rest move
 /// against amax * tf^2 / 4); and what a probe solve shows would help (a higher degree, a longer
 /// tf with the smallest one found). Call it for failed results only.
-std::vector<Hint> diagnose(const Problem& problem, const Options& options, const Result& result);
+std::vector<Hint> diagnose(const Problem& problem, const Options& options, const Result& result, Deadline deadline);
 
 }  // namespace omnitraj::detail

@@ -42,7 +42,7 @@ std::vector<int> passing_sides(const Problem& problem, const Trajectory& traject
   return sides;
 }
 
-LocalSolve global_search(const Problem& problem, const Options& options) {
+LocalSolve global_search(const Problem& problem, const Options& options, Deadline deadline) {
   ReducedNlp nlp(problem, options.minima_per_constraint);
   const Trajectory path = nlp.trajectory(nlp.unconstrained_optimum());
   const std::vector<Closest> approaches = closest_approaches(path, problem);
@@ -52,7 +52,7 @@ LocalSolve global_search(const Problem& problem, const Options& options) {
   std::sort(crossed.begin(), crossed.end(), [&](int a, int b) { return approaches[a].tau < approaches[b].tau; });
 
   // The default local solve is one more candidate, so the search is never worse than solve().
-  LocalSolve best = solve_local(problem, options, nlp, default_starts(problem, options, nlp));
+  LocalSolve best = solve_local(problem, options, nlp, default_starts(problem, options, nlp), deadline);
   std::vector<LocalOptimum> optima;
   int iterations = best.result.iterations, solves = 1;
   const auto record = [&](const LocalSolve& s) {
@@ -78,7 +78,7 @@ LocalSolve global_search(const Problem& problem, const Options& options) {
       anchors.emplace_back(c.tau, c.centre - sides[k] * 1.2 * c.radius * normal);
     }
     ReducedNlp sub_nlp(sub, options.minima_per_constraint);
-    LocalSolve s = solve_local(sub, options, sub_nlp, {through_anchors(sub_nlp, anchors)});
+    LocalSolve s = solve_local(sub, options, sub_nlp, {through_anchors(sub_nlp, anchors)}, deadline);
     if (!s.result.success()) return std::nullopt;
     return s;
   };
@@ -89,7 +89,7 @@ LocalSolve global_search(const Problem& problem, const Options& options) {
     frontier.front().solve.result.cost = -std::numeric_limits<double>::infinity();
   }
   const std::size_t batch = std::max<std::size_t>(1, (options.threads > 0 ? options.threads : std::thread::hardware_concurrency() + 1) / 2);
-  while (!frontier.empty() && solves < max_global_solves) {
+  while (!frontier.empty() && solves < max_global_solves && std::chrono::steady_clock::now() < deadline) {
     // Best-first: expand the nodes of lowest bound; drop those no leaf below can improve on.
     std::sort(frontier.begin(), frontier.end(), [](const Node& a, const Node& b) { return a.solve.result.cost > b.solve.result.cost; });
     std::vector<std::vector<int>> children;
@@ -124,6 +124,8 @@ LocalSolve global_search(const Problem& problem, const Options& options) {
     }
   }
   std::sort(optima.begin(), optima.end(), [](const LocalOptimum& a, const LocalOptimum& b) { return a.cost < b.cost; });
+  // Stopped by the deadline with nodes left: the best is only the best found so far.
+  if (!frontier.empty() && std::chrono::steady_clock::now() >= deadline) best.result.status = Status::time_limit;
   best.result.optima = std::move(optima);
   best.result.iterations = iterations;
   return best;

@@ -13,7 +13,7 @@ namespace omnitraj::detail {
 /// Search::global (documented at solve() in solver.hpp): the best certified local optimum over the
 /// side assignments of the obstacles the unconstrained optimum crosses, with every distinct one
 /// in Result::optima. At most max_global_solves local solves.
-LocalSolve global_search(const Problem& problem, const Options& options);
+LocalSolve global_search(const Problem& problem, const Options& options, Deadline deadline);
 
 inline constexpr int max_global_solves = 512;
 

@@ -7,11 +7,12 @@ namespace omnitraj::detail {
 using Ipopt::Index;
 using Ipopt::Number;
 
-IpoptAdapter::IpoptAdapter(ReducedNlp& nlp, Eigen::VectorXd start)
+IpoptAdapter::IpoptAdapter(ReducedNlp& nlp, Eigen::VectorXd start, std::chrono::steady_clock::time_point deadline)
     : nlp_(nlp),
       start_(std::move(start)),
       solution_(start_),
       last_x_(start_.size()),
+      deadline_(deadline),
       hessian_(nlp.num_free(), nlp.num_free()) {}
 
 bool IpoptAdapter::ensure(const Number* x) {
@@ -109,6 +110,12 @@ void IpoptAdapter::finalize_solution(Ipopt::SolverReturn, Index n, const Number*
                                      const Number*, const Number*, Number, const Ipopt::IpoptData*,
                                      Ipopt::IpoptCalculatedQuantities*) {
   solution_ = Eigen::Map<const Eigen::VectorXd>(x, n);
+}
+
+bool IpoptAdapter::intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number, Number,
+                                         Number, Number, Index, const Ipopt::IpoptData*,
+                                         Ipopt::IpoptCalculatedQuantities*) {
+  return std::chrono::steady_clock::now() < deadline_;
 }
 
 }  // namespace omnitraj::detail

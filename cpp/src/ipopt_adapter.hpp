@@ -6,13 +6,16 @@
 
 #include <Eigen/Core>
 
+#include <chrono>
+
 namespace omnitraj::detail {
 
 /// The reduced NLP as Ipopt's TNLP: dense Jacobian and Hessian, constraints g / scale >= 0.
 /// Evaluations at one point are computed once and shared by eval_g, eval_jac_g and eval_h.
 class IpoptAdapter : public Ipopt::TNLP {
  public:
-  IpoptAdapter(ReducedNlp& nlp, Eigen::VectorXd start);
+  /// Ipopt stops (User_Requested_Stop) at its first iteration after the deadline.
+  IpoptAdapter(ReducedNlp& nlp, Eigen::VectorXd start, std::chrono::steady_clock::time_point deadline);
 
   /// The last point Ipopt reported in finalize_solution.
   const Eigen::VectorXd& solution() const { return solution_; }
@@ -35,6 +38,11 @@ class IpoptAdapter : public Ipopt::TNLP {
                          const Ipopt::Number* z_U, Ipopt::Index m, const Ipopt::Number* g, const Ipopt::Number* lambda,
                          Ipopt::Number obj_value, const Ipopt::IpoptData* ip_data,
                          Ipopt::IpoptCalculatedQuantities* ip_cq) override;
+  bool intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index iter, Ipopt::Number obj_value,
+                             Ipopt::Number inf_pr, Ipopt::Number inf_du, Ipopt::Number mu, Ipopt::Number d_norm,
+                             Ipopt::Number regularization_size, Ipopt::Number alpha_du, Ipopt::Number alpha_pr,
+                             Ipopt::Index ls_trials, const Ipopt::IpoptData* ip_data,
+                             Ipopt::IpoptCalculatedQuantities* ip_cq) override;
 
  private:
   // Evaluates the slots at x unless they already are; false if the root finder failed.
@@ -42,6 +50,7 @@ class IpoptAdapter : public Ipopt::TNLP {
 
   ReducedNlp& nlp_;
   Eigen::VectorXd start_, solution_, last_x_;
+  std::chrono::steady_clock::time_point deadline_;
   bool evaluated_ = false;
   Eigen::MatrixXd hessian_;
 };

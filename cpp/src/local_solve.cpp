@@ -24,6 +24,8 @@ Status status_of(Ipopt::ApplicationReturnStatus ipopt, const Certificate& certif
       return Status::infeasible;
     case Ipopt::Maximum_Iterations_Exceeded:
       return Status::max_iterations;
+    case Ipopt::User_Requested_Stop:  // only the adapter's deadline asks for it
+      return Status::time_limit;
     case Ipopt::Restoration_Failed:
       // The restoration phase stops where it cannot reduce the violation any further.
       return feasible ? Status::numerical_error : Status::infeasible;
@@ -38,6 +40,7 @@ std::string message_of(Ipopt::ApplicationReturnStatus status) {
     case Ipopt::Solved_To_Acceptable_Level: return "Ipopt: solved to acceptable level";
     case Ipopt::Infeasible_Problem_Detected: return "Ipopt: converged to a point of local infeasibility";
     case Ipopt::Maximum_Iterations_Exceeded: return "Ipopt: maximum number of iterations exceeded";
+    case Ipopt::User_Requested_Stop: return "stopped at the wall-time limit";
     case Ipopt::Restoration_Failed: return "Ipopt: restoration phase failed";
     case Ipopt::Search_Direction_Becomes_Too_Small: return "Ipopt: search direction becomes too small";
     case Ipopt::Error_In_Step_Computation: return "Ipopt: error in step computation";
@@ -72,8 +75,9 @@ Ipopt::IpoptApplication& thread_application(int verbosity) {
 }
 
 // One Ipopt run from z0; the caller sums iterations and sets the wall time.
-LocalSolve solve_from(const Problem& problem, const Options& options, ReducedNlp& nlp, const Eigen::VectorXd& z0) {
-  Ipopt::SmartPtr<IpoptAdapter> adapter = new IpoptAdapter(nlp, z0);
+LocalSolve solve_from(const Problem& problem, const Options& options, ReducedNlp& nlp, const Eigen::VectorXd& z0,
+                      Deadline deadline) {
+  Ipopt::SmartPtr<IpoptAdapter> adapter = new IpoptAdapter(nlp, z0, deadline);
   Ipopt::IpoptApplication& app = thread_application(options.verbosity);
   app.Options()->SetNumericValue("tol", options.tolerance);
   app.Options()->SetIntegerValue("max_iter", options.max_iterations);
@@ -113,12 +117,18 @@ bool better(const Result& a, const Result& b) {
 }
 
 
+Deadline deadline_of(const Options& options, Deadline start) {
+  if (!(options.max_time < 1e9)) return Deadline::max();  // beyond 30 years is no limit
+  return start + std::chrono::duration_cast<Deadline::duration>(std::chrono::duration<double>(options.max_time));
+}
+
 LocalSolve solve_local(const Problem& problem, const Options& options, ReducedNlp& nlp,
-                       const std::vector<Eigen::VectorXd>& starts) {
+                       const std::vector<Eigen::VectorXd>& starts, Deadline deadline) {
   LocalSolve best;
   int iterations = 0;
   for (std::size_t i = 0; i < starts.size(); ++i) {
-    LocalSolve attempt = solve_from(problem, options, nlp, starts[i]);
+    if (i > 0 && std::chrono::steady_clock::now() >= deadline) break;
+    LocalSolve attempt = solve_from(problem, options, nlp, starts[i], deadline);
     iterations += attempt.result.iterations;
     if (i == 0 || better(attempt.result, best.result)) best = std::move(attempt);
     if (best.result.success()) break;

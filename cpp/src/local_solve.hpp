@@ -8,9 +8,16 @@
 
 #include <Eigen/Core>
 
+#include <chrono>
 #include <vector>
 
 namespace omnitraj::detail {
+
+/// When a call must stop (Options::max_time from its start).
+using Deadline = std::chrono::steady_clock::time_point;
+
+/// The deadline of a call started at `start`.
+Deadline deadline_of(const Options& options, Deadline start);
 
 /// A local solve's result with the point it ended at, for warm starts in the same z-space.
 struct LocalSolve {
@@ -21,7 +28,7 @@ struct LocalSolve {
 /// Ipopt from each start in turn until one solves; the best attempt (better()) is returned, with
 /// the iterations of all of them. No validation, no timing, no hints: the callers add those.
 LocalSolve solve_local(const Problem& problem, const Options& options, ReducedNlp& nlp,
-                       const std::vector<Eigen::VectorXd>& starts);
+                       const std::vector<Eigen::VectorXd>& starts, Deadline deadline);
 
 /// The user's guess if there is one, otherwise starting_points().
 std::vector<Eigen::VectorXd> default_starts(const Problem& problem, const Options& options, const ReducedNlp& nlp);

@@ -26,6 +26,8 @@ void validate(const Options& o, const Problem& p) {
   if (!std::isfinite(o.tolerance) || !(o.tolerance > 0.0))
     throw InvalidInput("tolerance", "must be finite and > 0 (got " + detail::format(o.tolerance) + ")");
   if (o.max_iterations < 0) throw InvalidInput("max_iterations", "must be >= 0");
+  if (std::isnan(o.max_time) || !(o.max_time > 0.0))
+    throw InvalidInput("max_time", "must be > 0 [s] (infinity: no limit; got " + detail::format(o.max_time) + ")");
   if (o.verbosity < 0 || o.verbosity > 12) throw InvalidInput("verbosity", "must be in [0, 12] (Ipopt's print_level)");
   if (o.minima_per_constraint < 1) throw InvalidInput("minima_per_constraint", "must be >= 1");
   if (o.threads < 0) throw InvalidInput("threads", "must be >= 0 (0: one per core)");
@@ -41,7 +43,8 @@ namespace {
 // Degree continuation: the solution at degree n is a point of degree n + 1 (its Chebyshev series
 // of q with a zero appended), so each solve starts where the last ended and the cost cannot rise:
 // a higher degree whose solve fails or costs more ends the continuation at the lower one.
-detail::LocalSolve continue_degree(const Problem& problem, const Options& options, detail::LocalSolve current) {
+detail::LocalSolve continue_degree(const Problem& problem, const Options& options, detail::LocalSolve current,
+                                   detail::Deadline deadline) {
   Options next = options;
   next.initial_x.resize(0);
   next.initial_y.resize(0);
@@ -53,7 +56,7 @@ detail::LocalSolve continue_degree(const Problem& problem, const Options& option
     z.head(nf) = current.z.head(nf);
     z.segment(nf + 1, nf) = current.z.tail(nf);
     detail::ReducedNlp nlp(higher, options.minima_per_constraint);
-    detail::LocalSolve attempt = detail::solve_local(higher, next, nlp, {z});
+    detail::LocalSolve attempt = detail::solve_local(higher, next, nlp, {z}, deadline);
     attempt.result.iterations += current.result.iterations;
     if (!attempt.result.success() || attempt.result.cost > current.result.cost) break;
     const double gain = current.result.cost - attempt.result.cost;
@@ -73,15 +76,16 @@ Result solve(const Problem& problem, const Options& options) {
   const auto started = std::chrono::steady_clock::now();
   validate(problem);
   validate(options, problem);
+  const detail::Deadline deadline = detail::deadline_of(options, started);
   detail::LocalSolve s;
   if (options.search == Search::global) {
-    s = detail::global_search(problem, options);
+    s = detail::global_search(problem, options, deadline);
   } else {
     detail::ReducedNlp nlp(problem, options.minima_per_constraint);
-    s = detail::solve_local(problem, options, nlp, detail::default_starts(problem, options, nlp));
+    s = detail::solve_local(problem, options, nlp, detail::default_starts(problem, options, nlp), deadline);
   }
-  if (options.auto_degree && s.result.success()) s = continue_degree(problem, options, std::move(s));
-  if (options.diagnose && !s.result.success()) s.result.hints = detail::diagnose(problem, options, s.result);
+  if (options.auto_degree && s.result.success()) s = continue_degree(problem, options, std::move(s), deadline);
+  if (options.diagnose && !s.result.success()) s.result.hints = detail::diagnose(problem, options, s.result, deadline);
   s.result.solve_time = seconds_since(started);
   return std::move(s.result);
 }
@@ -110,6 +114,7 @@ MinimumTime minimum_time(const Problem& problem, const Options& options, double 
     throw InvalidInput("vmax", "minimum_time needs vmax or amax: without limits every tf > 0 may work");
   Options quiet = options;
   quiet.diagnose = false;
+  const detail::Deadline deadline = detail::deadline_of(options, started);
 
   MinimumTime out;
   detail::LocalSolve best;
@@ -121,7 +126,7 @@ MinimumTime minimum_time(const Problem& problem, const Options& options, double 
     std::vector<Eigen::VectorXd> starts = detail::default_starts(q, quiet, nlp);
     if (best.z.size() > 0) starts.insert(starts.begin(), best.z);
     ++out.solves;
-    return detail::solve_local(q, quiet, nlp, starts);
+    return detail::solve_local(q, quiet, nlp, starts, deadline);
   };
   // No trajectory is shorter than the distance at vmax or, from rest to rest, 2 sqrt(d / amax).
   const double distance = (problem.goal.head<2>() - problem.start.head<2>()).norm();
@@ -136,14 +141,14 @@ MinimumTime minimum_time(const Problem& problem, const Options& options, double 
       break;
     }
     low = high;
-    if (doubling == 30) {
+    if (doubling == 30 || s.result.status == Status::time_limit) {
       out.tf = std::numeric_limits<double>::quiet_NaN();
       out.result = std::move(s.result);
       out.result.solve_time = seconds_since(started);
       return out;
     }
   }
-  while (high - low > tolerance * high) {
+  while (high - low > tolerance * high && std::chrono::steady_clock::now() < deadline) {
     const double middle = low > 0.0 ? 0.5 * (low + high) : 0.5 * high;
     detail::LocalSolve s = attempt(middle);
     if (s.result.success()) {

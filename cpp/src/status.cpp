@@ -7,6 +7,7 @@ std::string to_string(Status status) {
     case Status::solved: return "solved";
     case Status::infeasible: return "infeasible";
     case Status::max_iterations: return "max_iterations";
+    case Status::time_limit: return "time_limit";
     case Status::uncertified: return "uncertified";
     case Status::numerical_error: return "numerical_error";
   }

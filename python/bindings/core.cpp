@@ -52,6 +52,7 @@ NB_MODULE(_core, m) {
       .value("solved", Status::solved)
       .value("infeasible", Status::infeasible)
       .value("max_iterations", Status::max_iterations)
+      .value("time_limit", Status::time_limit)
       .value("uncertified", Status::uncertified)
       .value("numerical_error", Status::numerical_error)
       .def("__str__", [](Status s) { return to_string(s); });
@@ -129,12 +130,13 @@ NB_MODULE(_core, m) {
   nb::class_<Options>(m, "Options", "How to solve; every field has a default.")
       .def(
           "__init__",
-          [](Options* o, double tolerance, int max_iterations, int verbosity, int minima_per_constraint,
+          [](Options* o, double tolerance, int max_iterations, double max_time, int verbosity, int minima_per_constraint,
              LinearSolver linear_solver, Search search, int threads, bool auto_degree, double degree_tolerance,
              int max_degree, bool diagnose) {
             new (o) Options{};
             o->tolerance = tolerance;
             o->max_iterations = max_iterations;
+            o->max_time = max_time;
             o->verbosity = verbosity;
             o->minima_per_constraint = minima_per_constraint;
             o->linear_solver = linear_solver;
@@ -146,6 +148,7 @@ NB_MODULE(_core, m) {
             o->diagnose = diagnose;
           },
           nb::kw_only(), "tolerance"_a = defaults.tolerance, "max_iterations"_a = defaults.max_iterations,
+          "max_time"_a = defaults.max_time,
           "verbosity"_a = defaults.verbosity, "minima_per_constraint"_a = defaults.minima_per_constraint,
           "linear_solver"_a = defaults.linear_solver, "search"_a = defaults.search, "threads"_a = defaults.threads,
           "auto_degree"_a = defaults.auto_degree, "degree_tolerance"_a = defaults.degree_tolerance,
@@ -153,7 +156,8 @@ NB_MODULE(_core, m) {
       .def_rw("initial_x", &Options::initial_x, "Guess a_0.. for x(t); only a_4..a_n are used.")
       .def_rw("initial_y", &Options::initial_y, "Guess b_0.. for y(t); only b_4..b_n are used.")
       .def_rw("tolerance", &Options::tolerance, "Ipopt's tol.")
-      .def_rw("max_iterations", &Options::max_iterations, "Ipopt's max_iter.")
+      .def_rw("max_iterations", &Options::max_iterations, "Ipopt's max_iter, per local solve.")
+      .def_rw("max_time", &Options::max_time, "Wall-time limit of the call [s]; inf for none.")
       .def_rw("verbosity", &Options::verbosity, "Ipopt's print_level, 0 to 12.")
       .def_rw("minima_per_constraint", &Options::minima_per_constraint,
               "Local minima of each constraint polynomial that become NLP constraints.")

@@ -2,6 +2,8 @@
 
 #include <Eigen/Core>
 
+#include <limits>
+
 namespace omnitraj {
 
 /// The linear solver Ipopt factorizes its KKT systems with.
@@ -27,8 +29,11 @@ struct Options {
   Eigen::VectorXd initial_y;
   /// Ipopt's convergence tolerance (its option tol), > 0.
   double tolerance = 1e-8;
-  /// Ipopt's iteration limit, >= 0.
+  /// Ipopt's iteration limit per local solve, >= 0.
   int max_iterations = 500;
+  /// Wall-time limit of the whole call [s], > 0 (infinity: none); the best point reached returns
+  /// with its certificate and Status::time_limit.
+  double max_time = std::numeric_limits<double>::infinity();
   /// Ipopt's print_level, 0 (silent) to 12.
   int verbosity = 0;
   /// How many local minima of each constraint polynomial become NLP constraints, >= 1 (solver.hpp).

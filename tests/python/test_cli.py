@@ -1,0 +1,222 @@
+"""The omnitraj command (omnitraj.cli): exit codes 0 solved / 1 not solved / 2 bad input, the printed
+summary, the --json solution and the paper's figures."""
+
+import json
+import pathlib
+import subprocess
+import sys
+import types
+
+import numpy as np
+import omnitraj as ot
+import pytest
+from omnitraj import cli
+
+EXAMPLES = pathlib.Path(__file__).resolve().parents[2] / "examples"
+PAPER_1 = str(EXAMPLES / "paper_scenario_1.json")
+# 10 m in 1 s at 0.1 m/s: no trajectory can make it (eq. 6), so the solve ends infeasible.
+INFEASIBLE = {"name": "too far", "goal": [10, 0], "tf": 1, "vmax": 0.1}
+
+
+def run(capsys, *argv):
+    """(exit code, stdout, stderr) of main(argv)."""
+    code = cli.main(list(argv))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def write(tmp_path, data, name="scenario.json"):
+    path = tmp_path / name
+    path.write_text(json.dumps(data) if isinstance(data, dict) else data)
+    return str(path)
+
+
+def test_solve_paper_scenario_exits_0_and_prints_the_certificate(capsys):
+    code, out, err = run(capsys, "solve", PAPER_1)
+    assert code == 0, err
+    assert "paper scenario 1: degree 4" in out
+    assert "status          solved" in out
+    for name in ("obstacle 0", "obstacle 1", "obstacle 2", "velocity", "acceleration"):
+        assert name in out
+    assert "VIOLATED" not in out
+    assert "solving" in err
+
+
+def test_solve_runs_as_a_module():
+    completed = subprocess.run(
+        [sys.executable, "-m", "omnitraj.cli", "solve", PAPER_1],
+        check=False,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert completed.returncode == 0, completed.stderr
+    assert "solved" in completed.stdout
+
+
+def test_infeasible_scenario_exits_1(capsys, tmp_path):
+    code, out, err = run(capsys, "solve", write(tmp_path, INFEASIBLE))
+    assert code == 1, err
+    assert "infeasible" in out
+    assert "velocity" in out and "VIOLATED" in out
+    if hasattr(ot.Result, "hints"):
+        assert "hints:" in out
+
+
+def test_hints_are_printed_when_the_result_has_them(capsys, monkeypatch):
+    class WithHints:
+        """A real result with one hint more, as a result of a build with Result.hints has them."""
+
+        hints = (types.SimpleNamespace(code="longer_tf_solves", message="a longer tf solves", value=4.5),)
+
+        def __init__(self, result):
+            self._result = result
+
+        def __getattr__(self, name):
+            return getattr(self._result, name)
+
+    monkeypatch.setattr(cli, "solve", lambda *args, **kwargs: WithHints(ot.solve(*args, **kwargs)))
+    code, out, _ = run(capsys, "solve", PAPER_1)
+    assert code == 0
+    assert "hints:\n    - longer_tf_solves: a longer tf solves" in out
+
+
+@pytest.mark.parametrize(
+    ("data", "message"),
+    [
+        (
+            {**INFEASIBLE, "obstacles": [[1, 1, 0.1], [2, 2, 0.1], [3, 3, "big"]]},
+            "obstacles[2][2]: must be a number",
+        ),
+        (
+            {**INFEASIBLE, "obstacles": [{"x": 1, "y": 1, "radius": "big"}]},
+            "obstacles[0].radius: must be a number",
+        ),
+        ({**INFEASIBLE, "colour": "red"}, "colour: unknown key"),
+        ({"goal": [1, 1, 0], "tf": 1}, "goal: expected 2 or 4 numbers"),
+        ({**INFEASIBLE, "options": {"tolerance": 0}}, "tolerance: must be finite and > 0"),
+        ("{not json", "invalid JSON"),
+    ],
+)
+def test_malformed_file_exits_2_naming_file_and_field(capsys, tmp_path, data, message):
+    path = write(tmp_path, data)
+    code, out, err = run(capsys, "solve", path)
+    assert code == 2
+    assert f"omnitraj: error: {path}: " in err
+    assert message in err
+    assert out == ""
+
+
+def test_bad_arguments_exit_2(capsys, tmp_path):
+    code, _, err = run(capsys, "solve", str(tmp_path / "missing.json"))
+    assert code == 2 and "missing.json" in err
+    code, _, err = run(capsys, "solve", PAPER_1, "--degree", "3")
+    assert code == 2 and "--degree: must be in [4, 32]" in err
+    assert run(capsys, "solve")[0] == 2  # no FILE: argparse's usage error
+    assert run(capsys)[0] == 2  # no command
+    assert run(capsys, "--help")[0] == 0
+
+
+def test_json_output_holds_the_solution(capsys, tmp_path):
+    out_path = tmp_path / "solution.json"
+    code, _, _ = run(capsys, "solve", PAPER_1, "--json", str(out_path))
+    assert code == 0
+    solution = json.loads(out_path.read_text())
+    problem, options, _ = ot.load_scenario(PAPER_1)
+    expected = ot.solve(problem, options=options)
+    assert (solution["status"], solution["success"]) == ("solved", True)
+    assert solution["cost"] == pytest.approx(expected.cost, rel=1e-12)
+    np.testing.assert_allclose(solution["x_coeffs"], expected.x_coeffs, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(solution["y_coeffs"], expected.y_coeffs, rtol=0, atol=1e-12)
+    certificate = solution["certificate"]
+    assert certificate["feasible"] is True
+    assert [c["name"] for c in certificate["constraints"]] == [c.name for c in expected.certificate]
+    assert all(c["ok"] for c in certificate["constraints"])
+    assert solution["iterations"] == expected.iterations
+    assert solution["problem"] == ot.problem_to_dict(problem)
+    # The problem in the solution is a scenario itself: it solves again to the same coefficients.
+    again = ot.solve(ot.problem_from_json(solution["problem"]))
+    np.testing.assert_allclose(again.x_coeffs, solution["x_coeffs"], rtol=0, atol=1e-12)
+
+
+def test_json_output_of_an_infeasible_solve(capsys, tmp_path):
+    out_path = tmp_path / "solution.json"
+    code, _, _ = run(capsys, "solve", write(tmp_path, INFEASIBLE), "--json", str(out_path))
+    assert code == 1
+    solution = json.loads(out_path.read_text())
+    assert (solution["status"], solution["success"]) == ("infeasible", False)
+    assert solution["certificate"]["feasible"] is False
+    velocity = [c for c in solution["certificate"]["constraints"] if c["kind"] == "velocity"]
+    assert velocity and not any(c["ok"] for c in velocity)
+
+
+def test_degree_overrides_the_file(capsys, tmp_path):
+    out_path = tmp_path / "solution.json"
+    code, out, _ = run(capsys, "solve", PAPER_1, "--degree", "6", "--json", str(out_path))
+    assert code == 0
+    assert "degree 6" in out
+    solution = json.loads(out_path.read_text())
+    assert len(solution["x_coeffs"]) == len(solution["y_coeffs"]) == 7
+    assert solution["problem"]["degree"] == 6
+
+
+def test_global_search(capsys):
+    code, out, err = run(capsys, "solve", PAPER_1, "--global")
+    if code == 2:  # a build whose solve() does not take search= yet
+        assert '--global: this build of omnitraj.solve() does not accept search="global"' in err
+        return
+    assert code == 0, err
+    local = ot.solve(ot.load_scenario(PAPER_1)[0])
+    cost = float(out.split("cost J (eq. 2)")[1].split()[0])
+    assert cost <= local.cost + 1e-6
+
+
+def test_global_search_unsupported_exits_2(capsys, monkeypatch):
+    def solve(problem, initial_guess=None, options=None):
+        return ot.solve(problem, initial_guess, options)
+
+    monkeypatch.setattr(cli, "solve", solve)
+    code, out, err = run(capsys, "solve", PAPER_1, "--global")
+    assert code == 2
+    assert '--global: this build of omnitraj.solve() does not accept search="global" yet' in err
+    assert out == ""
+
+
+def test_missing_matplotlib_exits_2_before_solving(capsys, monkeypatch, tmp_path):
+    monkeypatch.setitem(sys.modules, "matplotlib", None)  # makes `import matplotlib` raise ImportError
+    code, out, err = run(capsys, "solve", PAPER_1, "--plot", str(tmp_path / "path.png"))
+    assert code == 2
+    assert "pip install 'omnitraj[plot]'" in err
+    assert out == ""
+    assert run(capsys, "paper", "--out", str(tmp_path / "figures"))[0] == 2
+
+
+def test_plot_writes_a_png(capsys, tmp_path):
+    pytest.importorskip("matplotlib")
+    out_path = tmp_path / "path.png"
+    code, _, _ = run(capsys, "solve", PAPER_1, "--plot", str(out_path))
+    assert code == 0
+    assert out_path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_paper_writes_table_2_and_six_figures(capsys, tmp_path):
+    pytest.importorskip("matplotlib")
+    out_dir = tmp_path / "figures"
+    code, out, err = run(capsys, "paper", "--out", str(out_dir))
+    assert code == 0, err
+    pngs = sorted(p.name for p in out_dir.glob("*.png"))
+    assert pngs == [
+        "fig1_scenario1_states.png",
+        "fig2_scenario1_path.png",
+        "fig3_scenario1_limits.png",
+        "fig4_scenario2_states.png",
+        "fig5_scenario2_path.png",
+        "fig6_scenario2_limits.png",
+    ]
+    assert all((out_dir / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" for name in pngs)
+    assert "Table II" in out
+    # Table II as printed (J_new 7.48 / 7.69, t_run_new 0.12 / 0.10) and J by eq. 8 of the published
+    # coefficients taken as printed (2.0753 / 2.2089, cf. NOTES.md's 2.077 / 2.211 with a0..a3 refit).
+    for value in ("7.48", "7.69", "0.12", "0.10", "2.0753", "2.2089"):
+        assert value in out
+    assert "scenario 1: solving" in err and "scenario 2: solving" in err
