@@ -2,6 +2,7 @@
 #include <omnitraj/chebyshev.hpp>
 
 #include <cmath>
+#include <cstdlib>
 
 namespace omnitraj {
 
@@ -32,14 +33,30 @@ std::vector<ConstraintSpec> constraint_specs(const Problem& p) {
   return specs;
 }
 
+namespace {
+
+// Adds scale * (p - c)^2 with c taken from p's constant coefficient before squaring: expanding
+// |p|^2 - 2 c.p + |c|^2 instead cancels like eps |c|^2 / r^2 far from the origin. T_i T_j =
+// (T_{i+j} + T_{|i-j|}) / 2, as in cheb::multiply_add, which would need a shifted copy of p.
+void add_square(const Eigen::Ref<const Eigen::VectorXd>& p, double c, double scale, Eigen::Ref<Eigen::VectorXd> out) {
+  for (Eigen::Index i = 0; i < p.size(); ++i) {
+    const double pi = 0.5 * scale * (i == 0 ? p(0) - c : p(i));
+    for (Eigen::Index j = 0; j < p.size(); ++j) {
+      const double pj = j == 0 ? p(0) - c : p(j);
+      out(i + j) += pi * pj;
+      out(std::abs(i - j)) += pi * pj;
+    }
+  }
+}
+
+}  // namespace
+
 void constraint_polynomial(const ConstraintSpec& spec, const Eigen::Ref<const Eigen::VectorXd>& dx,
                            const Eigen::Ref<const Eigen::VectorXd>& dy, Eigen::Ref<Eigen::VectorXd> out) {
-  // |p - c|^2 = |p|^2 - 2 c.p + |c|^2, so the centre needs no copy of p.
   out.setZero();
-  cheb::multiply_add(dx, dx, spec.weight, out);
-  cheb::multiply_add(dy, dy, spec.weight, out);
-  out.head(dx.size()) -= (2.0 * spec.weight * spec.centre(0)) * dx + (2.0 * spec.weight * spec.centre(1)) * dy;
-  out(0) += spec.weight * spec.centre.squaredNorm() + spec.offset;
+  add_square(dx, spec.centre(0), spec.weight, out);
+  add_square(dy, spec.centre(1), spec.weight, out);
+  out(0) += spec.offset;
 }
 
 }  // namespace omnitraj

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace omnitraj::detail {
 namespace {
@@ -61,9 +62,10 @@ ReducedNlp::ReducedNlp(const Problem& problem, int minima_per_constraint)
   Eigen::VectorXd c0(2 * (n_ + 1));
   c0 << x_offset_[0], y_offset_[0];
   H_ = A.transpose() * P * A;
-  H_ = 0.5 * (H_ + H_.transpose());
+  H_ = (0.5 * (H_ + H_.transpose())).eval();  // eval: H_ is read and written in one expression
   g_ = A.transpose() * (P * c0);
   c_ = 0.5 * c0.dot(P * c0);
+  hz_.resize(2 * nf_);
 
   specs_ = constraint_specs(problem);
   for (std::size_t j = 0; j < specs_.size(); ++j) {
@@ -134,10 +136,17 @@ void ReducedNlp::position_map(double tau, Eigen::Ref<Eigen::VectorXd> basis, Eig
   offset << cheb::evaluate(x_offset_[0], tau), cheb::evaluate(y_offset_[0], tau);
 }
 
-Eigen::VectorXd ReducedNlp::unconstrained_optimum() const { return H_.llt().solve(-g_); }
+Eigen::VectorXd ReducedNlp::unconstrained_optimum() const {
+  // H is positive definite (R is, and no nonzero z has a zero second derivative); a failed
+  // Cholesky factorization would be a numerical breakdown, not a property of the problem.
+  const Eigen::LLT<Eigen::MatrixXd> llt(H_);
+  if (llt.info() != Eigen::Success) throw std::runtime_error("cost Hessian is not numerically positive definite");
+  return llt.solve(-g_);
+}
 
 double ReducedNlp::cost(const Eigen::Ref<const Eigen::VectorXd>& z) const {
-  return 0.5 * z.dot(H_ * z) + g_.dot(z) + c_;
+  hz_.noalias() = H_ * z;
+  return 0.5 * z.dot(hz_) + g_.dot(z) + c_;
 }
 
 void ReducedNlp::cost_gradient(const Eigen::Ref<const Eigen::VectorXd>& z, Eigen::Ref<Eigen::VectorXd> gradient) const {

@@ -72,6 +72,7 @@ class ReducedNlp {
   Eigen::MatrixXd H_;
   Eigen::VectorXd g_;
   double c_ = 0.0;
+  mutable Eigen::VectorXd hz_;          // H z, so that cost() does not allocate
 
   std::vector<ConstraintSpec> specs_;
   std::vector<Slot> slots_;

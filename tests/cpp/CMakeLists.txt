@@ -5,3 +5,16 @@ foreach(name polynomial extrema reduced_nlp solver dense_ma27 ipopt_ma27)
   target_include_directories(test_${name} PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)
   add_test(NAME cpp.${name} COMMAND test_${name})
 endforeach()
+
+# Counts heap allocations where the headers promise none; replaces malloc and operator new, so it
+# gets an executable of its own. Exit code 77: skipped (a sanitizer build owns malloc).
+add_executable(test_allocations test_allocations.cpp)
+target_link_libraries(test_allocations PRIVATE omnitraj)
+target_include_directories(test_allocations PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)
+add_test(NAME cpp.allocations COMMAND test_allocations)
+set_tests_properties(cpp.allocations PROPERTIES SKIP_RETURN_CODE 77)
+
+# The installed package: install into a prefix of this build tree, build examples/consumer against it.
+add_test(NAME package.consumer
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_consumer.sh ${PROJECT_BINARY_DIR}/install-check)
+set_tests_properties(package.consumer PROPERTIES LABELS package TIMEOUT 900)

@@ -1,10 +1,12 @@
-// omnitraj::poly: evaluation, derivatives, products and the shift [0, 1] -> [-1, 1], against
+// omnitraj::poly (monomials: evaluation, derivatives, products, the shift [0, 1] -> [-1, 1]) and
+// omnitraj::cheb (Chebyshev series on [0, 1], the basis the library computes in), against
 // hand-computed values and against references computed independently in long double.
 
 #include <cmath>
 
 #include "check.hpp"
 
+#include <omnitraj/chebyshev.hpp>
 #include <omnitraj/polynomial.hpp>
 
 #include <Eigen/Core>
@@ -219,6 +221,96 @@ void test_random_shift() {
   std::printf("shift: %d point comparisons, degrees 0..40\n", cases);
 }
 
+// ---- Chebyshev series: p(tau) = sum c_k T_k(2 tau - 1) ----
+
+// T_k(s) = cos(k theta) and T_k'(s) = k sin(k theta) / sin(theta) for s = cos(theta): references
+// that share nothing with Clenshaw's recurrence or the library's derivative recurrence.
+long double chebyshev_reference(const VectorXd& c, double tau, int k) {
+  const long double theta = std::acos(static_cast<long double>(2.0 * tau - 1.0));
+  long double sum = 0.0L;
+  for (Eigen::Index j = 0; j < c.size(); ++j) {
+    if (k == 0) sum += c(j) * std::cos(j * theta);
+    else sum += c(j) * 2.0L * j * std::sin(j * theta) / std::sin(theta);  // d/dtau = 2 d/ds
+  }
+  return sum;
+}
+
+void test_chebyshev_hand_computed() {
+  // T_0 = 1, T_1 = s, T_2 = 2 s^2 - 1, T_3 = 4 s^3 - 3 s with s = 2 tau - 1.
+  const VectorXd t2 = VectorXd::Unit(3, 2), t3 = VectorXd::Unit(4, 3);
+  CHECK(omnitraj::cheb::evaluate(t2, 0.0) == 1.0);
+  CHECK(omnitraj::cheb::evaluate(t2, 0.5) == -1.0);
+  CHECK(omnitraj::cheb::evaluate(t2, 0.75) == -0.5);  // s = 1/2
+  CHECK(omnitraj::cheb::evaluate(t3, 0.75) == -1.0);  // 4/8 - 3/2
+  CHECK(omnitraj::cheb::evaluate(VectorXd(), 0.3) == 0.0);
+  // tau = (T_0 + T_1) / 2, tau^2 = 3/8 T_0 + 1/2 T_1 + 1/8 T_2: exact in binary.
+  CHECK(omnitraj::cheb::from_monomial((VectorXd(2) << 0.0, 1.0).finished()) == (VectorXd(2) << 0.5, 0.5).finished());
+  CHECK(omnitraj::cheb::from_monomial((VectorXd(3) << 0.0, 0.0, 1.0).finished()) ==
+        (VectorXd(3) << 0.375, 0.5, 0.125).finished());
+  CHECK(omnitraj::cheb::to_monomial((VectorXd(3) << 0.375, 0.5, 0.125).finished()) ==
+        (VectorXd(3) << 0.0, 0.0, 1.0).finished());
+  CHECK(omnitraj::cheb::to_monomial(t3) == (VectorXd(4) << -1.0, 18.0, -48.0, 32.0).finished());  // T_3(2 tau - 1)
+  // d/dtau T_3(2 tau - 1) = 2 (12 s^2 - 3) = 2 (6 T_2 + 3 T_0) = 6 T_0 + 12 T_2.
+  VectorXd d3(3);
+  d3.setConstant(9.0);  // stale content must be overwritten
+  omnitraj::cheb::derivative(t3, d3);
+  CHECK(d3 == (VectorXd(3) << 6.0, 0.0, 12.0).finished());
+  VectorXd d0(1);
+  d0.setConstant(9.0);
+  omnitraj::cheb::derivative(VectorXd::Constant(1, 4.0), d0);
+  CHECK(d0(0) == 0.0);
+  // T_2 T_3 = (T_5 + T_1) / 2, added with scale 2 to what is there.
+  VectorXd product = VectorXd::Ones(7);
+  omnitraj::cheb::multiply_add(t2, t3, 2.0, product.head(6));
+  CHECK(product == (VectorXd(7) << 1.0, 2.0, 1.0, 1.0, 1.0, 2.0, 1.0).finished());
+}
+
+void test_chebyshev_random() {
+  int cases = 0;
+  for (int degree = 0; degree <= 40; ++degree) {
+    for (int trial = 0; trial < 20; ++trial) {
+      const VectorXd c = random_poly(degree);
+      // |T_k| <= 1, so sum |c_k| bounds p and its rounding on [0, 1]; p' is up to 2 n^2 larger.
+      const double size = c.cwiseAbs().sum();
+      VectorXd d(std::max(1, degree));
+      omnitraj::cheb::derivative(c, d);
+      for (int point = 0; point < 6; ++point, ++cases) {
+        const double tau = point == 0 ? 0.5 : uniform(1e-3, 1.0 - 1e-3);  // sin(theta) > 0 for the reference
+        CHECK_NEAR(omnitraj::cheb::evaluate(c, tau), static_cast<double>(chebyshev_reference(c, tau, 0)),
+                   8.0 * (degree + 1) * eps * size);
+        CHECK_NEAR(omnitraj::cheb::evaluate(d, tau), static_cast<double>(chebyshev_reference(c, tau, 1)),
+                   16.0 * (degree + 1) * (degree + 1) * (degree + 1) * eps * size + 1e-300);
+      }
+      // The product, at a random point.
+      const VectorXd q = random_poly(degree % 13);
+      VectorXd product = VectorXd::Zero(c.size() + q.size() - 1);
+      const double scale = uniform(-2.0, 2.0);
+      omnitraj::cheb::multiply_add(c, q, scale, product);
+      const double tau = uniform(0.0, 1.0);
+      CHECK_NEAR(omnitraj::cheb::evaluate(product, tau),
+                 scale * omnitraj::cheb::evaluate(c, tau) * omnitraj::cheb::evaluate(q, tau),
+                 16.0 * (degree + 14) * eps * std::abs(scale) * size * q.cwiseAbs().sum());
+      // Monomial -> Chebyshev is well conditioned (tau^m has positive coefficients summing to 1);
+      // the value of the converted series is the monomial's.
+      const VectorXd m = random_poly(degree);
+      const VectorXd converted = omnitraj::cheb::from_monomial(m);
+      CHECK(converted.size() == m.size());
+      CHECK_NEAR(omnitraj::cheb::evaluate(converted, tau), reference_derivative(m, tau, 0),
+                 8.0 * (degree + 1) * eps * m.cwiseAbs().sum());
+      // Chebyshev -> monomial is not (coefficients grow like 5.8^n), but for low degree the round
+      // trip is exact to rounding of the monomial coefficients' size.
+      if (degree <= 12) {
+        const VectorXd monomial = omnitraj::cheb::to_monomial(c);
+        const VectorXd back = omnitraj::cheb::from_monomial(monomial);
+        CHECK((back - c).cwiseAbs().maxCoeff() <= 8.0 * (degree + 1) * eps * monomial.cwiseAbs().sum());
+        CHECK_NEAR(poly::evaluate(monomial, tau), omnitraj::cheb::evaluate(c, tau),
+                   8.0 * (degree + 1) * eps * monomial.cwiseAbs().sum());
+      }
+    }
+  }
+  std::printf("chebyshev: %d point comparisons, degrees 0..40\n", cases);
+}
+
 }  // namespace
 
 int main() {
@@ -227,5 +319,7 @@ int main() {
   test_random_evaluation();
   test_random_multiply_add();
   test_random_shift();
+  test_chebyshev_hand_computed();
+  test_chebyshev_random();
   return check::report();
 }
