@@ -84,6 +84,18 @@ if(OMNITRAJ_BUILD_PYTHON)
   nanobind_add_module(_core NB_STATIC python/bindings/core.cpp)
   target_link_libraries(_core PRIVATE omnitraj)
   install(TARGETS _core LIBRARY DESTINATION omnitraj)
+  # Type stubs for the wheel, generated from the module just built, imported as the top-level
+  # module `_core` from its build directory: imported as `omnitraj._core`, Python would find an
+  # installed omnitraj package first and describe that, not this build. The pattern file mends
+  # what stubgen cannot see or write (cmake/stub_patterns.txt).
+  nanobind_add_stub(omnitraj_stub
+    MODULE _core
+    OUTPUT _core.pyi
+    PYTHON_PATH $<TARGET_FILE_DIR:_core>
+    PATTERN_FILE ${PROJECT_SOURCE_DIR}/cmake/stub_patterns.txt
+    DEPENDS _core
+    MARKER_FILE py.typed)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/_core.pyi ${CMAKE_CURRENT_BINARY_DIR}/py.typed DESTINATION omnitraj)
 else()
   include(GNUInstallDirs)
   include(CMakePackageConfigHelpers)

@@ -3,7 +3,7 @@
 PYTHON ?= python3
 BUILD ?= build/cpp
 
-.PHONY: setup cpp python demo test
+.PHONY: setup cpp python demo test sanitize
 
 setup:
 	bash scripts/setup.sh
@@ -21,3 +21,10 @@ demo: python
 test: cpp python
 	ctest --test-dir $(BUILD) --output-on-failure
 	$(PYTHON) -m pytest
+
+# The C++ tests once more under AddressSanitizer (with LeakSanitizer) and UndefinedBehaviorSanitizer.
+sanitize: setup
+	cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOMNITRAJ_BUILD_BENCHMARKS=OFF \
+	  -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+	cmake --build build/sanitize
+	OMNITRAJ_QUICK=1 ctest --test-dir build/sanitize --output-on-failure -E package

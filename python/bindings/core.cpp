@@ -124,7 +124,8 @@ NB_MODULE(_core, m) {
 
   nb::enum_<Search>(m, "Search", "Which optimum to look for.")
       .value("local", Search::local, "One local optimum.")
-      .value("global", Search::global, "Branch and bound over the sides the obstacles are passed on.");
+      .value("global_", Search::global, "Branch and bound over the sides the obstacles are passed on "
+                                         "('global' is a Python keyword).");
 
   const Options defaults;
   nb::class_<Options>(m, "Options", "How to solve; every field has a default.")

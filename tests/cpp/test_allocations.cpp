@@ -28,6 +28,7 @@
 #include <cerrno>
 #include <cstddef>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <new>
 #include <random>
@@ -289,7 +290,8 @@ void test_interval_minimizer() {
   CHECK(report_region("minimize + find_critical_points, degree 0..64", count, 2 * calls));
   // The minimum is no larger than either end value.
   for (std::size_t i = 0; i < polynomials.size(); ++i) {
-    const double ends = std::min(omnitraj::cheb::evaluate(polynomials[i], 0.0), omnitraj::cheb::evaluate(polynomials[i], 1.0));
+    const VectorXd& p = polynomials[i];
+    const double ends = std::min(omnitraj::cheb::evaluate(p, 0.0), omnitraj::cheb::evaluate(p, 1.0));
     CHECK(minima[i].value <= ends);
   }
 }
@@ -351,14 +353,12 @@ void test_reduced_nlp() {
         std::snprintf(what, sizeof what, "degree %2d, %d minima: cost_gradient, cost_hessian", degree, minima);
         CHECK(report_region(what, count, static_cast<long>(2 * points.size())));
       }
-      // eval_f's cost() makes one temporary per call (calloc + free, for H_ * z in z.dot(H_ * z)),
-      // which reduced_nlp.hpp does not promise otherwise: reported, not checked. A CHECK once fixed.
       {
         Count count;
         for (const VectorXd& z : points) sink = sink + nlp.cost(Eigen::Map<const VectorXd>(z.data(), n));
         count.stop();
-        std::snprintf(what, sizeof what, "degree %2d, %d minima: cost (reported only)", degree, minima);
-        report_region(what, count, static_cast<long>(points.size()));
+        std::snprintf(what, sizeof what, "degree %2d, %d minima: cost", degree, minima);
+        CHECK(report_region(what, count, static_cast<long>(points.size())));
       }
     }
   }
@@ -371,6 +371,13 @@ int main() {
   std::printf("skipped: a sanitizer owns malloc in this build\n");
   return 77;
 #else
+  // Valgrind preloads its own allocator and redirects part of this file's to it: the counts would
+  // be partial (the controls fail) and memcheck reports mismatched new / free.
+  const char* preload = std::getenv("LD_PRELOAD");
+  if (preload != nullptr && std::strstr(preload, "vgpreload") != nullptr) {
+    std::printf("skipped: valgrind replaces the allocator this test counts with\n");
+    return 77;
+  }
   test_counter_sees_allocations();
   test_trajectory_loop();
   test_interval_minimizer();

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <limits>
 #include <string>
@@ -309,9 +310,11 @@ void test_infeasible_limit() {
 // feasible() verdict as the exact minima. (With monomial coefficients, before the Chebyshev
 // basis, this failed from degree 9 on: uncertified and max_iterations solves, certificates off
 // by up to 8e-6.)
+// OMNITRAJ_QUICK (set by the sanitizer run, where every solve is ~20x slower) keeps a few degrees.
 void test_scenario_one_higher_degrees() {
   int solved = 0, tried = 0;
-  for (int degree : {5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 20, 24, 32}) {
+  const std::vector<int> all{5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 20, 24, 32}, quick{5, 12, 32};
+  for (int degree : std::getenv("OMNITRAJ_QUICK") ? quick : all) {
     ++tried;
     PaperScenario s = paper_scenario(1);
     s.problem.degree = degree;

@@ -1,0 +1,338 @@
+"""Property tests over random problems (hypothesis): every solve returns a status, and every success
+is a true solution by an independent high-precision check (reference.py).
+
+Problems: start and goal anywhere (at the origin, near it, up to 1e3 m away), at rest or moving;
+start-goal distances 1e-3..1e3 m; tf 1e-2..1e3 s; 0..32 obstacles of radius 1e-3..10 m on the path,
+overlapping each other, touching the start or the goal (radius = the distance), or far away, never
+containing an end (that is a ValueError, tested in test_hostile.py); vmax, amax unset (None) or at
+a random multiple of the problem's natural speed and acceleration (active, inactive, or too tight);
+degree 4..24; Q a random PSD matrix (full, low rank, zero or identity), R a random PD matrix.
+
+For every case:
+* no exception and no crash; a Status; Result.iterations within the iteration limit (the
+  library tries at most four starting points, each limited to Options.max_iterations);
+* success: Certificate.feasible(), and an independent mpmath check of every constraint over
+  [0, tf] (relative 1e-9 of r^2, vmax^2, amax^2) and of the eight boundary conditions (1e-9 of
+  the problem size), each with the allowance for the rounding of the output coefficients
+  documented in reference.py; the certificate's margins match the reference minima;
+* failure: a certificate with an entry per constraint, and (Options.diagnose, the default) hints
+  well formed, with a "violated_constraint" hint for every violated constraint.
+
+Environment: OMNITRAJ_CASES (default 40) examples; OMNITRAJ_SEED (default: derandomized) seeds
+hypothesis; OMNITRAJ_REPORT=path writes the sweep's statistics as JSON there. A long sweep:
+
+    OMNITRAJ_CASES=1000 OMNITRAJ_REPORT=/tmp/sweep.json pytest tests/python/test_properties.py -s
+"""
+
+from __future__ import annotations
+
+import collections
+import json
+import math
+import os
+import time
+import warnings
+
+import numpy as np
+import omnitraj as ot
+import pytest
+from hypothesis import HealthCheck, Phase, given, seed, settings
+from hypothesis import strategies as st
+
+import reference as ref
+
+# hypothesis's pytest plugin imports its patch writer (and libcst, which warns about
+# mypy_extensions.TypedDict) only when a test fails, which the project's filterwarnings = error
+# turns into an INTERNALERROR hiding the failure: import it here, quietly, once.
+with warnings.catch_warnings():
+    warnings.simplefilter("ignore")
+    try:
+        import hypothesis.extra._patching  # noqa: F401
+    except ImportError:
+        pass
+
+CASES = int(os.environ.get("OMNITRAJ_CASES", "40"))
+SEED = os.environ.get("OMNITRAJ_SEED")
+# Shrinking re-solves a failing case hundreds of times (minutes); each failure message carries a
+# reproducer (reference.describe_problem) instead. OMNITRAJ_SHRINK=1 turns it on.
+SHRINK = os.environ.get("OMNITRAJ_SHRINK") == "1"
+MAX_ITERATIONS = int(os.environ.get("OMNITRAJ_MAX_ITERATIONS", "60"))
+MAX_STARTS = 4  # starting_points(): pushed, straight, bent left, bent right
+HINT_CODES = {
+    "violated_constraint",
+    "distance_exceeds_vmax_tf",
+    "endpoint_speed_exceeds_vmax",
+    "rest_to_rest_exceeds_amax",
+    "higher_degree_solves",
+    "longer_tf_solves",
+}
+STATS = collections.Counter()
+FAILURES: list[str] = []
+TIMES: list[float] = []
+
+
+def hypothesis_settings(examples):
+    def wrap(test):
+        test = settings(
+            max_examples=examples,
+            deadline=None,
+            derandomize=SEED is None,
+            database=None,
+            phases=list(Phase) if SHRINK else [p for p in Phase if p != Phase.shrink],
+            suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large, HealthCheck.filter_too_much],
+        )(test)
+        if SEED is not None:
+            test = seed(int(SEED))(test)
+        return test
+
+    return wrap
+
+
+def log_uniform(lo, hi):
+    return st.floats(math.log10(lo), math.log10(hi)).map(lambda e: 10.0**e)
+
+
+unit = st.floats(0.0, 1.0)
+angle = st.floats(0.0, 2.0 * math.pi)
+
+
+@st.composite
+def psd(draw, size, definite):
+    kind = draw(st.sampled_from(["identity", "diagonal", "full", "low_rank"] + ([] if definite else ["zero"])))
+    scale = draw(log_uniform(1e-3, 1e2))
+    if kind == "zero":
+        return np.zeros((size, size))
+    if kind == "identity":
+        return scale * np.eye(size)
+    if kind == "diagonal":
+        diag = [draw(log_uniform(1e-3, 1.0)) * scale for _ in range(size)]
+        if not definite:
+            diag = [d if draw(st.booleans()) else 0.0 for d in diag]
+        return np.diag(diag)
+    rank = size if kind == "full" else draw(st.integers(1, size - 1))
+    a = np.array([[draw(st.floats(-1.0, 1.0)) for _ in range(rank)] for _ in range(size)])
+    m = a @ a.T
+    m = 0.5 * (m + m.T) * scale
+    if definite:
+        m = m + draw(log_uniform(1e-3, 1.0)) * scale * np.eye(size)
+    return m
+
+
+@st.composite
+def problems(draw, max_obstacles=32, max_degree=24):
+    distance = draw(log_uniform(1e-3, 1e3))
+    tf = draw(log_uniform(1e-2, 1e3))
+    where = draw(st.sampled_from(["origin", "near", "far"]))
+    if where == "origin":
+        start = np.zeros(2)
+    elif where == "near":
+        start = distance * np.array([draw(st.floats(-1, 1)), draw(st.floats(-1, 1))])
+    else:
+        start = np.array([draw(st.floats(-1e3, 1e3)), draw(st.floats(-1e3, 1e3))])
+    heading = draw(angle)
+    goal = start + distance * np.array([math.cos(heading), math.sin(heading)])
+    speed = distance / tf
+    velocities = []
+    for _ in range(2):
+        if draw(st.booleans()):
+            velocities.append(np.zeros(2))
+        else:
+            v, a = speed * draw(log_uniform(1e-2, 10.0)), draw(angle)
+            velocities.append(v * np.array([math.cos(a), math.sin(a)]))
+
+    chord = goal - start
+    normal = np.array([-chord[1], chord[0]]) / distance
+    obstacles = []
+    count = draw(st.one_of(st.integers(0, 4), st.integers(0, max_obstacles)))
+    for _ in range(count):
+        kind = draw(st.sampled_from(["path", "path", "big", "overlap", "touch_start", "touch_goal", "far"]))
+        radius = draw(log_uniform(1e-3, 10.0))
+        if kind in ("path", "big"):
+            centre = start + draw(unit) * chord + draw(st.floats(-0.5, 0.5)) * distance * normal
+            if kind == "path":  # small beside the distance: a detour exists
+                radius = min(radius, distance * draw(log_uniform(0.01, 0.3)))
+        elif kind == "overlap" and obstacles:
+            x, y, r = obstacles[draw(st.integers(0, len(obstacles) - 1))]
+            a = draw(angle)
+            centre = np.array([x, y]) + r * draw(unit) * np.array([math.cos(a), math.sin(a)])
+        elif kind in ("touch_start", "touch_goal"):
+            end = start if kind == "touch_start" else goal
+            a = draw(angle)
+            centre = end + min(radius, distance * draw(log_uniform(1e-2, 1.0))) * np.array([math.cos(a), math.sin(a)])
+            radius = math.inf  # shrunk to the distance below: touching the end exactly
+        else:
+            a = draw(angle)
+            centre = start + distance * draw(log_uniform(3.0, 1e3)) * np.array([math.cos(a), math.sin(a)])
+        clearance = min(math.hypot(*(centre - start)), math.hypot(*(centre - goal)))
+        radius = min(radius, clearance)
+        if not 1e-3 <= radius <= 10.0:  # the radii under test; smaller ones are in test_hostile.py
+            continue
+        obstacles.append((float(centre[0]), float(centre[1]), float(radius)))
+
+    # Limits at a multiple of what the boundary data need (below 1: often infeasible).
+    end_speed = max(math.hypot(*velocities[0]), math.hypot(*velocities[1]))
+    need_v = max(speed, end_speed)
+    need_a = max(4.0 * distance / tf**2, 6.0 * end_speed / tf)
+    factor = st.one_of(log_uniform(2.0, 30.0), log_uniform(0.9, 2.0))  # usually ample, sometimes tight
+    vmax = None if draw(st.booleans()) else need_v * draw(factor)
+    amax = None if draw(st.booleans()) else need_a * draw(factor)
+    return ot.Problem(
+        start=(*start, *velocities[0]),
+        goal=(*goal, *velocities[1]),
+        tf=tf,
+        obstacles=obstacles,
+        vmax=vmax,
+        amax=amax,
+        Q=draw(psd(4, definite=False)),
+        R=draw(psd(2, definite=True)),
+        degree=draw(st.integers(4, max_degree)),
+    )
+
+
+def expected_names(problem):
+    return [s.name for s in ref.constraint_specs(problem)]
+
+
+def expanded_form_slack(problem, r, c):
+    """The error of the library's obstacle margins far from the origin [m^2].
+
+    The library forms |p - c|^2 - r^2 as |p|^2 - 2 c.p + |c|^2 - r^2 (constraint.cpp), which loses
+    about eps (|p| + |c|)^2 to cancellation: 1e-10 m^2 at 1e3 m from the origin, more than 1e-9 r^2
+    for r < 0.3 m. test_invariances.py::test_certificate_is_translation_invariant shows it as a
+    bug; here it is allowed so that the comparison tests the rest of the certificate.
+    """
+    if c.kind != ot.ConstraintKind.obstacle:
+        return 0.0
+    o = problem.obstacles[c.index]
+    p = r.trajectory.position(c.time)
+    return 16.0 * ref.EPS * (math.hypot(*p) + math.hypot(o.x, o.y)) ** 2
+
+
+def check_result(problem, r, options):
+    """Every property a Result of a valid problem must have; returns its status name."""
+    status = str(r.status)
+    assert r.status in ot.Status.__members__.values()
+    assert r.success == (r.status == ot.Status.solved)
+    assert 0 <= r.iterations <= MAX_STARTS * options.max_iterations, (r.iterations, ref.describe_problem(problem))
+    assert r.trajectory.degree == problem.degree
+    assert [c.name for c in r.certificate] == expected_names(problem)
+    assert math.isfinite(r.certificate.boundary_error)
+    assert all(math.isfinite(c.margin) and math.isfinite(c.time) for c in r.certificate), r.certificate
+    if r.success:
+        assert not r.hints
+        assert r.certificate.feasible(), r.certificate
+        assert math.isfinite(r.cost) and r.cost >= -1e-12 * max(1.0, abs(r.cost)), r.cost
+        ref.assert_solution_valid(problem, r.x_coeffs, r.y_coeffs)
+        # The certificate's margins are the exact minima (same allowance as the feasibility check),
+        # up to the library's known loss for obstacles far from the origin (see expanded_form_slack).
+        checks = {c.name: c for c in ref.check_constraints(problem, r.x_coeffs, r.y_coeffs)}
+        for c in r.certificate:
+            reference = checks[c.name]
+            slack = expanded_form_slack(problem, r, c) / c.scale
+            STATS["certificate entries compared"] += 1
+            STATS["certificate entries off by more than 1e-9 (far from origin)"] += bool(
+                abs(c.relative_margin - reference.value) > 1e-9 + reference.allowance
+            )
+            assert c.relative_margin == pytest.approx(
+                reference.value, rel=0, abs=1e-9 + reference.allowance + slack
+            ), (c, str(reference))
+        return status
+    # Failure: a certificate of the trajectory returned, and hints where they can be shown.
+    assert status != "solved"
+    if status == "uncertified":
+        assert not r.certificate.feasible()
+    if options.diagnose:
+        for h in r.hints:
+            assert h.code in HINT_CODES, h
+            assert isinstance(h.message, str) and h.message
+            assert isinstance(h.value, float)
+        violated = {c.name for c in r.certificate if not c.relative_margin >= -1e-9}
+        hinted = sum(h.code == "violated_constraint" for h in r.hints)
+        assert hinted == len(violated), (violated, list(r.hints))
+        STATS["failures with hints"] += bool(r.hints)
+        STATS["failures without hints"] += not r.hints
+    return status
+
+
+@pytest.fixture(scope="module", autouse=True)
+def sweep_report():
+    started = time.perf_counter()
+    yield
+    report = {
+        "cases": int(sum(v for k, v in STATS.items() if k.startswith("status "))),
+        "statuses": {k[7:]: v for k, v in sorted(STATS.items()) if k.startswith("status ")},
+        "other": {k: v for k, v in sorted(STATS.items()) if not k.startswith("status ")},
+        "false_solved": len(FAILURES),
+        "wall_time_s": round(time.perf_counter() - started, 2),
+        "solve_time_max_s": round(max(TIMES, default=0.0), 3),
+        "solve_time_mean_s": round(float(np.mean(TIMES)) if TIMES else 0.0, 4),
+        "seed": SEED,
+    }
+    print("\nomnitraj property sweep:", json.dumps(report))
+    if os.environ.get("OMNITRAJ_REPORT"):
+        with open(os.environ["OMNITRAJ_REPORT"], "w") as f:
+            json.dump({**report, "false_solved_cases": FAILURES}, f, indent=1)
+
+
+OPTIONS = ot.Options(max_iterations=MAX_ITERATIONS)
+
+
+@hypothesis_settings(CASES)
+@given(problems())
+def test_random_problem_solves_or_fails_cleanly(problem):
+    started = time.perf_counter()
+    r = ot.solve(problem, options=OPTIONS)
+    TIMES.append(time.perf_counter() - started)
+    if os.environ.get("OMNITRAJ_VERBOSE"):
+        print(f"{TIMES[-1]:7.2f} s {r.status!s:15} it {r.iterations:4} {[h.code for h in r.hints]} {problem!r}")
+    try:
+        status = check_result(problem, r, OPTIONS)
+    except AssertionError as e:
+        if r.success:
+            FAILURES.append(ref.describe_problem(problem))
+        raise AssertionError(f"{e}\nstatus {r.status}; reproducer:\n{ref.describe_problem(problem)}") from None
+    STATS[f"status {status}"] += 1
+    STATS[f"degree {'4-8' if problem.degree <= 8 else '9-16' if problem.degree <= 16 else '17-24'} {status}"] += 1
+
+
+@hypothesis_settings(max(4, CASES // 4))
+@given(problems(max_obstacles=6, max_degree=10))
+def test_random_problem_without_diagnosis_has_no_hints(problem):
+    options = ot.Options(max_iterations=MAX_ITERATIONS, diagnose=False)
+    r = ot.solve(problem, options=options)
+    check_result(problem, r, options)
+    assert not r.hints
+
+
+@hypothesis_settings(max(4, CASES // 8))
+@given(problems(max_obstacles=4, max_degree=8), st.sampled_from(["vmax", "amax", "both"]))
+def test_minimum_time_is_certified_and_not_longer_than_a_solving_tf(problem, limits):
+    # Give the problem the limits minimum_time needs.
+    speed = math.hypot(*(np.asarray(problem.goal)[:2] - np.asarray(problem.start)[:2])) / problem.tf
+    speed = max(speed, math.hypot(*np.asarray(problem.start)[2:]), math.hypot(*np.asarray(problem.goal)[2:]))
+    vmax = problem.vmax if math.isfinite(problem.vmax) else 2.0 * speed
+    amax = problem.amax if math.isfinite(problem.amax) else 20.0 * speed / problem.tf
+    p = ot.Problem(
+        start=problem.start, goal=problem.goal, tf=problem.tf,
+        obstacles=[(o.x, o.y, o.radius) for o in problem.obstacles],
+        vmax=None if limits == "amax" else vmax, amax=None if limits == "vmax" else amax,
+        Q=problem.Q, R=problem.R, degree=problem.degree,
+    )
+    options = ot.Options(max_iterations=MAX_ITERATIONS, diagnose=False)
+    at_tf = ot.solve(p, options=options)
+    m = ot.minimum_time(p, options=options, tolerance=1e-2)
+    if math.isnan(m.tf):
+        assert not m.result.success
+        assert not at_tf.success, "minimum_time found nothing, yet the problem solves at its own tf"
+        return
+    assert m.solves >= 1
+    assert m.result.success and m.tf > 0
+    assert m.result.trajectory.duration == pytest.approx(m.tf, rel=1e-15)
+    if at_tf.success:
+        assert m.tf <= p.tf * (1 + 1e-12)
+    shortest = ot.Problem(
+        start=p.start, goal=p.goal, tf=m.tf, obstacles=[(o.x, o.y, o.radius) for o in p.obstacles],
+        vmax=None if not math.isfinite(p.vmax) else p.vmax, amax=None if not math.isfinite(p.amax) else p.amax,
+        Q=p.Q, R=p.R, degree=p.degree,
+    )
+    ref.assert_solution_valid(shortest, m.result.x_coeffs, m.result.y_coeffs)
