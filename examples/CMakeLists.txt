@@ -1,4 +1,4 @@
-foreach(name 01_paper_scenario 02_firmware_loop)
+foreach(name 01_paper_scenario 02_firmware_loop 03_global_search)
   add_executable(example_${name} ${name}.cpp)
   target_link_libraries(example_${name} PRIVATE omnitraj::omnitraj)
   add_test(NAME example.${name} COMMAND example_${name})
