@@ -193,21 +193,6 @@ def expected_names(problem):
     return [s.name for s in ref.constraint_specs(problem)]
 
 
-def expanded_form_slack(problem, r, c):
-    """The error of the library's obstacle margins far from the origin [m^2].
-
-    The library forms |p - c|^2 - r^2 as |p|^2 - 2 c.p + |c|^2 - r^2 (constraint.cpp), which loses
-    about eps (|p| + |c|)^2 to cancellation: 1e-10 m^2 at 1e3 m from the origin, more than 1e-9 r^2
-    for r < 0.3 m. test_invariances.py::test_certificate_is_translation_invariant shows it as a
-    bug; here it is allowed so that the comparison tests the rest of the certificate.
-    """
-    if c.kind != ot.ConstraintKind.obstacle:
-        return 0.0
-    o = problem.obstacles[c.index]
-    p = r.trajectory.position(c.time)
-    return 16.0 * ref.EPS * (math.hypot(*p) + math.hypot(o.x, o.y)) ** 2
-
-
 def check_result(problem, r, options):
     """Every property a Result of a valid problem must have; returns its status name."""
     status = str(r.status)
@@ -223,18 +208,13 @@ def check_result(problem, r, options):
         assert r.certificate.feasible(), r.certificate
         assert math.isfinite(r.cost) and r.cost >= -1e-12 * max(1.0, abs(r.cost)), r.cost
         ref.assert_solution_valid(problem, r.x_coeffs, r.y_coeffs)
-        # The certificate's margins are the exact minima (same allowance as the feasibility check),
-        # up to the library's known loss for obstacles far from the origin (see expanded_form_slack).
+        # The certificate's margins are the exact minima (same allowance as the feasibility check).
         checks = {c.name: c for c in ref.check_constraints(problem, r.x_coeffs, r.y_coeffs)}
         for c in r.certificate:
             reference = checks[c.name]
-            slack = expanded_form_slack(problem, r, c) / c.scale
             STATS["certificate entries compared"] += 1
-            STATS["certificate entries off by more than 1e-9 (far from origin)"] += bool(
-                abs(c.relative_margin - reference.value) > 1e-9 + reference.allowance
-            )
             assert c.relative_margin == pytest.approx(
-                reference.value, rel=0, abs=1e-9 + reference.allowance + slack
+                reference.value, rel=0, abs=1e-9 + reference.allowance
             ), (c, str(reference))
         return status
     # Failure: a certificate of the trajectory returned, and hints where they can be shown.
