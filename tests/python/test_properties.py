@@ -213,8 +213,11 @@ def check_result(problem, r, options):
         for c in r.certificate:
             reference = checks[c.name]
             STATS["certificate entries compared"] += 1
+            # Rounding in both evaluations grows with the size of the values, so a margin far
+            # from zero (180 at 405 m from the origin) also gets 1e-10 of itself; margins near
+            # zero, where feasibility is decided, are held to the absolute bound.
             assert c.relative_margin == pytest.approx(
-                reference.value, rel=0, abs=1e-9 + reference.allowance
+                reference.value, rel=1e-10, abs=1e-9 + reference.allowance
             ), (c, str(reference))
         return status
     # Failure: a certificate of the trajectory returned, and hints where they can be shown.

@@ -1,0 +1,321 @@
+"""Independent high-precision references for the omnitraj property, invariance and precision tests.
+
+Nothing here calls the library's evaluation, extrema or certificate code: trajectories are taken
+from their monomial coefficients (ascending powers of t, as Result.x_coeffs returns them), and
+
+* every value that a verdict rests on is computed with mpmath at REFERENCE_DPS digits from those
+  double coefficients, i.e. exactly for the polynomial the doubles represent (our own evaluation
+  rounds at 1e-50, far below any tolerance used);
+* minima over [0, tf] are located on a dense float64 grid in normalized time tau = t / tf (the
+  polynomial converted, in mpmath, to a Chebyshev series on [0, 1], so the grid evaluation is
+  well conditioned at any degree and tf), then refined by bisection on the derivative and
+  evaluated in mpmath. A located minimum is a true value of the polynomial, so it can only
+  overestimate the true minimum: a reported violation is a real violation.
+
+The only allowance (``representation_allowance``) is for the rounding of the output coefficients
+themselves: a double a_m carries a relative error up to eps, so the polynomial the library
+certified (its internal Chebyshev series) and the one its monomial doubles represent differ by up
+to about eps * sum_m |a_m| m!/(m-k)! t^(m-k) in the k-th derivative. The allowance is
+ALLOWANCE_FACTOR times that bound, carried through the square in each constraint. It is reported
+beside every failure so that a verdict which rests on the allowance is visible.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import mpmath
+import numpy as np
+from numpy.polynomial import chebyshev as C
+
+REFERENCE_DPS = 50
+EPS = np.finfo(float).eps
+# (n + 1) for the library's accumulated rounding in its Chebyshev -> monomial conversion, times a
+# safety factor of 4; applied to the a priori bound eps * sum |a_m| ... above.
+ALLOWANCE_FACTOR_PER_DEGREE = 4.0
+
+mp = mpmath.mp
+
+
+def _mpf(value) -> mpmath.mpf:
+    return mpmath.mpf(float(value))
+
+
+@dataclass
+class Spec:
+    """One constraint g(t) >= 0: obstacle (k = 0), speed (k = 1) or acceleration (k = 2) limit."""
+
+    name: str
+    order: int
+    centre: tuple[float, float]
+    bound2: float  # r^2 (obstacle: g = |p - c|^2 - r^2) or limit^2 (limit: g = limit^2 - |p^(k)|^2)
+    sign: int  # +1 obstacle, -1 limit
+
+    @property
+    def scale(self) -> float:
+        return self.bound2
+
+
+def constraint_specs(problem) -> list[Spec]:
+    """The problem's constraints in the certificate's order and names."""
+    specs = [
+        Spec(f"obstacle {i}", 0, (o.x, o.y), o.radius**2, +1) for i, o in enumerate(problem.obstacles)
+    ]
+    if math.isfinite(problem.vmax):
+        specs.append(Spec("velocity", 1, (0.0, 0.0), problem.vmax**2, -1))
+    if math.isfinite(problem.amax):
+        specs.append(Spec("acceleration", 2, (0.0, 0.0), problem.amax**2, -1))
+    return specs
+
+
+class Reference:
+    """x(t), y(t) from monomial coefficients in t on [0, tf], evaluated exactly (mpmath) and fast (float64)."""
+
+    def __init__(self, x_coeffs, y_coeffs, tf, dps: int = REFERENCE_DPS):
+        self.x = np.asarray(x_coeffs, dtype=float).copy()
+        self.y = np.asarray(y_coeffs, dtype=float).copy()
+        assert self.x.shape == self.y.shape and self.x.ndim == 1
+        self.tf = float(tf)
+        self.n = len(self.x) - 1
+        self.dps = dps
+        with mp.workdps(dps):
+            tfm = _mpf(tf)
+            # Coefficients in tau = t / tf: a_m tf^m, exact in mpmath.
+            self._tau = [[_mpf(a) * tfm**m for m, a in enumerate(c)] for c in (self.x, self.y)]
+            # Their Chebyshev series on [0, 1], computed in mpmath and rounded once.
+            self._cheb = [np.array([float(v) for v in _mp_monomial_to_chebyshev01(c)]) for c in self._tau]
+        self._cheb_derivs = [[c] for c in self._cheb]
+        for axis in range(2):
+            for _ in range(3):
+                self._cheb_derivs[axis].append(C.chebder(self._cheb_derivs[axis][-1]))
+
+    # -- float64 evaluation in tau (well conditioned), derivatives d^k/dt^k ------------------------------
+    def derivative_f(self, axis: int, tau, k: int):
+        """d^k/dt^k of axis 0 (x) or 1 (y) at tau = t / tf, float64 via the Chebyshev series."""
+        s = 2.0 * np.asarray(tau, dtype=float) - 1.0
+        # d/dtau = 2 d/ds, d/dt = d/dtau / tf
+        return C.chebval(s, self._cheb_derivs[axis][k]) * (2.0 / self.tf) ** k
+
+    # -- exact evaluation --------------------------------------------------------------------------------
+    def derivative_mp(self, axis: int, tau, k: int):
+        """d^k/dt^k at tau, in mpmath (exact for the double coefficients to REFERENCE_DPS digits)."""
+        with mp.workdps(self.dps):
+            tau = mpmath.mpf(tau)
+            c = self._tau[axis]
+            total = mpmath.mpf(0)
+            for m in range(len(c) - 1, k - 1, -1):
+                total = total * tau + c[m] * _falling(m, k)
+            return total / _mpf(self.tf) ** k
+
+    def magnitude(self, axis: int, tau: float, k: int) -> float:
+        """sum_m |a_m| m!/(m-k)! t^(m-k): the size the rounding of the coefficients is relative to."""
+        t = tau * self.tf
+        c = np.abs(self.x if axis == 0 else self.y)
+        return float(sum(c[m] * _falling(m, k) * t ** (m - k) for m in range(k, len(c))))
+
+    # -- constraints ---------------------------------------------------------------------------------
+    def g_f(self, spec: Spec, tau):
+        px = self.derivative_f(0, tau, spec.order) - spec.centre[0]
+        py = self.derivative_f(1, tau, spec.order) - spec.centre[1]
+        return spec.sign * (px * px + py * py - spec.bound2)
+
+    def dg_f(self, spec: Spec, tau):
+        """d g / dtau, float64 (only used to locate critical points)."""
+        k = spec.order
+        px = self.derivative_f(0, tau, k) - spec.centre[0]
+        py = self.derivative_f(1, tau, k) - spec.centre[1]
+        qx = self.derivative_f(0, tau, k + 1) * self.tf
+        qy = self.derivative_f(1, tau, k + 1) * self.tf
+        return spec.sign * 2.0 * (px * qx + py * qy)
+
+    def g_mp(self, spec: Spec, tau):
+        with mp.workdps(self.dps):
+            px = self.derivative_mp(0, tau, spec.order) - _mpf(spec.centre[0])
+            py = self.derivative_mp(1, tau, spec.order) - _mpf(spec.centre[1])
+            return spec.sign * (px * px + py * py - _mpf(spec.bound2))
+
+    def representation_allowance(self, spec: Spec, tau: float) -> float:
+        """The rounding of the output coefficients carried through g at tau [units of g]."""
+        k = spec.order
+        delta = ALLOWANCE_FACTOR_PER_DEGREE * (self.n + 1) * EPS * max(
+            self.magnitude(0, tau, k), self.magnitude(1, tau, k)
+        )
+        px = abs(float(self.derivative_f(0, tau, k)) - spec.centre[0])
+        py = abs(float(self.derivative_f(1, tau, k)) - spec.centre[1])
+        return 2.0 * (px + py) * delta + 2.0 * delta * delta
+
+    def minimum(self, spec: Spec, samples: int = 4001, candidates: int = 10):
+        """(min g, tau of the min) over tau in [0, 1]: grid (uniform + Chebyshev points), refined, mpmath value."""
+        grid = _grid(samples)
+        values = self.g_f(spec, grid)
+        interior = np.flatnonzero((values[1:-1] <= values[:-2]) & (values[1:-1] <= values[2:])) + 1
+        picks = [0, len(grid) - 1] + sorted(interior, key=lambda i: values[i])[:candidates]
+        best = None
+        for i in picks:
+            for tau in _refine(self, spec, grid, i):
+                v = self.g_mp(spec, tau)
+                if best is None or v < best[0]:
+                    best = (v, tau)
+        return float(best[0]), float(best[1])
+
+
+def _falling(m: int, k: int) -> int:
+    out = 1
+    for j in range(k):
+        out *= m - j
+    return out
+
+
+def _grid(samples: int) -> np.ndarray:
+    uniform = np.linspace(0.0, 1.0, samples)
+    chebyshev = 0.5 - 0.5 * np.cos(np.linspace(0.0, np.pi, samples))
+    return np.unique(np.concatenate([uniform, chebyshev]))
+
+
+def _refine(ref: Reference, spec: Spec, grid: np.ndarray, i: int) -> list[float]:
+    """Candidate taus near grid point i: the point itself and the root of dg in its neighbourhood."""
+    out = [float(grid[i])]
+    lo, hi = float(grid[max(i - 1, 0)]), float(grid[min(i + 1, len(grid) - 1)])
+    for a, b in ((lo, float(grid[i])), (float(grid[i]), hi)):
+        if b <= a:
+            continue
+        da, db = float(ref.dg_f(spec, a)), float(ref.dg_f(spec, b))
+        if da < 0.0 < db:
+            for _ in range(80):
+                m = 0.5 * (a + b)
+                if m in (a, b):
+                    break
+                if ref.dg_f(spec, m) < 0.0:
+                    a = m
+                else:
+                    b = m
+            out.append(0.5 * (a + b))
+    return out
+
+
+def _mp_monomial_to_chebyshev01(c):
+    """Chebyshev series on [0, 1] (in s = 2 tau - 1) of sum c_m tau^m, in mpmath arithmetic."""
+    # Horner in the Chebyshev basis: r <- r * tau + c_m, tau = (T_0 + T_1) / 2.
+    n = len(c)
+    r = [mpmath.mpf(0)] * n
+    for m in range(n - 1, -1, -1):
+        nxt = [mpmath.mpf(0)] * n
+        for j in range(n - 1):
+            if r[j] == 0:
+                continue
+            nxt[j] += r[j] / 2
+            if j == 0:
+                nxt[1] += r[0] / 2
+            else:
+                nxt[j + 1] += r[j] / 4
+                nxt[j - 1] += r[j] / 4
+        nxt[0] += c[m]
+        r = nxt
+    return r
+
+
+# ------------------------------------------------------------------------------------------------------
+# Verdicts on a solved problem
+# ------------------------------------------------------------------------------------------------------
+
+
+def problem_size(problem) -> float:
+    """As the library documents it: the largest of |positions|, |velocities| * tf, the start-goal distance."""
+    s, g = np.asarray(problem.start, dtype=float), np.asarray(problem.goal, dtype=float)
+    return max(
+        np.hypot(*s[:2]), np.hypot(*g[:2]), np.hypot(*s[2:]) * problem.tf, np.hypot(*g[2:]) * problem.tf,
+        np.hypot(*(g[:2] - s[:2])), 1e-300,
+    )
+
+
+@dataclass
+class Check:
+    name: str
+    value: float  # relative margin, >= 0 where it holds
+    allowance: float  # relative allowance for the output's own rounding
+    time: float
+    ok: bool
+
+    def __str__(self):
+        return f"{self.name}: relative {self.value:.3e} (allowance {self.allowance:.1e}) at t = {self.time:.6g}"
+
+
+def check_constraints(problem, x_coeffs, y_coeffs, tolerance=1e-9, samples=4001) -> list[Check]:
+    """Every constraint's exact minimum over [0, tf] for the given coefficients, judged at `tolerance` relative."""
+    ref = Reference(x_coeffs, y_coeffs, problem.tf)
+    out = []
+    for spec in constraint_specs(problem):
+        value, tau = ref.minimum(spec, samples=samples)
+        allowance = ref.representation_allowance(spec, tau) / spec.scale
+        rel = value / spec.scale
+        out.append(Check(spec.name, rel, allowance, tau * problem.tf, rel >= -tolerance - allowance))
+    return out
+
+
+def check_boundary(problem, x_coeffs, y_coeffs, tolerance=1e-9) -> list[Check]:
+    """The eight boundary conditions, residuals (velocity residuals times tf) relative to the problem size."""
+    ref = Reference(x_coeffs, y_coeffs, problem.tf)
+    size = problem_size(problem)
+    out = []
+    for tau, state, label in ((0.0, problem.start, "start"), (1.0, problem.goal, "goal")):
+        for j, (axis, k) in enumerate(((0, 0), (1, 0), (0, 1), (1, 1))):
+            got = ref.derivative_mp(axis, tau, k)
+            residual = float(abs(got - _mpf(state[j]))) * (problem.tf if k else 1.0) / size
+            allowance = (
+                ALLOWANCE_FACTOR_PER_DEGREE * (ref.n + 1) * EPS * ref.magnitude(axis, tau, k)
+                * (problem.tf if k else 1.0) / size
+            )
+            name = f"{label} {['x', 'y', 'vx', 'vy'][j]}"
+            out.append(Check(name, -residual, allowance, tau * problem.tf, residual <= tolerance + allowance))
+    return out
+
+
+def assert_solution_valid(problem, x_coeffs, y_coeffs, tolerance=1e-9):
+    bad = [c for c in check_constraints(problem, x_coeffs, y_coeffs, tolerance) if not c.ok]
+    bad += [c for c in check_boundary(problem, x_coeffs, y_coeffs, tolerance) if not c.ok]
+    assert not bad, "false 'solved': " + "; ".join(map(str, bad)) + f"\nproblem: {describe_problem(problem)}"
+
+
+def describe_problem(problem) -> str:
+    """A reproducer: the Python expression that builds the problem."""
+    obstacles = [(o.x, o.y, o.radius) for o in problem.obstacles]
+    lim = lambda v: None if not math.isfinite(v) else repr(float(v))  # noqa: E731
+    return (
+        f"omnitraj.Problem(start={tuple(map(float, problem.start))!r}, goal={tuple(map(float, problem.goal))!r}, "
+        f"tf={problem.tf!r}, obstacles={obstacles!r}, vmax={lim(problem.vmax)}, amax={lim(problem.amax)}, "
+        f"Q=np.array({np.asarray(problem.Q).tolist()!r}), R=np.array({np.asarray(problem.R).tolist()!r}), "
+        f"degree={problem.degree})"
+    )
+
+
+# ------------------------------------------------------------------------------------------------------
+# High-precision minimum of a polynomial over an interval (for the extrema tests)
+# ------------------------------------------------------------------------------------------------------
+
+
+def mp_poly_minimum(coeffs, lo=0, hi=1, dps=REFERENCE_DPS):
+    """(min, argmin) over [lo, hi] of sum coeffs[m] x^m (mpmath numbers or floats), at `dps` digits.
+
+    Candidates: both ends and every real root of the derivative in [lo, hi] (mpmath.polyroots,
+    with extra precision and iterations for clustered roots), each polished by Newton in mpmath.
+    """
+    with mp.workdps(dps):
+        c = [mpmath.mpf(v) for v in coeffs]
+        while len(c) > 1 and c[-1] == 0:
+            c.pop()
+        val = lambda x: mpmath.polyval(c[::-1], x)  # noqa: E731
+        lo, hi = mpmath.mpf(lo), mpmath.mpf(hi)
+        cands = [lo, hi]
+        d = [m * c[m] for m in range(1, len(c))]
+        if len(d) >= 2:
+            with mp.workdps(dps * 3):
+                roots = mpmath.polyroots(d[::-1], maxsteps=400, extraprec=dps * 8, error=False)
+            width = hi - lo
+            for z in roots:
+                if abs(mpmath.im(z)) <= mpmath.mpf(10) ** (-dps // 3) * (1 + abs(z)):
+                    x = mpmath.re(z)
+                    if lo - width * 1e-12 <= x <= hi + width * 1e-12:
+                        cands.append(min(max(x, lo), hi))
+        best = min(cands, key=val)
+        return val(best), best

@@ -1,0 +1,552 @@
+"""Hostile input to every field of Problem, Options, solve, solve_many, minimum_time, Trajectory and
+the free functions: wrong types, wrong shapes, NaN, +-inf, negative, empty and huge values.
+
+Contract tested: misuse raises ValueError (TypeError for a wrong type) whose message names the
+field, and never crashes; a valid but extreme input returns a Result with a Status. Calls that may
+hang or exhaust memory run in a subprocess with a timeout.
+
+Messages: the library's own ValueErrors read "field: reason". Wrong types and shapes of Q, R, the
+setters and Trajectory's arrays are rejected by nanobind before the library sees them, with its
+generic "incompatible function arguments" TypeError, which lists the whole signature (so it does
+contain the field's name, but does not single it out): those are collected as "unhelpful" and
+printed at the end of the module (run with -s to see them).
+"""
+
+from __future__ import annotations
+
+import math
+import re
+import subprocess
+import sys
+import textwrap
+import time
+
+import numpy as np
+import omnitraj as ot
+import pytest
+
+NAN, INF = float("nan"), float("inf")
+BASE = dict(goal=(1.0, 1.0), tf=3.0, obstacles=[(0.3, 0.4, 0.1)], vmax=1.0, amax=1.5)
+GENERIC = "incompatible function arguments"
+UNHELPFUL: list[str] = []
+
+
+def problem(**changes):
+    return ot.Problem(**{**BASE, **changes})
+
+
+def with_attr(obj, **attrs):
+    for k, v in attrs.items():
+        setattr(obj, k, v)
+    return obj
+
+
+def solve_with(**options):
+    return ot.solve(problem(), options=ot.Options(**options))
+
+
+def line(x0=0.0, v=1.0, n=2, tf=1.0):
+    c = np.zeros(n)
+    c[0], c[1] = x0, v
+    return ot.Trajectory(c, np.zeros(n), tf)
+
+
+# (id, call, exception, field): the call must raise `exception` (or, for TypeError, ValueError)
+# and name `field`. A ValueError from the library must read "field: ...".
+MISUSE = [
+    # ---- Problem(start=...) and goal ----
+    ("start-str", lambda: problem(start="abc"), TypeError, "start"),
+    ("start-None", lambda: problem(start=None), TypeError, "start"),
+    ("start-dict", lambda: problem(start={"x": 1.0}), TypeError, "start"),
+    ("start-len3", lambda: problem(start=(0.0, 0.0, 0.0)), ValueError, "start"),
+    ("start-len5", lambda: problem(start=(0.0,) * 5), ValueError, "start"),
+    ("start-empty", lambda: problem(start=()), ValueError, "start"),
+    ("start-2d", lambda: problem(start=np.zeros((2, 2))), TypeError, "start"),
+    ("start-mixed-types", lambda: problem(start=("a", 0.0)), TypeError, "start"),
+    ("start-nan", lambda: problem(start=(NAN, 0.0)), ValueError, "start"),
+    ("start-inf", lambda: problem(start=(0.0, 0.0, INF, 0.0)), ValueError, "start"),
+    ("start-minus-inf", lambda: problem(start=(-INF, 0.0)), ValueError, "start"),
+    ("goal-missing", lambda: ot.Problem(tf=3.0), TypeError, "goal"),
+    ("goal-str", lambda: problem(goal="1,1"), TypeError, "goal"),
+    ("goal-len1", lambda: problem(goal=(1.0,)), ValueError, "goal"),
+    ("goal-nan", lambda: problem(goal=(1.0, NAN)), ValueError, "goal"),
+    ("goal-inf-velocity", lambda: problem(goal=(1.0, 1.0, 0.0, -INF)), ValueError, "goal"),
+    # ---- tf ----
+    ("tf-str", lambda: problem(tf="3"), TypeError, "tf"),
+    ("tf-None", lambda: problem(tf=None), TypeError, "tf"),
+    ("tf-dict", lambda: problem(tf={}), TypeError, "tf"),
+    ("tf-zero", lambda: problem(tf=0.0), ValueError, "tf"),
+    ("tf-negative", lambda: problem(tf=-1.0), ValueError, "tf"),
+    ("tf-nan", lambda: problem(tf=NAN), ValueError, "tf"),
+    ("tf-inf", lambda: problem(tf=INF), ValueError, "tf"),
+    ("tf-minus-inf", lambda: problem(tf=-INF), ValueError, "tf"),
+    # ---- obstacles ----
+    ("obstacles-str", lambda: problem(obstacles="abc"), TypeError, "obstacles"),
+    ("obstacles-None", lambda: problem(obstacles=None), TypeError, "obstacles"),
+    ("obstacles-dict", lambda: problem(obstacles={"x": 1.0}), TypeError, "obstacles"),
+    ("obstacles-flat", lambda: problem(obstacles=[0.5, 0.5, 0.1]), TypeError, "obstacles"),
+    ("obstacles-row-len2", lambda: problem(obstacles=[(0.5, 0.5)]), ValueError, "obstacles[0]"),
+    ("obstacles-row-len4", lambda: problem(obstacles=[(0.5, 0.5, 0.1, 1.0)]), ValueError, "obstacles[0]"),
+    ("obstacles-row-empty", lambda: problem(obstacles=[()]), ValueError, "obstacles[0]"),
+    ("obstacles-array-3x2", lambda: problem(obstacles=np.zeros((3, 2))), ValueError, "obstacles[0]"),
+    ("obstacles-second-bad", lambda: problem(obstacles=[(2, 2, 0.1), (0.5, 0.5)]), ValueError, "obstacles[1]"),
+    ("obstacles-Obstacle-objects", lambda: problem(obstacles=[ot.Obstacle(0.5, 0.5, 0.1)]), TypeError, "obstacles"),
+    ("obstacle-centre-nan", lambda: problem(obstacles=[(NAN, 0.5, 0.1)]), ValueError, "obstacles[0]"),
+    ("obstacle-centre-inf", lambda: problem(obstacles=[(0.5, INF, 0.1)]), ValueError, "obstacles[0]"),
+    ("obstacle-radius-nan", lambda: problem(obstacles=[(0.5, 0.5, NAN)]), ValueError, "obstacles[0].radius"),
+    ("obstacle-radius-inf", lambda: problem(obstacles=[(0.5, 0.5, INF)]), ValueError, "obstacles[0].radius"),
+    ("obstacle-radius-zero", lambda: problem(obstacles=[(0.5, 0.5, 0.0)]), ValueError, "obstacles[0].radius"),
+    ("obstacle-radius-negative", lambda: problem(obstacles=[(0.5, 0.5, -0.1)]), ValueError, "obstacles[0].radius"),
+    ("obstacle-contains-start", lambda: problem(obstacles=[(0.05, 0.0, 0.1)]), ValueError, "obstacles[0]"),
+    ("obstacle-contains-goal", lambda: problem(obstacles=[(2, 2, 0.1), (1.0, 1.05, 0.1)]), ValueError, "obstacles[1]"),
+    ("obstacle-str-entry", lambda: problem(obstacles=[("a", 0.5, 0.1)]), TypeError, "obstacles"),
+    # ---- vmax, amax ----
+    ("vmax-str", lambda: problem(vmax="1"), TypeError, "vmax"),
+    ("vmax-dict", lambda: problem(vmax={}), TypeError, "vmax"),
+    ("vmax-nan", lambda: problem(vmax=NAN), ValueError, "vmax"),
+    ("vmax-zero", lambda: problem(vmax=0.0), ValueError, "vmax"),
+    ("vmax-negative", lambda: problem(vmax=-1.0), ValueError, "vmax"),
+    ("vmax-minus-inf", lambda: problem(vmax=-INF), ValueError, "vmax"),
+    ("amax-str", lambda: problem(amax="1.5"), TypeError, "amax"),
+    ("amax-nan", lambda: problem(amax=NAN), ValueError, "amax"),
+    ("amax-zero", lambda: problem(amax=0.0), ValueError, "amax"),
+    ("amax-negative", lambda: problem(amax=-1.5), ValueError, "amax"),
+    ("amax-minus-inf", lambda: problem(amax=-INF), ValueError, "amax"),
+    # ---- Q, R ----
+    ("Q-str", lambda: problem(Q="I"), TypeError, "Q"),
+    ("Q-dict", lambda: problem(Q={}), TypeError, "Q"),
+    ("Q-3x3", lambda: problem(Q=np.eye(3)), TypeError, "Q"),
+    ("Q-5x5", lambda: problem(Q=np.eye(5)), TypeError, "Q"),
+    ("Q-flat16", lambda: problem(Q=np.ones(16)), TypeError, "Q"),
+    ("Q-nested-list", lambda: problem(Q=np.eye(4).tolist()), TypeError, "Q"),
+    ("Q-complex", lambda: problem(Q=np.eye(4, dtype=complex)), TypeError, "Q"),
+    ("Q-nan", lambda: problem(Q=np.full((4, 4), NAN)), ValueError, "Q"),
+    ("Q-inf", lambda: problem(Q=np.diag([INF, 1.0, 1.0, 1.0])), ValueError, "Q"),
+    ("Q-not-symmetric", lambda: problem(Q=np.eye(4) + np.triu(np.full((4, 4), 0.1), 1)), ValueError, "Q"),
+    ("Q-not-psd", lambda: problem(Q=np.diag([1.0, 1.0, 1.0, -0.1])), ValueError, "Q"),
+    ("Q-negative", lambda: problem(Q=-np.eye(4)), ValueError, "Q"),
+    ("R-str", lambda: problem(R="I"), TypeError, "R"),
+    ("R-1x1", lambda: problem(R=np.eye(1)), TypeError, "R"),
+    ("R-3x3", lambda: problem(R=np.eye(3)), TypeError, "R"),
+    ("R-nan", lambda: problem(R=np.full((2, 2), NAN)), ValueError, "R"),
+    ("R-inf", lambda: problem(R=np.diag([INF, 1.0])), ValueError, "R"),
+    ("R-singular", lambda: problem(R=np.diag([1.0, 0.0])), ValueError, "R"),
+    ("R-zero", lambda: problem(R=np.zeros((2, 2))), ValueError, "R"),
+    ("R-negative", lambda: problem(R=-np.eye(2)), ValueError, "R"),
+    ("R-not-symmetric", lambda: problem(R=np.array([[1.0, 0.5], [0.0, 1.0]])), ValueError, "R"),
+    # ---- degree ----
+    ("degree-0", lambda: problem(degree=0), ValueError, "degree"),
+    ("degree-3", lambda: problem(degree=3), ValueError, "degree"),
+    ("degree-33", lambda: problem(degree=33), ValueError, "degree"),
+    ("degree-1e6", lambda: problem(degree=10**6), ValueError, "degree"),
+    ("degree-minus-1", lambda: problem(degree=-1), ValueError, "degree"),
+    ("degree-2**40", lambda: problem(degree=2**40), TypeError, "degree"),
+    ("degree-float", lambda: problem(degree=4.5), TypeError, "degree"),
+    ("degree-float-integral", lambda: problem(degree=5.0), TypeError, "degree"),
+    ("degree-str", lambda: problem(degree="4"), TypeError, "degree"),
+    ("degree-None", lambda: problem(degree=None), TypeError, "degree"),
+    ("problem-unknown-keyword", lambda: problem(speed=1.0), TypeError, "speed"),
+    ("problem-positional", lambda: ot.Problem((0, 0), (1, 1), 3.0), TypeError, "goal"),
+    # ---- Problem fields set after construction: solve() validates again ----
+    ("set-tf-negative", lambda: ot.solve(with_attr(problem(), tf=-1.0)), ValueError, "tf"),
+    ("set-tf-nan", lambda: ot.solve(with_attr(problem(), tf=NAN)), ValueError, "tf"),
+    ("set-degree-1e6", lambda: ot.solve(with_attr(problem(), degree=10**6)), ValueError, "degree"),
+    ("set-degree-3", lambda: ot.solve(with_attr(problem(), degree=3)), ValueError, "degree"),
+    ("set-start-nan", lambda: ot.solve(with_attr(problem(), start=np.array([NAN, 0, 0, 0.0]))), ValueError, "start"),
+    ("set-start-len3", lambda: with_attr(problem(), start=np.zeros(3)), TypeError, "start"),
+    ("set-start-list", lambda: with_attr(problem(), start=[0.0, 0.0, 0.0, 0.0]), TypeError, "start"),
+    ("set-goal-inf", lambda: ot.solve(with_attr(problem(), goal=np.array([1, 1, INF, 0.0]))), ValueError, "goal"),
+    ("set-vmax-nan", lambda: ot.solve(with_attr(problem(), vmax=NAN)), ValueError, "vmax"),
+    ("set-vmax-negative", lambda: ot.solve(with_attr(problem(), vmax=-1.0)), ValueError, "vmax"),
+    ("set-amax-zero", lambda: ot.solve(with_attr(problem(), amax=0.0)), ValueError, "amax"),
+    ("set-Q-not-psd", lambda: ot.solve(with_attr(problem(), Q=-np.eye(4))), ValueError, "Q"),
+    ("set-R-singular", lambda: ot.solve(with_attr(problem(), R=np.zeros((2, 2)))), ValueError, "R"),
+    ("set-obstacles-tuples", lambda: with_attr(problem(), obstacles=[(0.5, 0.5, 0.1)]), TypeError, "obstacles"),
+    ("set-obstacle-inside-start", lambda: ot.solve(with_attr(problem(), obstacles=[ot.Obstacle(0, 0, 0.1)])),
+     ValueError, "obstacles[0]"),
+    ("set-obstacle-radius-negative",
+     lambda: ot.solve(with_attr(problem(), obstacles=[ot.Obstacle(5, 5, -1.0)])), ValueError, "obstacles[0].radius"),
+    ("obstacle-ctor-str", lambda: ot.Obstacle("a", 0.0, 1.0), TypeError, "x"),
+    # ---- Options (checked against the problem when solving) ----
+    ("options-tolerance-str", lambda: ot.Options(tolerance="x"), TypeError, "tolerance"),
+    ("options-tolerance-zero", lambda: solve_with(tolerance=0.0), ValueError, "tolerance"),
+    ("options-tolerance-negative", lambda: solve_with(tolerance=-1e-8), ValueError, "tolerance"),
+    ("options-tolerance-nan", lambda: solve_with(tolerance=NAN), ValueError, "tolerance"),
+    ("options-tolerance-inf", lambda: solve_with(tolerance=INF), ValueError, "tolerance"),
+    ("options-max-iterations-negative", lambda: solve_with(max_iterations=-1), ValueError, "max_iterations"),
+    ("options-max-iterations-float", lambda: ot.Options(max_iterations=1.5), TypeError, "max_iterations"),
+    ("options-max-iterations-2**31", lambda: ot.Options(max_iterations=2**31), TypeError, "max_iterations"),
+    ("options-max-iterations-None", lambda: ot.Options(max_iterations=None), TypeError, "max_iterations"),
+    ("options-verbosity-13", lambda: solve_with(verbosity=13), ValueError, "verbosity"),
+    ("options-verbosity-negative", lambda: solve_with(verbosity=-1), ValueError, "verbosity"),
+    ("options-minima-zero", lambda: solve_with(minima_per_constraint=0), ValueError, "minima_per_constraint"),
+    ("options-minima-negative", lambda: solve_with(minima_per_constraint=-3), ValueError, "minima_per_constraint"),
+    ("options-linear-solver-str", lambda: ot.Options(linear_solver="dense"), TypeError, "linear_solver"),
+    ("options-linear-solver-int", lambda: ot.Options(linear_solver=0), TypeError, "linear_solver"),
+    ("options-search-str", lambda: ot.Options(search="global"), TypeError, "search"),
+    ("options-threads-negative", lambda: solve_with(threads=-1), ValueError, "threads"),
+    ("options-auto-degree-str", lambda: ot.Options(auto_degree="yes"), TypeError, "auto_degree"),
+    ("options-degree-tolerance-zero", lambda: solve_with(degree_tolerance=0.0), ValueError, "degree_tolerance"),
+    ("options-degree-tolerance-nan", lambda: solve_with(degree_tolerance=NAN), ValueError, "degree_tolerance"),
+    ("options-degree-tolerance-negative", lambda: solve_with(degree_tolerance=-1.0), ValueError, "degree_tolerance"),
+    ("options-max-degree-3-auto", lambda: solve_with(auto_degree=True, max_degree=3), ValueError, "max_degree"),
+    ("options-max-degree-33-auto", lambda: solve_with(auto_degree=True, max_degree=33), ValueError, "max_degree"),
+    ("options-max-degree-1e6-auto", lambda: solve_with(auto_degree=True, max_degree=10**6), ValueError, "max_degree"),
+    ("options-diagnose-str", lambda: ot.Options(diagnose="x"), TypeError, "diagnose"),
+    ("options-unknown-keyword", lambda: ot.Options(tol=1e-8), TypeError, "tol"),
+    ("options-initial-x-only", lambda: ot.solve(problem(), options=with_attr(ot.Options(), initial_x=np.zeros(5))),
+     ValueError, "initial_y"),
+    ("options-initial-y-only", lambda: ot.solve(problem(), options=with_attr(ot.Options(), initial_y=np.zeros(5))),
+     ValueError, "initial_x"),
+    ("options-initial-x-nan",
+     lambda: ot.solve(problem(), options=with_attr(ot.Options(), initial_x=np.full(5, NAN), initial_y=np.zeros(5))),
+     ValueError, "initial_x"),
+    ("options-initial-y-too-long",
+     lambda: ot.solve(problem(), options=with_attr(ot.Options(), initial_x=np.zeros(5), initial_y=np.zeros(9))),
+     ValueError, "initial_y"),
+    ("options-initial-x-str", lambda: with_attr(ot.Options(), initial_x="abc"), TypeError, "initial_x"),
+    # ---- solve() ----
+    ("solve-problem-str", lambda: ot.solve("problem"), TypeError, "problem"),
+    ("solve-problem-None", lambda: ot.solve(None), TypeError, "problem"),
+    ("solve-problem-dict", lambda: ot.solve(dict(BASE)), TypeError, "problem"),
+    ("solve-guess-one-array", lambda: ot.solve(problem(), initial_guess=(np.zeros(5),)), TypeError, "initial_guess"),
+    ("solve-guess-str", lambda: ot.solve(problem(), initial_guess="ab"), TypeError, "initial_guess"),
+    ("solve-guess-2d", lambda: ot.solve(problem(), initial_guess=(np.zeros((5, 1)), np.zeros((5, 1)))),
+     TypeError, "initial_guess"),
+    ("solve-guess-nan", lambda: ot.solve(problem(), initial_guess=(np.full(5, NAN), np.zeros(5))), ValueError, "initial_x"),
+    ("solve-guess-inf", lambda: ot.solve(problem(), initial_guess=(np.zeros(5), np.full(5, INF))), ValueError, "initial_y"),
+    ("solve-guess-too-long", lambda: ot.solve(problem(), initial_guess=(np.zeros(6), np.zeros(5))), ValueError, "initial_x"),
+    ("solve-options-str", lambda: ot.solve(problem(), options="fast"), TypeError, "options"),
+    ("solve-search-bad", lambda: ot.solve(problem(), search="Global"), ValueError, "search"),
+    ("solve-search-int", lambda: ot.solve(problem(), search=1), TypeError, "search"),
+    ("solve-search-enum", lambda: ot.solve(problem(), search=ot.Search.global_), TypeError, "search")
+    if hasattr(ot.Search, "global_") else
+    ("solve-search-enum", lambda: ot.solve(problem(), search=ot.Search.local), TypeError, "search"),
+    ("solve-degree-bad", lambda: ot.solve(problem(), degree="max"), ValueError, "degree"),
+    ("solve-degree-int", lambda: ot.solve(problem(), degree=5), TypeError, "degree"),
+    ("solve-unknown-keyword", lambda: ot.solve(problem(), tolerance=1e-8), TypeError, "tolerance"),
+    # ---- solve_many() ----
+    ("solve-many-str", lambda: ot.solve_many("problems"), TypeError, "problems"),
+    ("solve-many-None", lambda: ot.solve_many(None), TypeError, "problems"),
+    ("solve-many-None-item", lambda: ot.solve_many([problem(), None]), TypeError, "problems"),
+    ("solve-many-threads-negative", lambda: ot.solve_many([problem()], threads=-1), ValueError, "threads"),
+    ("solve-many-threads-str", lambda: ot.solve_many([problem()], threads="4"), TypeError, "threads"),
+    ("solve-many-bad-options", lambda: ot.solve_many([problem()] * 2, options=ot.Options(tolerance=-1.0)),
+     ValueError, "problems[0].tolerance"),
+    ("solve-many-bad-second-problem", lambda: ot.solve_many([problem(), with_attr(problem(), tf=NAN)]),
+     ValueError, "problems[1].tf"),
+    # ---- minimum_time() ----
+    ("minimum-time-no-limits", lambda: ot.minimum_time(problem(vmax=None, amax=None)), ValueError, "vmax"),
+    ("minimum-time-tolerance-zero", lambda: ot.minimum_time(problem(), tolerance=0.0), ValueError, "tolerance"),
+    ("minimum-time-tolerance-one", lambda: ot.minimum_time(problem(), tolerance=1.0), ValueError, "tolerance"),
+    ("minimum-time-tolerance-negative", lambda: ot.minimum_time(problem(), tolerance=-0.1), ValueError, "tolerance"),
+    ("minimum-time-tolerance-nan", lambda: ot.minimum_time(problem(), tolerance=NAN), ValueError, "tolerance"),
+    ("minimum-time-tolerance-str", lambda: ot.minimum_time(problem(), tolerance="x"), TypeError, "tolerance"),
+    ("minimum-time-bad-options", lambda: ot.minimum_time(problem(), options=ot.Options(verbosity=99)),
+     ValueError, "verbosity"),
+    ("minimum-time-bad-problem", lambda: ot.minimum_time(with_attr(problem(), degree=2)), ValueError, "degree"),
+    # ---- Trajectory ----
+    ("trajectory-str", lambda: ot.Trajectory("abc", "abc", 1.0), TypeError, "x_coeffs"),
+    ("trajectory-None", lambda: ot.Trajectory(None, None, 1.0), TypeError, "x_coeffs"),
+    ("trajectory-list", lambda: ot.Trajectory([0.0, 1.0], [0.0, 1.0], 1.0), TypeError, "x_coeffs"),
+    ("trajectory-2d", lambda: ot.Trajectory(np.zeros((2, 2)), np.zeros((2, 2)), 1.0), TypeError, "x_coeffs"),
+    ("trajectory-length-mismatch", lambda: ot.Trajectory(np.zeros(3), np.zeros(4), 1.0), ValueError, "y_coeffs"),
+    ("trajectory-empty", lambda: ot.Trajectory(np.zeros(0), np.zeros(0), 1.0), ValueError, "coeffs"),
+    ("trajectory-nan", lambda: ot.Trajectory(np.full(3, NAN), np.zeros(3), 1.0), ValueError, "x_coeffs"),
+    ("trajectory-inf", lambda: ot.Trajectory(np.zeros(3), np.full(3, -INF), 1.0), ValueError, "y_coeffs"),
+    ("trajectory-tf-zero", lambda: ot.Trajectory(np.zeros(3), np.zeros(3), 0.0), ValueError, "tf"),
+    ("trajectory-tf-negative", lambda: ot.Trajectory(np.zeros(3), np.zeros(3), -1.0), ValueError, "tf"),
+    ("trajectory-tf-nan", lambda: ot.Trajectory(np.zeros(3), np.zeros(3), NAN), ValueError, "tf"),
+    ("trajectory-tf-inf", lambda: ot.Trajectory(np.zeros(3), np.zeros(3), INF), ValueError, "tf"),
+    ("trajectory-tf-str", lambda: ot.Trajectory(np.zeros(3), np.zeros(3), "1"), TypeError, "tf"),
+    ("trajectory-position-str", lambda: line().position("x"), TypeError, "t"),
+    ("trajectory-position-2d", lambda: line().position(np.zeros((2, 2))), TypeError, "t"),
+    # ---- free functions ----
+    ("certify-str", lambda: ot.certify(problem(), "trajectory"), TypeError, "trajectory"),
+    ("certify-problem-None", lambda: ot.certify(None, line()), TypeError, "problem"),
+    ("trajectory-cost-str", lambda: ot.trajectory_cost("problem", line()), TypeError, "problem"),
+    ("peak-norm-k-str", lambda: ot.peak_norm(line(), "1"), TypeError, "k"),
+    ("paper-scenario-0", lambda: ot.paper_scenario(0), ValueError, "number"),
+    ("paper-scenario-3", lambda: ot.paper_scenario(3), ValueError, "number"),
+    ("paper-scenario-negative", lambda: ot.paper_scenario(-1), ValueError, "number"),
+    ("paper-scenario-str", lambda: ot.paper_scenario("1"), TypeError, "number"),
+]
+if hasattr(ot.Options(), "max_time"):
+    MISUSE += [
+        ("options-max-time-zero", lambda: solve_with(max_time=0.0), ValueError, "max_time"),
+        ("options-max-time-negative", lambda: solve_with(max_time=-1.0), ValueError, "max_time"),
+        ("options-max-time-nan", lambda: solve_with(max_time=NAN), ValueError, "max_time"),
+        ("options-max-time-str", lambda: ot.Options(max_time="1s"), TypeError, "max_time"),
+    ]
+
+
+@pytest.fixture(scope="module", autouse=True)
+def unhelpful_report():
+    yield
+    if UNHELPFUL:
+        print(f"\nomnitraj hostile inputs with nanobind's generic TypeError ({len(UNHELPFUL)}): " + ", ".join(UNHELPFUL))
+
+
+@pytest.mark.parametrize("call, exception, field", [pytest.param(*c[1:], id=c[0]) for c in MISUSE])
+def test_misuse_raises_naming_the_field(request, call, exception, field):
+    expected = (TypeError, ValueError) if exception is TypeError else exception
+    with pytest.raises(expected) as info:
+        call()
+    message = str(info.value)
+    if isinstance(info.value, ValueError) and not isinstance(info.value, TypeError):
+        assert re.match(rf"^{re.escape(field)}: ", message), message
+    else:
+        assert re.search(rf"\b{re.escape(field)}\b", message), message
+        if GENERIC in message:
+            UNHELPFUL.append(request.node.callspec.id)
+
+
+# Valid inputs, some unusual: accepted, and a solve returns a status (most solve).
+ACCEPTED = [
+    ("start-at-rest-2-values", lambda: problem(start=(0.0, 0.0))),
+    ("start-int-array", lambda: problem(start=np.array([0, 0]))),
+    ("start-numpy-float32", lambda: problem(start=np.zeros(4, dtype=np.float32))),
+    ("obstacles-empty-list", lambda: problem(obstacles=[])),
+    ("obstacles-numpy-array", lambda: problem(obstacles=np.array([[0.3, 0.4, 0.1]]))),
+    ("obstacles-empty-array", lambda: problem(obstacles=np.zeros((0, 3)))),
+    ("obstacle-touching-start", lambda: problem(obstacles=[(0.1, 0.0, 0.1)])),
+    ("obstacle-touching-goal", lambda: problem(obstacles=[(1.0, 1.2, 0.2)])),
+    ("obstacles-identical", lambda: problem(obstacles=[(0.3, 0.4, 0.1)] * 5)),
+    ("vmax-inf", lambda: problem(vmax=INF)),
+    ("limits-None", lambda: problem(vmax=None, amax=None)),
+    ("Q-int-array", lambda: problem(Q=np.eye(4, dtype=int))),
+    ("Q-fortran-order", lambda: problem(Q=np.asfortranarray(np.diag([1.0, 2.0, 3.0, 4.0])))),
+    ("Q-zero", lambda: problem(Q=np.zeros((4, 4)))),
+    ("Q-rounding-asymmetry", lambda: problem(Q=np.eye(4) + np.triu(np.full((4, 4), 1e-17), 1))),
+    ("R-int-array", lambda: problem(R=np.eye(2, dtype=int))),
+    ("degree-4", lambda: problem(degree=4)),
+    ("degree-32", lambda: problem(degree=32, obstacles=[])),
+]
+
+
+@pytest.mark.parametrize("make", [pytest.param(c[1], id=c[0]) for c in ACCEPTED])
+def test_unusual_valid_problem_is_accepted_and_solves(make):
+    p = make()
+    r = ot.solve(p)
+    assert r.success, (r.status, r.message, list(r.certificate))
+
+
+# Valid but extreme: no exception, no crash, a Status; the certificate has an entry per constraint.
+EXTREME = [
+    ("tf-1e200", lambda: ot.solve(problem(tf=1e200, vmax=None, amax=None))),
+    ("Q-1e300", lambda: ot.solve(problem(Q=np.eye(4) * 1e300))),
+    ("R-1e300", lambda: ot.solve(problem(R=np.eye(2) * 1e300))),
+    ("R-1e-300", lambda: ot.solve(problem(R=np.eye(2) * 1e-300))),
+    ("start-1e15-from-origin", lambda: ot.solve(problem(start=(1e15, 0.0), goal=(1e15, 1.0), obstacles=[]))),
+    ("goal-1e100-away", lambda: ot.solve(problem(goal=(1e100, 0.0), obstacles=[], vmax=None, amax=None))),
+    ("vmax-1e-100", lambda: ot.solve(problem(vmax=1e-100))),
+    ("radius-1e-100", lambda: ot.solve(problem(obstacles=[(5.0, 5.0, 1e-100)]))),
+    ("centre-1e100", lambda: ot.solve(problem(obstacles=[(1e100, 0.0, 1.0)]))),
+    ("max-iterations-0", lambda: solve_with(max_iterations=0)),
+    ("minima-1000", lambda: solve_with(minima_per_constraint=1000)),
+    ("max-degree-1e6-without-auto", lambda: solve_with(max_degree=10**6)),
+    ("threads-1e6", lambda: ot.solve_many([problem(), problem()], threads=10**6)[1]),
+    ("solve-many-empty", lambda: (ot.solve_many([]) == []) and ot.solve(problem())),
+    ("guess-shorter-than-degree", lambda: ot.solve(problem(degree=8), initial_guess=(np.zeros(2), np.zeros(2)))),
+    ("guess-empty", lambda: ot.solve(problem(), initial_guess=(np.zeros(0), np.zeros(0)))),
+    ("guess-1e10", lambda: ot.solve(problem(), initial_guess=(np.full(5, 1e10), np.zeros(5)))),
+    ("verbosity-0-and-12", lambda: solve_with(verbosity=0)),
+    ("global-search-no-obstacles", lambda: ot.solve(problem(obstacles=[]), search="global")),
+    ("auto-degree-max-degree-32", lambda: ot.solve(problem(), options=ot.Options(auto_degree=True, max_degree=32))),
+]
+
+
+@pytest.mark.parametrize("call", [pytest.param(c[1], id=c[0]) for c in EXTREME])
+def test_extreme_valid_input_returns_a_status(call):
+    r = call()
+    assert r.status in ot.Status.__members__.values()
+    assert r.success == (r.status == ot.Status.solved)
+    if r.success:
+        assert r.certificate.feasible()
+
+
+def test_trajectory_edge_cases():
+    t = line(v=2.0, n=2, tf=3.0)
+    assert np.isnan(t.position(NAN)).all()  # a polynomial: NaN in, NaN out
+    np.testing.assert_allclose(t.position(10.0), [20.0, 0.0])  # defined outside [0, tf]
+    assert t.derivative(1.0, 5).tolist() == [0.0, 0.0] if hasattr(t, "derivative") else True
+    assert ot.peak_norm(t, 1) == pytest.approx(2.0)
+    assert ot.peak_norm(t, 100) == 0.0
+    one = ot.Trajectory(np.ones(1), np.ones(1), 3.0)  # degree 0 is a valid trajectory
+    assert one.degree == 0
+    assert ot.trajectory_cost(ot.Problem(goal=(1, 1), tf=3.0), one) == pytest.approx(3.0)
+
+
+def test_trajectory_of_degree_1000_is_fine():
+    started = time.perf_counter()
+    t = ot.Trajectory(np.r_[0.0, 1.0, np.zeros(999)], np.zeros(1001), 2.0)
+    assert t.degree == 1000
+    np.testing.assert_allclose(t.velocity(1.0), [1.0, 0.0], atol=1e-12)
+    assert time.perf_counter() - started < 5.0
+
+
+def test_200_far_obstacles_solve_quickly():
+    rng = np.random.default_rng(0)
+    obstacles = np.c_[rng.uniform(5, 50, 200), rng.uniform(5, 50, 200), np.full(200, 0.01)]
+    started = time.perf_counter()
+    r = ot.solve(ot.Problem(goal=(1, 1), tf=3.0, obstacles=obstacles))
+    elapsed = time.perf_counter() - started
+    assert r.success and len(r.certificate) == 200
+    assert elapsed < 20.0, elapsed
+
+
+# ---- bugs: expected behaviour asserted, marked xfail(strict) with what happens instead -----------------
+
+
+def in_subprocess(code, timeout):
+    """(returncode or None on timeout, stdout+stderr, seconds) of `code` run by this Python."""
+    started = time.perf_counter()
+    try:
+        out = subprocess.run(
+            [sys.executable, "-c", textwrap.dedent(code)], capture_output=True, text=True, timeout=timeout
+        )
+        return out.returncode, out.stdout + out.stderr, time.perf_counter() - started
+    except subprocess.TimeoutExpired:
+        return None, "", time.perf_counter() - started
+
+
+@pytest.mark.xfail(strict=True, reason="bug: 10^4 obstacles give numerical_error 'Ipopt: return status -102' "
+                   "(the dense KKT factor overflows), not a solve or an error naming obstacles; 3000 take > 5 min")
+def test_ten_thousand_obstacles_solve_or_fail_clearly():
+    code = """
+        import time, numpy as np, omnitraj as ot
+        rng = np.random.default_rng(0)
+        n = 10_000
+        obs = np.c_[rng.uniform(5, 50, n), rng.uniform(5, 50, n), np.full(n, 0.01)]
+        t = time.perf_counter()
+        try:
+            r = ot.solve(ot.Problem(goal=(1, 1), tf=3.0, obstacles=obs), options=ot.Options(diagnose=False))
+            print("STATUS", r.status, "|", r.message, "|", round(time.perf_counter() - t, 1))
+        except ValueError as e:
+            print("VALUEERROR", e)
+    """
+    rc, out, seconds = in_subprocess(code, timeout=60)
+    assert rc == 0, f"no answer in {seconds:.0f} s (rc {rc}): {out[-500:]}"
+    assert "STATUS solved" in out or re.search(r"VALUEERROR obstacles\b", out), out
+
+
+@pytest.mark.xfail(strict=True, reason="bug: minimum_time(tolerance=1e-16) never returns: the bisection cannot "
+                   "narrow below one ulp of tf and (without max_time) has no other stop; validation accepts (0, 1)")
+def test_minimum_time_with_tolerance_below_rounding_returns():
+    code = """
+        import omnitraj as ot
+        p = ot.Problem(goal=(1.0, 1.0), tf=3.0, obstacles=[(0.3, 0.4, 0.1)], vmax=1.0, amax=1.5)
+        try:
+            m = ot.minimum_time(p, tolerance=1e-16)
+            print("TF", m.tf)
+        except ValueError as e:
+            print("VALUEERROR", e)
+    """
+    rc, out, seconds = in_subprocess(code, timeout=8)  # tolerance=1e-15 returns in about 1 s
+    assert rc == 0, f"no answer in {seconds:.0f} s"
+    assert "TF" in out or "VALUEERROR tolerance" in out, out
+
+
+@pytest.mark.xfail(strict=True, reason="bug: Trajectory accepts any number of coefficients and builds n x n "
+                   "derivative tables in O(n^2) time and memory: 10^6 coefficients never return (10^5: "
+                   "MemoryError after 40 s)")
+def test_trajectory_with_a_million_coefficients_fails_fast():
+    code = """
+        import numpy as np, omnitraj as ot
+        try:
+            ot.Trajectory(np.zeros(10**6), np.zeros(10**6), 1.0)
+            print("BUILT")
+        except (ValueError, MemoryError) as e:
+            print("ERROR", type(e).__name__, e)
+    """
+    rc, out, seconds = in_subprocess(code, timeout=5)
+    assert rc == 0, f"no answer in {seconds:.0f} s"
+
+
+OVERFLOW = [
+    # (id, problem changes, statuses accepted, why)
+    ("vmax-1e300", dict(vmax=1e300), {"solved"}, "vmax^2 overflows: certificate NaN, numerical_error"),
+    ("amax-1e300", dict(amax=1e300), {"solved"}, "amax^2 overflows: certificate NaN, numerical_error"),
+    ("vmax-1e-300", dict(vmax=1e-300), {"infeasible"}, "vmax^2 underflows to 0: relative margin -inf, numerical_error"),
+    ("radius-1e-200", dict(obstacles=[(5.0, 5.0, 1e-200)]), {"solved"},
+     "r^2 underflows to 0: relative margin NaN/inf, numerical_error"),
+    ("centre-1e300", dict(obstacles=[(1e300, 1e300, 1.0)]), {"solved"},
+     "|p - c|^2 overflows: 'Ipopt: invalid number in an evaluation', numerical_error"),
+]
+
+
+@pytest.mark.parametrize(
+    "changes, accepted",
+    [pytest.param(c[1], c[2], id=c[0], marks=pytest.mark.xfail(strict=True, reason="bug: " + c[3])) for c in OVERFLOW],
+)
+def test_valid_extreme_magnitudes_solve_or_are_rejected(changes, accepted):
+    # Validation accepts these (finite, > 0); squares of them overflow or underflow in the library.
+    # Expected: the plain outcome (a far-away or point obstacle does not matter, a limit of 1e300 is
+    # no limit, vmax = 1e-300 is infeasible), or a ValueError naming the field.
+    try:
+        r = ot.solve(problem(**changes))
+    except ValueError as e:
+        assert str(e).split(":")[0].startswith(tuple(changes)), e
+        return
+    assert str(r.status) in accepted, (r.status, r.message, list(r.certificate))
+
+
+@pytest.mark.parametrize("tf", [1e-300, 1e308], ids=["tf-1e-300", "tf-1e308"])
+@pytest.mark.xfail(strict=True, reason="bug: validation accepts tf = 1e-300 and 1e308, then solve raises "
+                   "ValueError 'x_coeffs, y_coeffs: must be finite' (an internal trajectory), not naming tf")
+def test_extreme_tf_gives_a_status_or_names_tf(tf):
+    try:
+        r = ot.solve(problem(tf=tf, vmax=None, amax=None))
+    except ValueError as e:
+        assert str(e).startswith("tf: "), e
+        return
+    assert r.status in ot.Status.__members__.values()
+
+
+@pytest.mark.parametrize(
+    "call",
+    [
+        pytest.param(lambda: ot.solve(problem(), initial_guess=(np.full(5, 1e300), np.zeros(5))), id="guess-1e300"),
+        pytest.param(lambda: ot.solve(problem(start=(1e300, 0.0), goal=(1e300, 1.0), obstacles=[])), id="start-1e300"),
+    ],
+)
+@pytest.mark.xfail(strict=True, reason="bug: solve raises RuntimeError 'colleague matrix eigenvalues did not "
+                   "converge' (an internal error escapes; the contract is a Status or a ValueError)")
+def test_internal_errors_do_not_escape_solve(call):
+    try:
+        r = call()
+    except ValueError:
+        return
+    assert r.status in ot.Status.__members__.values()
+
+
+@pytest.mark.xfail(strict=True, reason="bug: minima_per_constraint = 10^6 (accepted) gives numerical_error "
+                   "'restoration phase failed' at a feasible point, no hints; 1000 solves")
+def test_huge_minima_per_constraint_solves_or_is_rejected():
+    try:
+        r = solve_with(minima_per_constraint=10**6)
+    except ValueError as e:
+        assert str(e).startswith("minima_per_constraint: ")
+        return
+    assert r.success, (r.status, r.message)
+
+
+@pytest.mark.xfail(strict=True, reason="bug: peak_norm(trajectory, k) with k < 0 returns inf instead of raising")
+def test_peak_norm_negative_order_raises():
+    with pytest.raises(ValueError, match="^k: "):
+        ot.peak_norm(line(), -1)
+
+
+@pytest.mark.xfail(strict=True, reason="bug: certify() scales speeds with problem.tf but evaluates the trajectory "
+                   "on its own duration: x = t over 2 s under vmax = 1.5 is reported at relative margin -0.78 "
+                   "(speed 2) instead of +0.56 (speed 1)")
+def test_certify_with_a_trajectory_of_another_duration():
+    p = ot.Problem(goal=(2.0, 0.0), tf=1.0, vmax=1.5)
+    t = line(v=1.0, tf=2.0)  # x = t, speed 1 for 2 s
+    try:
+        c = ot.certify(p, t)
+    except ValueError as e:
+        assert str(e).startswith("tf"), e
+        return
+    assert c[0].name == "velocity"
+    assert c[0].relative_margin == pytest.approx(1.0 - 1.0 / 1.5**2, abs=1e-12)
