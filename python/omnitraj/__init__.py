@@ -25,6 +25,7 @@ from ._core import (
     solve_many,
     trajectory_cost,
 )
+from .result_json import result_to_dict, result_to_json
 from .scenario import (
     load_scenario,
     problem_from_json,
@@ -39,6 +40,8 @@ from .scenario import (
 # dict) and problem.to_json() are the module-level functions of omnitraj.scenario.
 Problem.from_json = staticmethod(problem_from_json)
 Problem.to_json = problem_to_json
+Result.to_dict = result_to_dict
+Result.to_json = result_to_json
 
 __all__ = [
     "Certificate",

@@ -14,6 +14,7 @@ import os
 import sys
 
 from ._core import Trajectory, certify, paper_scenario, solve, trajectory_cost
+from .result_json import FEASIBILITY_TOLERANCE, result_to_dict
 from .scenario import load_scenario, problem_to_dict
 
 EXIT_SOLVED, EXIT_NOT_SOLVED, EXIT_BAD_INPUT = 0, 1, 2
@@ -22,7 +23,6 @@ EXIT_SOLVED, EXIT_NOT_SOLVED, EXIT_BAD_INPUT = 0, 1, 2
 TABLE_2 = {1: (7.24, 7.48, 42.66, 0.12), 2: (7.27, 7.69, 59.52, 0.10)}
 # Units of ConstraintMargin.margin by ConstraintKind name.
 MARGIN_UNITS = {"obstacle": "m^2", "velocity": "m^2/s^2", "acceleration": "m^2/s^4"}
-FEASIBILITY_TOLERANCE = 1e-9  # relative margin, as Certificate.feasible()
 
 
 class UsageError(Exception):
@@ -148,65 +148,15 @@ def format_summary(name, problem, result):
     if optima:
         costs = ", ".join(f"{o.cost:.5g}" for o in optima)
         lines.append(f"  local optima found: {len(optima)} (J = {costs})")
-    hints = getattr(result, "hints", None)
-    if hints:
+    if result.hints:
         lines.append("  hints:")
-        lines.extend(
-            f"    - {_hint_to_dict(h).get('code', 'hint')}: {_hint_to_dict(h)['message']}" for h in hints
-        )
+        lines.extend(f"    - {h.code}: {h.message}" for h in result.hints)
     return "\n".join(lines)
 
 
 def solution_to_dict(problem, result):
-    """The solution as plain data for --json: status, cost, coefficients (ascending powers of t,
-    eqs. 12-13), certificate, hints (where the result has them) and the problem solved."""
-    certificate = result.certificate
-    out = {
-        "status": result.status.name,
-        "success": bool(result.success),
-        "cost": _finite(result.cost),
-        "iterations": int(result.iterations),
-        "solve_time": float(result.solve_time),
-        "message": result.message,
-        "x_coeffs": [_finite(v) for v in result.x_coeffs],
-        "y_coeffs": [_finite(v) for v in result.y_coeffs],
-        "certificate": {
-            "feasible": bool(certificate.feasible()),
-            "boundary_error": _finite(certificate.boundary_error),
-            "constraints": [
-                {
-                    "name": c.name,
-                    "kind": c.kind.name,
-                    "index": int(c.index),
-                    "margin": _finite(c.margin),
-                    "scale": _finite(c.scale),
-                    "relative_margin": _finite(c.relative_margin),
-                    "time": _finite(c.time),
-                    "ok": bool(c.relative_margin >= -FEASIBILITY_TOLERANCE),
-                }
-                for c in certificate.constraints
-            ],
-        },
-    }
-    if hasattr(result, "hints"):
-        out["hints"] = [_hint_to_dict(h) for h in result.hints]
-    out["problem"] = problem_to_dict(problem)
-    return out
-
-
-def _hint_to_dict(hint):
-    if isinstance(hint, str):
-        return {"message": hint}
-    out = {"code": getattr(hint, "code", "hint"), "message": getattr(hint, "message", str(hint))}
-    if hasattr(hint, "value"):
-        out["value"] = _finite(hint.value)
-    return out
-
-
-def _finite(value):
-    """A float for JSON; None for NaN and infinities, which JSON cannot hold."""
-    value = float(value)
-    return value if math.isfinite(value) else None
+    """The solution as plain data for --json: the result (Result.to_dict) and the problem solved."""
+    return {**result_to_dict(result), "problem": problem_to_dict(problem)}
 
 
 def _published_trajectory(problem, extras):

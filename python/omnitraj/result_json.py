@@ -1,0 +1,51 @@
+"""Results as plain data and JSON: status, cost, coefficients, certificate and hints."""
+
+import json
+import math
+
+FEASIBILITY_TOLERANCE = 1e-9  # relative margin below which a constraint counts as violated
+
+
+def result_to_dict(result):
+    """A Result as plain data: status, cost J (eq. 2), coefficients in ascending powers of t
+    (eqs. 12-13), the certificate's worst margin and time per constraint, and the hints."""
+    certificate = result.certificate
+    return {
+        "status": result.status.name,
+        "success": bool(result.success),
+        "cost": _finite(result.cost),
+        "iterations": int(result.iterations),
+        "solve_time": float(result.solve_time),
+        "message": result.message,
+        "x_coeffs": [_finite(v) for v in result.x_coeffs],
+        "y_coeffs": [_finite(v) for v in result.y_coeffs],
+        "certificate": {
+            "feasible": bool(certificate.feasible()),
+            "boundary_error": _finite(certificate.boundary_error),
+            "constraints": [
+                {
+                    "name": c.name,
+                    "kind": c.kind.name,
+                    "index": int(c.index),
+                    "margin": _finite(c.margin),
+                    "scale": _finite(c.scale),
+                    "relative_margin": _finite(c.relative_margin),
+                    "time": _finite(c.time),
+                    "ok": bool(c.relative_margin >= -FEASIBILITY_TOLERANCE),
+                }
+                for c in certificate.constraints
+            ],
+        },
+        "hints": [{"code": h.code, "message": h.message, "value": _finite(h.value)} for h in result.hints],
+    }
+
+
+def result_to_json(result, indent=2):
+    """result_to_dict as JSON text."""
+    return json.dumps(result_to_dict(result), indent=indent)
+
+
+def _finite(value):
+    """A float for JSON; None for NaN and infinities, which JSON cannot hold."""
+    value = float(value)
+    return value if math.isfinite(value) else None
