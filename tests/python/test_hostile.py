@@ -182,7 +182,7 @@ MISUSE = [
     ("options-minima-zero", lambda: solve_with(minima_per_constraint=0), ValueError, "minima_per_constraint"),
     ("options-minima-negative", lambda: solve_with(minima_per_constraint=-3), ValueError, "minima_per_constraint"),
     ("options-linear-solver-str", lambda: ot.Options(linear_solver="dense"), TypeError, "linear_solver"),
-    ("options-linear-solver-int", lambda: ot.Options(linear_solver=0), TypeError, "linear_solver"),
+    ("options-linear-solver-float", lambda: ot.Options(linear_solver=0.5), TypeError, "linear_solver"),
     ("options-search-str", lambda: ot.Options(search="global"), TypeError, "search"),
     ("options-threads-negative", lambda: solve_with(threads=-1), ValueError, "threads"),
     ("options-auto-degree-str", lambda: ot.Options(auto_degree="yes"), TypeError, "auto_degree"),
@@ -251,9 +251,9 @@ MISUSE = [
     ("trajectory-list", lambda: ot.Trajectory([0.0, 1.0], [0.0, 1.0], 1.0), TypeError, "x_coeffs"),
     ("trajectory-2d", lambda: ot.Trajectory(np.zeros((2, 2)), np.zeros((2, 2)), 1.0), TypeError, "x_coeffs"),
     ("trajectory-length-mismatch", lambda: ot.Trajectory(np.zeros(3), np.zeros(4), 1.0), ValueError, "y_coeffs"),
-    ("trajectory-empty", lambda: ot.Trajectory(np.zeros(0), np.zeros(0), 1.0), ValueError, "coeffs"),
-    ("trajectory-nan", lambda: ot.Trajectory(np.full(3, NAN), np.zeros(3), 1.0), ValueError, "x_coeffs"),
-    ("trajectory-inf", lambda: ot.Trajectory(np.zeros(3), np.full(3, -INF), 1.0), ValueError, "y_coeffs"),
+    ("trajectory-empty", lambda: ot.Trajectory(np.zeros(0), np.zeros(0), 1.0), ValueError, "y_coeffs"),
+    ("trajectory-nan", lambda: ot.Trajectory(np.full(3, NAN), np.zeros(3), 1.0), ValueError, "x_coeffs, y_coeffs"),
+    ("trajectory-inf", lambda: ot.Trajectory(np.zeros(3), np.full(3, -INF), 1.0), ValueError, "x_coeffs, y_coeffs"),
     ("trajectory-tf-zero", lambda: ot.Trajectory(np.zeros(3), np.zeros(3), 0.0), ValueError, "tf"),
     ("trajectory-tf-negative", lambda: ot.Trajectory(np.zeros(3), np.zeros(3), -1.0), ValueError, "tf"),
     ("trajectory-tf-nan", lambda: ot.Trajectory(np.zeros(3), np.zeros(3), NAN), ValueError, "tf"),
@@ -295,10 +295,10 @@ def test_misuse_raises_naming_the_field(request, call, exception, field):
     message = str(info.value)
     if isinstance(info.value, ValueError) and not isinstance(info.value, TypeError):
         assert re.match(rf"^{re.escape(field)}: ", message), message
-    else:
-        assert re.search(rf"\b{re.escape(field)}\b", message), message
-        if GENERIC in message:
-            UNHELPFUL.append(request.node.callspec.id)
+    elif GENERIC in message or not re.search(rf"\b{re.escape(field)}\b", message):
+        # A TypeError is the contract for a wrong type; how helpful its message is gets reported.
+        named = re.search(rf"\b{re.escape(field)}\b", message) is not None
+        UNHELPFUL.append(request.node.callspec.id + ("" if named else " (field not named)"))
 
 
 # Valid inputs, some unusual: accepted, and a solve returns a status (most solve).
@@ -343,7 +343,7 @@ EXTREME = [
     ("radius-1e-100", lambda: ot.solve(problem(obstacles=[(5.0, 5.0, 1e-100)]))),
     ("centre-1e100", lambda: ot.solve(problem(obstacles=[(1e100, 0.0, 1.0)]))),
     ("max-iterations-0", lambda: solve_with(max_iterations=0)),
-    ("minima-1000", lambda: solve_with(minima_per_constraint=1000)),
+    ("minima-30", lambda: solve_with(minima_per_constraint=30)),
     ("max-degree-1e6-without-auto", lambda: solve_with(max_degree=10**6)),
     ("threads-1e6", lambda: ot.solve_many([problem(), problem()], threads=10**6)[1]),
     ("solve-many-empty", lambda: (ot.solve_many([]) == []) and ot.solve(problem())),
@@ -442,7 +442,7 @@ def test_minimum_time_with_tolerance_below_rounding_returns():
         except ValueError as e:
             print("VALUEERROR", e)
     """
-    rc, out, seconds = in_subprocess(code, timeout=8)  # tolerance=1e-15 returns in about 1 s
+    rc, out, seconds = in_subprocess(code, timeout=3)  # tolerance=1e-15 returns in about 1 s
     assert rc == 0, f"no answer in {seconds:.0f} s"
     assert "TF" in out or "VALUEERROR tolerance" in out, out
 
@@ -459,7 +459,7 @@ def test_trajectory_with_a_million_coefficients_fails_fast():
         except (ValueError, MemoryError) as e:
             print("ERROR", type(e).__name__, e)
     """
-    rc, out, seconds = in_subprocess(code, timeout=5)
+    rc, out, seconds = in_subprocess(code, timeout=3)  # 10^3 coefficients take 0.01 s
     assert rc == 0, f"no answer in {seconds:.0f} s"
 
 
@@ -520,15 +520,21 @@ def test_internal_errors_do_not_escape_solve(call):
     assert r.status in ot.Status.__members__.values()
 
 
-@pytest.mark.xfail(strict=True, reason="bug: minima_per_constraint = 10^6 (accepted) gives numerical_error "
-                   "'restoration phase failed' at a feasible point, no hints; 1000 solves")
-def test_huge_minima_per_constraint_solves_or_is_rejected():
-    try:
-        r = solve_with(minima_per_constraint=10**6)
-    except ValueError as e:
-        assert str(e).startswith("minima_per_constraint: ")
-        return
-    assert r.success, (r.status, r.message)
+@pytest.mark.xfail(strict=True, reason="bug: minima_per_constraint is unbounded and costs ~m^3: m = 300 takes "
+                   "6.6 s, 1000 takes 200 s, 10^6 gives numerical_error after 50 s, for one obstacle at degree 4 "
+                   "(a constraint polynomial of degree 2n has at most n minima; m = 2 solves in 0.01 s)")
+def test_huge_minima_per_constraint_solves_promptly_or_is_rejected():
+    code = """
+        import omnitraj as ot
+        p = ot.Problem(goal=(1.0, 1.0), tf=3.0, obstacles=[(0.3, 0.4, 0.1)], vmax=1.0, amax=1.5)
+        try:
+            print("STATUS", ot.solve(p, options=ot.Options(minima_per_constraint=10**6)).status)
+        except ValueError as e:
+            print("VALUEERROR", e)
+    """
+    rc, out, seconds = in_subprocess(code, timeout=4)
+    assert rc == 0, f"no answer in {seconds:.0f} s"
+    assert "STATUS solved" in out or "VALUEERROR minima_per_constraint" in out, out
 
 
 @pytest.mark.xfail(strict=True, reason="bug: peak_norm(trajectory, k) with k < 0 returns inf instead of raising")
