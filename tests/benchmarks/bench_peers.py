@@ -1,9 +1,10 @@
 """Benchmarks omnitraj.solve against CasADi + Ipopt and SciPy SLSQP on the same problems.
 
 Usage: python tests/benchmarks/bench_peers.py [--quick] [--detail] [--repeats R] [--budget S] [--seeds K]
-                                             [--ipopt-max-wall-time S]
-Full run: about an hour, mostly CasADi N=500 on 32 obstacles (minutes per solve, each capped at
-300 s by Ipopt's max_wall_time unless --ipopt-max-wall-time says otherwise); --quick: ~15 min.
+                                             [--timeout S] [--ipopt-max-wall-time S]
+Full run: about an hour, mostly CasADi N=500 on 32 obstacles (minutes per solve); --quick: ~10 min.
+Each method on each problem runs in a forked child process killed after --timeout seconds
+(600; --quick 120).
 
 Methods, each from its default or zero start:
   omnitraj            omnitraj.solve(problem), constraints enforced exactly in continuous time.
@@ -22,13 +23,14 @@ import argparse
 import datetime
 import hashlib
 import math
+import multiprocessing
 import os
 import platform
 import statistics
 import sys
 import time
 import traceback
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 # OpenBLAS's worker threads keep spinning after each call; on these tiny problems they only take the
 # CPU from the solvers (measured on a loaded 2-core machine: SLSQP 1.3 ms -> 50-80 ms, omnitraj slowed
@@ -132,9 +134,9 @@ def slsqp_method(N):
     return build
 
 
-# Without a cap one CasADi solve (N = 500, 32 obstacles) has run for over 45 minutes; with it the
-# solve stops with Ipopt's Maximum_WallTime_Exceeded, reported like any other failure.
-DEFAULT_IPOPT_MAX_WALL_TIME = 300.0
+DEFAULT_IPOPT_MAX_WALL_TIME = 0.0  # no cap: Ipopt's default; the cell timeout bounds a hung solve
+DEFAULT_CELL_TIMEOUT = 600.0
+QUICK_CELL_TIMEOUT = 120.0
 IPOPT_MAX_WALL_TIME = None  # set from --ipopt-max-wall-time
 
 
@@ -150,22 +152,21 @@ def methods():
 
 
 def time_solves(call, repeats, budget):
-    """Median wall time [s] of `call` from Python, and its last output.
+    """Median wall time [s] of `call` from Python, the number of timed calls, and the last output.
 
-    One untimed warm-up call first. If it alone exceeds the budget [s], it is the only sample;
-    otherwise up to `repeats` timed calls, fewer if they would not fit in the budget."""
+    One untimed warm-up call first; if it alone exceeds the budget [s] it is the only sample. Otherwise
+    timed calls until there are `repeats` of them or their total exceeds the budget."""
     begin = time.perf_counter()
     output = call()
     warm_up = time.perf_counter() - begin
     if warm_up >= budget:
         return warm_up, 1, output
-    runs = max(1, min(repeats, int((budget - warm_up) / max(warm_up, 1e-9))))
     times = []
-    for _ in range(runs):
+    while len(times) < repeats and sum(times) < budget:
         begin = time.perf_counter()
         output = call()
         times.append(time.perf_counter() - begin)
-    return statistics.median(times), runs, output
+    return statistics.median(times), len(times), output
 
 
 @dataclass
@@ -201,7 +202,7 @@ class Row:
     verdict: Verdict = None
     error: str = ""
     ratio: float = math.nan  # median / omnitraj's median on the same case
-    notes: list = field(default_factory=list)
+    timed_out: bool = False  # killed after the cell timeout; median is then that timeout (a lower bound)
 
 
 def run_method(case, name, build, repeats, budget):
@@ -220,19 +221,55 @@ def run_method(case, name, build, repeats, budget):
     return row
 
 
-def run_all(cases, repeats, budget):
+def _cell_child(sender, case, name, build, repeats, budget):
+    row = run_method(case, name, build, repeats, budget)
+    iterations = None if row.iterations is None else int(row.iterations)
+    sender.send((row.median, row.runs, row.status, float(row.cost), iterations, row.verdict, row.error))
+    sender.close()
+
+
+def run_cell(case, name, build, repeats, budget, timeout):
+    """run_method in a forked child process killed after `timeout` seconds, so that a solver that hangs
+    (one CasADi/Ipopt iteration has spent over 20 minutes in MUMPS memory reallocations, where Ipopt's
+    max_wall_time cannot stop it) or crashes costs one cell, not the benchmark."""
+    context = multiprocessing.get_context("fork")
+    receiver, sender = context.Pipe(duplex=False)
+    child = context.Process(target=_cell_child, args=(sender, case, name, build, repeats, budget), daemon=True)
+    child.start()
+    sender.close()
+    row = Row(case, name)
+    try:
+        if receiver.poll(timeout):
+            (row.median, row.runs, row.status, row.cost, row.iterations, row.verdict, row.error) = receiver.recv()
+        else:
+            row.status, row.median, row.timed_out = f"timeout (> {timeout:g} s)", timeout, True
+    except EOFError:  # the child died without an answer
+        row.error = "worker died without an answer"
+    finally:
+        receiver.close()
+        child.join(1.0)
+        if child.is_alive():
+            child.kill()
+            child.join()
+    if row.error and child.exitcode not in (0, None):
+        row.error = f"worker exited with code {child.exitcode}"
+    return row
+
+
+def run_all(cases, repeats, budget, timeout):
     rows = []
     for case in cases:
         case_rows = []
         for name, build in methods():
             began = time.perf_counter()
-            row = run_method(case, name, build, repeats, budget)
+            row = run_cell(case, name, build, repeats, budget, timeout)
             print(f"  {case.label:32s} {name:20s} {fmt_ms(row.median):>10s} ms x{row.runs:<3d} {row.status}"
                   f"  ({time.perf_counter() - began:.1f} s)", file=sys.stderr, flush=True)
             case_rows.append(row)
-        reference = next(r.median for r in case_rows if r.method == REFERENCE)
+        reference = next(r for r in case_rows if r.method == REFERENCE)
         for row in case_rows:
-            row.ratio = row.median / reference if reference > 0 else math.nan
+            usable = reference.median > 0 and not reference.timed_out
+            row.ratio = row.median / reference.median if usable else math.nan
         rows += case_rows
     return rows
 
@@ -263,7 +300,8 @@ def fmt_depth(metres):
 def row_cells(row):
     v = row.verdict
     status = row.status if not row.error else f"error ({row.error})"
-    return [row.method, fmt_ms(row.median), str(row.runs), fmt_ratio(row.ratio), status,
+    bound = ">" if row.timed_out else ""
+    return [row.method, bound + fmt_ms(row.median), str(row.runs), bound + fmt_ratio(row.ratio), status,
             "-" if not math.isfinite(row.cost) else f"{row.cost:.5f}",
             "-" if row.iterations is None else str(row.iterations),
             "-" if v is None else f"{fmt_margin(v.worst_margin)} ({v.worst_name})",
@@ -300,10 +338,13 @@ def aggregate_table(rows):
             feasible = sum(r.verdict.feasible for r in judged)
             both = sum(r.status == "solved" and r.verdict.feasible for r in judged)
             errors = sum(r.status == "error" for r in mine)
+            timeouts = sum(r.timed_out for r in mine)
+            bound = ">=" if timeouts else ""  # timeouts enter the medians as the timeout, a lower bound
+            failures = ", ".join(f"{k} {word}" for k, word in ((errors, "error"), (timeouts, "timeout")) if k)
             body.append([str(count), name,
-                         fmt_ms(statistics.median(times)) if times else "-",
-                         fmt_ratio(statistics.median(ratios)) if ratios else "-",
-                         f"{solved}/{len(mine)}" + (f" ({errors} error)" if errors else ""),
+                         bound + fmt_ms(statistics.median(times)) if times else "-",
+                         bound + fmt_ratio(statistics.median(ratios)) if ratios else "-",
+                         f"{solved}/{len(mine)}" + (f" ({failures})" if failures else ""),
                          f"{feasible}/{len(mine)}", f"{both}/{len(mine)}",
                          fmt_margin(min(r.verdict.worst_margin for r in judged)) if judged else "-",
                          fmt_depth(max(r.verdict.penetration for r in judged)) if judged else "-"])
@@ -357,7 +398,7 @@ def load_average():
         return "n/a"
 
 
-def machine_header(repeats, budget, seeds_per_count, identity, load_before, started):
+def machine_header(repeats, budget, seeds_per_count, identity, load_before, started, timeout):
     import casadi
     import scipy
 
@@ -372,8 +413,9 @@ def machine_header(repeats, budget, seeds_per_count, identity, load_before, star
         f"- OPENBLAS_NUM_THREADS={os.environ.get('OPENBLAS_NUM_THREADS')} (numpy/scipy BLAS threads)",
         f"- Python {platform.python_version()}, omnitraj {omnitraj.__version__}, casadi {casadi.__version__}, "
         f"scipy {scipy.__version__}, numpy {np.__version__}",
-        f"- median of up to {repeats} timed solves after one warm-up, at most ~{budget:g} s of timed solves per "
-        f"cell (the runs column); wall time from Python",
+        f"- median of up to {repeats} timed solves after one warm-up, fewer once they add up to {budget:g} s "
+        f"(the runs column; 1 may be the warm-up alone when it took longer); wall time from Python; each method on each problem runs in a forked child "
+        f"process, killed after {timeout:g} s (timeout: the time shown is a lower bound)",
         f"- peers: variables z = (alpha_4..alpha_n, beta_4..beta_n) in normalized time tau = t/tf "
         f"(alpha_k = a_k tf^k), zero start, exact quadratic cost, constraints at N uniform samples; "
         f"Ipopt defaults except print_level 0, print_time False, sb yes"
@@ -392,18 +434,24 @@ def machine_header(repeats, budget, seeds_per_count, identity, load_before, star
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--quick", action="store_true", help="5 repeats, 2 s budget per cell, 2 seeds")
+    parser.add_argument("--quick", action="store_true",
+                        help=f"5 repeats, 2 s budget per cell, 2 seeds, {QUICK_CELL_TIMEOUT:g} s timeout")
     parser.add_argument("--repeats", type=int, help="timed solves per cell (default 20, --quick 5)")
-    parser.add_argument("--budget", type=float, help="seconds of timed solves per cell (default 10, --quick 2)")
+    parser.add_argument("--budget", type=float, help="seconds of timed solves per cell, about (default 10, --quick 2)")
     parser.add_argument("--seeds", type=int, help="random problems per obstacle count (default 5, --quick 2)")
     parser.add_argument("--ipopt-max-wall-time", type=float, default=DEFAULT_IPOPT_MAX_WALL_TIME,
                         help="cap each CasADi/Ipopt solve [s] (Ipopt's max_wall_time; default "
                              f"{DEFAULT_IPOPT_MAX_WALL_TIME:g}; 0: no cap)")
+    parser.add_argument("--timeout", type=float,
+                        help="seconds after which one method on one problem (build, warm-up and timed solves, "
+                             f"run in a child process) is killed and reported as timeout "
+                             f"(default {DEFAULT_CELL_TIMEOUT:g}, --quick {QUICK_CELL_TIMEOUT:g})")
     parser.add_argument("--detail", action="store_true", help="also print every random problem's rows")
     args = parser.parse_args()
     repeats = args.repeats or (5 if args.quick else 20)
     budget = args.budget or (2.0 if args.quick else 10.0)
     seeds = args.seeds or (2 if args.quick else 5)
+    timeout = args.timeout or (QUICK_CELL_TIMEOUT if args.quick else DEFAULT_CELL_TIMEOUT)
     global IPOPT_MAX_WALL_TIME
     IPOPT_MAX_WALL_TIME = args.ipopt_max_wall_time if args.ipopt_max_wall_time > 0 else None
 
@@ -411,9 +459,9 @@ def main():
     started = datetime.datetime.now().astimezone().isoformat(timespec="seconds")
     identity, load_before = module_identity(), load_average()
     cases = build_cases(seeds)
-    rows = run_all(cases, repeats, budget)
+    rows = run_all(cases, repeats, budget, timeout)
 
-    print(machine_header(repeats, budget, seeds, identity, load_before, started))
+    print(machine_header(repeats, budget, seeds, identity, load_before, started, timeout))
     print("\n## Paper scenarios (Table I), degrees " + ", ".join(map(str, PAPER_DEGREES)) + "\n")
     print(detail_table([r for r in rows if r.case.group == "paper"]))
     print(f"\n## Random problems, degree {RANDOM_DEGREE}, {seeds} seeds per obstacle count\n")

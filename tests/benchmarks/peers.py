@@ -17,8 +17,10 @@ Constraints. Sampled at N uniform times tau_j = j / (N - 1) (both ends included)
 from dataclasses import dataclass
 import math
 
+import casadi
 import numpy as np
 import omnitraj
+from scipy.optimize import minimize
 
 
 @dataclass
@@ -169,8 +171,6 @@ class CasadiPeer:
     """casadi.nlpsol('s', 'ipopt', ...) built once (outside the timing); solve() is the timed call."""
 
     def __init__(self, reduced, N, max_wall_time=None):
-        import casadi
-
         self.reduced = reduced
         sampled = reduced.sampled(N)
         z = casadi.SX.sym("z", reduced.nz)
@@ -215,8 +215,6 @@ class SlsqpPeer:
         self.z0 = np.zeros(reduced.nz)
 
     def solve(self):
-        from scipy.optimize import minimize
-
         return minimize(self.reduced.cost_and_gradient, self.z0, jac=True, method="SLSQP",
                         constraints=self.constraints)
 

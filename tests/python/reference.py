@@ -13,11 +13,14 @@ from their monomial coefficients (ascending powers of t, as Result.x_coeffs retu
   overestimate the true minimum: a reported violation is a real violation.
 
 The only allowance (``representation_allowance``) is for the rounding of the output coefficients
-themselves: a double a_m carries a relative error up to eps, so the polynomial the library
-certified (its internal Chebyshev series) and the one its monomial doubles represent differ by up
-to about eps * sum_m |a_m| m!/(m-k)! t^(m-k) in the k-th derivative. The allowance is
-ALLOWANCE_FACTOR times that bound, carried through the square in each constraint. It is reported
-beside every failure so that a verdict which rests on the allowance is visible.
+themselves: a double a_m carries a relative error up to eps/2 even when correctly rounded, so the
+polynomial the library certified (its internal Chebyshev series) and the best one monomial doubles
+can represent differ by up to eps/2 * S_k in the k-th derivative, S_k = sum_m |a_m| m!/(m-k)!
+t^(m-k). The allowance is ALLOWANCE_FACTOR * eps * S_k = 2 eps S_k (4 times that), carried through
+the square in each constraint. Our own evaluation (mpmath, 50 digits) adds nothing measurable. The
+allowance is reported beside every failure so that a verdict which rests on it is visible; it is
+large exactly where the monomial form cannot carry the trajectory (high degree, long tf, large
+excursions: sum |a_m tf^m| up to 1e15 was seen), and then the check is weak by necessity.
 """
 
 from __future__ import annotations
@@ -31,9 +34,8 @@ from numpy.polynomial import chebyshev as C
 
 REFERENCE_DPS = 50
 EPS = np.finfo(float).eps
-# (n + 1) for the library's accumulated rounding in its Chebyshev -> monomial conversion, times a
-# safety factor of 4; applied to the a priori bound eps * sum |a_m| ... above.
-ALLOWANCE_FACTOR_PER_DEGREE = 4.0
+# Times eps * sum |a_m| m!/(m-k)! t^(m-k): 4 x the error of correctly rounded coefficients (eps/2).
+ALLOWANCE_FACTOR = 2.0
 
 mp = mpmath.mp
 
@@ -59,9 +61,7 @@ class Spec:
 
 def constraint_specs(problem) -> list[Spec]:
     """The problem's constraints in the certificate's order and names."""
-    specs = [
-        Spec(f"obstacle {i}", 0, (o.x, o.y), o.radius**2, +1) for i, o in enumerate(problem.obstacles)
-    ]
+    specs = [Spec(f"obstacle {i}", 0, (o.x, o.y), o.radius**2, +1) for i, o in enumerate(problem.obstacles)]
     if math.isfinite(problem.vmax):
         specs.append(Spec("velocity", 1, (0.0, 0.0), problem.vmax**2, -1))
     if math.isfinite(problem.amax):
@@ -135,12 +135,16 @@ class Reference:
             py = self.derivative_mp(1, tau, spec.order) - _mpf(spec.centre[1])
             return spec.sign * (px * px + py * py - _mpf(spec.bound2))
 
-    def representation_allowance(self, spec: Spec, tau: float) -> float:
-        """The rounding of the output coefficients carried through g at tau [units of g]."""
+    def representation_allowance(self, spec: Spec, tau: float, factor: float | None = None) -> float:
+        """The rounding of the coefficients carried through g at tau [units of g].
+
+        delta = factor * eps * sum_m |a_m| m!/(m-k)! t^(m-k) bounds the error of p^(k) (factor
+        ALLOWANCE_FACTOR by default), and g changes by 2 |p - c| delta + 2 delta^2.
+        """
         k = spec.order
-        delta = ALLOWANCE_FACTOR_PER_DEGREE * (self.n + 1) * EPS * max(
-            self.magnitude(0, tau, k), self.magnitude(1, tau, k)
-        )
+        if factor is None:
+            factor = ALLOWANCE_FACTOR
+        delta = factor * EPS * max(self.magnitude(0, tau, k), self.magnitude(1, tau, k))
         px = abs(float(self.derivative_f(0, tau, k)) - spec.centre[0])
         py = abs(float(self.derivative_f(1, tau, k)) - spec.centre[1])
         return 2.0 * (px + py) * delta + 2.0 * delta * delta
@@ -224,8 +228,12 @@ def problem_size(problem) -> float:
     """As the library documents it: the largest of |positions|, |velocities| * tf, the start-goal distance."""
     s, g = np.asarray(problem.start, dtype=float), np.asarray(problem.goal, dtype=float)
     return max(
-        np.hypot(*s[:2]), np.hypot(*g[:2]), np.hypot(*s[2:]) * problem.tf, np.hypot(*g[2:]) * problem.tf,
-        np.hypot(*(g[:2] - s[:2])), 1e-300,
+        np.hypot(*s[:2]),
+        np.hypot(*g[:2]),
+        np.hypot(*s[2:]) * problem.tf,
+        np.hypot(*g[2:]) * problem.tf,
+        np.hypot(*(g[:2] - s[:2])),
+        1e-300,
     )
 
 
@@ -238,7 +246,9 @@ class Check:
     ok: bool
 
     def __str__(self):
-        return f"{self.name}: relative {self.value:.3e} (allowance {self.allowance:.1e}) at t = {self.time:.6g}"
+        return (
+            f"{self.name}: relative {self.value:.3e} (allowance {self.allowance:.1e}) at t = {self.time:.6g}"
+        )
 
 
 def check_constraints(problem, x_coeffs, y_coeffs, tolerance=1e-9, samples=4001) -> list[Check]:
@@ -263,8 +273,7 @@ def check_boundary(problem, x_coeffs, y_coeffs, tolerance=1e-9) -> list[Check]:
             got = ref.derivative_mp(axis, tau, k)
             residual = float(abs(got - _mpf(state[j]))) * (problem.tf if k else 1.0) / size
             allowance = (
-                ALLOWANCE_FACTOR_PER_DEGREE * (ref.n + 1) * EPS * ref.magnitude(axis, tau, k)
-                * (problem.tf if k else 1.0) / size
+                ALLOWANCE_FACTOR * EPS * ref.magnitude(axis, tau, k) * (problem.tf if k else 1.0) / size
             )
             name = f"{label} {['x', 'y', 'vx', 'vy'][j]}"
             out.append(Check(name, -residual, allowance, tau * problem.tf, residual <= tolerance + allowance))
@@ -280,7 +289,7 @@ def assert_solution_valid(problem, x_coeffs, y_coeffs, tolerance=1e-9):
 def describe_problem(problem) -> str:
     """A reproducer: the Python expression that builds the problem."""
     obstacles = [(o.x, o.y, o.radius) for o in problem.obstacles]
-    lim = lambda v: None if not math.isfinite(v) else repr(float(v))  # noqa: E731
+    lim = lambda v: None if not math.isfinite(v) else repr(float(v))
     return (
         f"omnitraj.Problem(start={tuple(map(float, problem.start))!r}, goal={tuple(map(float, problem.goal))!r}, "
         f"tf={problem.tf!r}, obstacles={obstacles!r}, vmax={lim(problem.vmax)}, amax={lim(problem.amax)}, "
@@ -290,32 +299,103 @@ def describe_problem(problem) -> str:
 
 
 # ------------------------------------------------------------------------------------------------------
-# High-precision minimum of a polynomial over an interval (for the extrema tests)
+# High-precision minimum of a constraint polynomial (for the extrema tests)
 # ------------------------------------------------------------------------------------------------------
 
 
-def mp_poly_minimum(coeffs, lo=0, hi=1, dps=REFERENCE_DPS):
-    """(min, argmin) over [lo, hi] of sum coeffs[m] x^m (mpmath numbers or floats), at `dps` digits.
+def _mp_mul(p, q):
+    out = [mpmath.mpf(0)] * (len(p) + len(q) - 1)
+    for i, a in enumerate(p):
+        for j, b in enumerate(q):
+            out[i + j] += a * b
+    return out
 
-    Candidates: both ends and every real root of the derivative in [lo, hi] (mpmath.polyroots,
-    with extra precision and iterations for clustered roots), each polished by Newton in mpmath.
+
+def _mp_der(p):
+    return [m * p[m] for m in range(1, len(p))] or [mpmath.mpf(0)]
+
+
+def _mp_eval(p, x):
+    total = mpmath.mpf(0)
+    for c in reversed(p):
+        total = total * x + c
+    return total
+
+
+def constraint_polynomial_mp(problem, x_coeffs, y_coeffs, spec: Spec, dps=REFERENCE_DPS):
+    """g(tau) in ascending powers of tau = t / tf, in mpmath, exact for the double coefficients.
+
+    Also returns the polynomial's size: the largest value over [0, 1] of the sum of the magnitudes of
+    its terms, |p^(k) - c|^2 + bound^2 (what rounding in forming g is relative to).
+    """
+    tf = problem.tf
+    with mp.workdps(dps):
+        tfm = _mpf(tf)
+        axes = [[_mpf(a) * tfm**m for m, a in enumerate(c)] for c in (x_coeffs, y_coeffs)]
+        for _ in range(spec.order):
+            axes = [_mp_der(p) for p in axes]
+        scale = tfm ** (-2 * spec.order)
+        shifted = [list(p) for p in axes]
+        shifted[0][0] -= _mpf(spec.centre[0])
+        shifted[1][0] -= _mpf(spec.centre[1])
+        square = [a + b for a, b in zip(_mp_mul(shifted[0], shifted[0]), _mp_mul(shifted[1], shifted[1]))]
+        g = [spec.sign * v * scale for v in square]
+        g[0] -= spec.sign * _mpf(spec.bound2)
+    grid = np.linspace(0.0, 1.0, 2001)
+    ref = Reference(x_coeffs, y_coeffs, tf)
+    px = ref.derivative_f(0, grid, spec.order) - spec.centre[0]
+    py = ref.derivative_f(1, grid, spec.order) - spec.centre[1]
+    size = float(np.max(px * px + py * py)) + spec.bound2
+    return g, size
+
+
+def mp_minimum(g, dps=REFERENCE_DPS, grid=4001):
+    """(min, argmin) over tau in [0, 1] of the mpmath polynomial g (ascending powers), at `dps` digits.
+
+    Candidates: both ends, the real roots of g' in [0, 1] and the local minima of a dense grid, each
+    polished by Newton's method on g' in mpmath. The roots come from mpmath.polyroots (high precision,
+    so clustered and multiple roots are found) up to degree 24 of g', beyond that from numpy's
+    Chebyshev roots of g' (the series computed in mpmath), which the grid and Newton polish back up.
     """
     with mp.workdps(dps):
-        c = [mpmath.mpf(v) for v in coeffs]
-        while len(c) > 1 and c[-1] == 0:
-            c.pop()
-        val = lambda x: mpmath.polyval(c[::-1], x)  # noqa: E731
-        lo, hi = mpmath.mpf(lo), mpmath.mpf(hi)
-        cands = [lo, hi]
-        d = [m * c[m] for m in range(1, len(c))]
-        if len(d) >= 2:
-            with mp.workdps(dps * 3):
-                roots = mpmath.polyroots(d[::-1], maxsteps=400, extraprec=dps * 8, error=False)
-            width = hi - lo
-            for z in roots:
-                if abs(mpmath.im(z)) <= mpmath.mpf(10) ** (-dps // 3) * (1 + abs(z)):
-                    x = mpmath.re(z)
-                    if lo - width * 1e-12 <= x <= hi + width * 1e-12:
-                        cands.append(min(max(x, lo), hi))
-        best = min(cands, key=val)
-        return val(best), best
+        d = _mp_der(g)
+        dd = _mp_der(d)
+        cands = [mpmath.mpf(0), mpmath.mpf(1)]
+        if len(d) >= 2 and any(v != 0 for v in d[1:]):
+            while d[-1] == 0:
+                d.pop()
+            if len(d) - 1 <= 24:
+                with mp.workdps(dps * 2):
+                    roots = mpmath.polyroots(d[::-1], maxsteps=500, extraprec=4 * dps)
+                cands += [mpmath.re(z) for z in roots if abs(mpmath.im(z)) < mpmath.mpf(10) ** (-dps // 4)]
+            else:
+                series = np.array([float(v) for v in _mp_monomial_to_chebyshev01(d)])
+                for z in C.chebroots(series):
+                    if abs(z.imag) < 1e-3:
+                        cands.append(mpmath.mpf(0.5 * (float(z.real) + 1.0)))
+        taus = np.linspace(0.0, 1.0, grid)
+        # float grid for local minima (from the mpmath coefficients converted to Chebyshev once)
+        gseries = np.array([float(v) for v in _mp_monomial_to_chebyshev01(g)])
+        gv = C.chebval(2.0 * taus - 1.0, gseries)
+        interior = np.flatnonzero((gv[1:-1] <= gv[:-2]) & (gv[1:-1] <= gv[2:])) + 1
+        cands += [mpmath.mpf(float(taus[i])) for i in interior]
+        best = None
+        for x in cands:
+            if not (-1e-9 <= x <= 1 + 1e-9):
+                continue
+            x = min(max(x, mpmath.mpf(0)), mpmath.mpf(1))
+            v = _mp_eval(g, x)
+            if best is None or v < best[0]:
+                best = (v, x)
+            for _ in range(60):  # Newton on g', kept only while it helps and stays inside
+                slope = _mp_eval(dd, x)
+                if slope == 0:
+                    break
+                nxt = x - _mp_eval(d, x) / slope
+                if not (0 <= nxt <= 1) or abs(_mp_eval(d, nxt)) >= abs(_mp_eval(d, x)):
+                    break
+                x = nxt
+            v = _mp_eval(g, x)
+            if best is None or v < best[0]:
+                best = (v, x)
+        return best

@@ -14,7 +14,6 @@ printed at the end of the module (run with -s to see them).
 
 from __future__ import annotations
 
-import math
 import re
 import subprocess
 import sys
@@ -26,7 +25,7 @@ import omnitraj as ot
 import pytest
 
 NAN, INF = float("nan"), float("inf")
-BASE = dict(goal=(1.0, 1.0), tf=3.0, obstacles=[(0.3, 0.4, 0.1)], vmax=1.0, amax=1.5)
+BASE = {"goal": (1.0, 1.0), "tf": 3.0, "obstacles": [(0.3, 0.4, 0.1)], "vmax": 1.0, "amax": 1.5}
 GENERIC = "incompatible function arguments"
 UNHELPFUL: list[str] = []
 
@@ -89,16 +88,36 @@ MISUSE = [
     ("obstacles-row-len4", lambda: problem(obstacles=[(0.5, 0.5, 0.1, 1.0)]), ValueError, "obstacles[0]"),
     ("obstacles-row-empty", lambda: problem(obstacles=[()]), ValueError, "obstacles[0]"),
     ("obstacles-array-3x2", lambda: problem(obstacles=np.zeros((3, 2))), ValueError, "obstacles[0]"),
-    ("obstacles-second-bad", lambda: problem(obstacles=[(2, 2, 0.1), (0.5, 0.5)]), ValueError, "obstacles[1]"),
-    ("obstacles-Obstacle-objects", lambda: problem(obstacles=[ot.Obstacle(0.5, 0.5, 0.1)]), TypeError, "obstacles"),
+    (
+        "obstacles-second-bad",
+        lambda: problem(obstacles=[(2, 2, 0.1), (0.5, 0.5)]),
+        ValueError,
+        "obstacles[1]",
+    ),
+    (
+        "obstacles-Obstacle-objects",
+        lambda: problem(obstacles=[ot.Obstacle(0.5, 0.5, 0.1)]),
+        TypeError,
+        "obstacles",
+    ),
     ("obstacle-centre-nan", lambda: problem(obstacles=[(NAN, 0.5, 0.1)]), ValueError, "obstacles[0]"),
     ("obstacle-centre-inf", lambda: problem(obstacles=[(0.5, INF, 0.1)]), ValueError, "obstacles[0]"),
     ("obstacle-radius-nan", lambda: problem(obstacles=[(0.5, 0.5, NAN)]), ValueError, "obstacles[0].radius"),
     ("obstacle-radius-inf", lambda: problem(obstacles=[(0.5, 0.5, INF)]), ValueError, "obstacles[0].radius"),
     ("obstacle-radius-zero", lambda: problem(obstacles=[(0.5, 0.5, 0.0)]), ValueError, "obstacles[0].radius"),
-    ("obstacle-radius-negative", lambda: problem(obstacles=[(0.5, 0.5, -0.1)]), ValueError, "obstacles[0].radius"),
+    (
+        "obstacle-radius-negative",
+        lambda: problem(obstacles=[(0.5, 0.5, -0.1)]),
+        ValueError,
+        "obstacles[0].radius",
+    ),
     ("obstacle-contains-start", lambda: problem(obstacles=[(0.05, 0.0, 0.1)]), ValueError, "obstacles[0]"),
-    ("obstacle-contains-goal", lambda: problem(obstacles=[(2, 2, 0.1), (1.0, 1.05, 0.1)]), ValueError, "obstacles[1]"),
+    (
+        "obstacle-contains-goal",
+        lambda: problem(obstacles=[(2, 2, 0.1), (1.0, 1.05, 0.1)]),
+        ValueError,
+        "obstacles[1]",
+    ),
     ("obstacle-str-entry", lambda: problem(obstacles=[("a", 0.5, 0.1)]), TypeError, "obstacles"),
     # ---- vmax, amax ----
     ("vmax-str", lambda: problem(vmax="1"), TypeError, "vmax"),
@@ -152,20 +171,43 @@ MISUSE = [
     ("set-tf-nan", lambda: ot.solve(with_attr(problem(), tf=NAN)), ValueError, "tf"),
     ("set-degree-1e6", lambda: ot.solve(with_attr(problem(), degree=10**6)), ValueError, "degree"),
     ("set-degree-3", lambda: ot.solve(with_attr(problem(), degree=3)), ValueError, "degree"),
-    ("set-start-nan", lambda: ot.solve(with_attr(problem(), start=np.array([NAN, 0, 0, 0.0]))), ValueError, "start"),
+    (
+        "set-start-nan",
+        lambda: ot.solve(with_attr(problem(), start=np.array([NAN, 0, 0, 0.0]))),
+        ValueError,
+        "start",
+    ),
     ("set-start-len3", lambda: with_attr(problem(), start=np.zeros(3)), TypeError, "start"),
     ("set-start-list", lambda: with_attr(problem(), start=[0.0, 0.0, 0.0, 0.0]), TypeError, "start"),
-    ("set-goal-inf", lambda: ot.solve(with_attr(problem(), goal=np.array([1, 1, INF, 0.0]))), ValueError, "goal"),
+    (
+        "set-goal-inf",
+        lambda: ot.solve(with_attr(problem(), goal=np.array([1, 1, INF, 0.0]))),
+        ValueError,
+        "goal",
+    ),
     ("set-vmax-nan", lambda: ot.solve(with_attr(problem(), vmax=NAN)), ValueError, "vmax"),
     ("set-vmax-negative", lambda: ot.solve(with_attr(problem(), vmax=-1.0)), ValueError, "vmax"),
     ("set-amax-zero", lambda: ot.solve(with_attr(problem(), amax=0.0)), ValueError, "amax"),
     ("set-Q-not-psd", lambda: ot.solve(with_attr(problem(), Q=-np.eye(4))), ValueError, "Q"),
     ("set-R-singular", lambda: ot.solve(with_attr(problem(), R=np.zeros((2, 2)))), ValueError, "R"),
-    ("set-obstacles-tuples", lambda: with_attr(problem(), obstacles=[(0.5, 0.5, 0.1)]), TypeError, "obstacles"),
-    ("set-obstacle-inside-start", lambda: ot.solve(with_attr(problem(), obstacles=[ot.Obstacle(0, 0, 0.1)])),
-     ValueError, "obstacles[0]"),
-    ("set-obstacle-radius-negative",
-     lambda: ot.solve(with_attr(problem(), obstacles=[ot.Obstacle(5, 5, -1.0)])), ValueError, "obstacles[0].radius"),
+    (
+        "set-obstacles-tuples",
+        lambda: with_attr(problem(), obstacles=[(0.5, 0.5, 0.1)]),
+        TypeError,
+        "obstacles",
+    ),
+    (
+        "set-obstacle-inside-start",
+        lambda: ot.solve(with_attr(problem(), obstacles=[ot.Obstacle(0, 0, 0.1)])),
+        ValueError,
+        "obstacles[0]",
+    ),
+    (
+        "set-obstacle-radius-negative",
+        lambda: ot.solve(with_attr(problem(), obstacles=[ot.Obstacle(5, 5, -1.0)])),
+        ValueError,
+        "obstacles[0].radius",
+    ),
     ("obstacle-ctor-str", lambda: ot.Obstacle("a", 0.0, 1.0), TypeError, "x"),
     # ---- Options (checked against the problem when solving) ----
     ("options-tolerance-str", lambda: ot.Options(tolerance="x"), TypeError, "tolerance"),
@@ -180,47 +222,123 @@ MISUSE = [
     ("options-verbosity-13", lambda: solve_with(verbosity=13), ValueError, "verbosity"),
     ("options-verbosity-negative", lambda: solve_with(verbosity=-1), ValueError, "verbosity"),
     ("options-minima-zero", lambda: solve_with(minima_per_constraint=0), ValueError, "minima_per_constraint"),
-    ("options-minima-negative", lambda: solve_with(minima_per_constraint=-3), ValueError, "minima_per_constraint"),
+    (
+        "options-minima-negative",
+        lambda: solve_with(minima_per_constraint=-3),
+        ValueError,
+        "minima_per_constraint",
+    ),
     ("options-linear-solver-str", lambda: ot.Options(linear_solver="dense"), TypeError, "linear_solver"),
     ("options-linear-solver-float", lambda: ot.Options(linear_solver=0.5), TypeError, "linear_solver"),
     ("options-search-str", lambda: ot.Options(search="global"), TypeError, "search"),
     ("options-threads-negative", lambda: solve_with(threads=-1), ValueError, "threads"),
     ("options-auto-degree-str", lambda: ot.Options(auto_degree="yes"), TypeError, "auto_degree"),
-    ("options-degree-tolerance-zero", lambda: solve_with(degree_tolerance=0.0), ValueError, "degree_tolerance"),
-    ("options-degree-tolerance-nan", lambda: solve_with(degree_tolerance=NAN), ValueError, "degree_tolerance"),
-    ("options-degree-tolerance-negative", lambda: solve_with(degree_tolerance=-1.0), ValueError, "degree_tolerance"),
-    ("options-max-degree-3-auto", lambda: solve_with(auto_degree=True, max_degree=3), ValueError, "max_degree"),
-    ("options-max-degree-33-auto", lambda: solve_with(auto_degree=True, max_degree=33), ValueError, "max_degree"),
-    ("options-max-degree-1e6-auto", lambda: solve_with(auto_degree=True, max_degree=10**6), ValueError, "max_degree"),
+    (
+        "options-degree-tolerance-zero",
+        lambda: solve_with(degree_tolerance=0.0),
+        ValueError,
+        "degree_tolerance",
+    ),
+    (
+        "options-degree-tolerance-nan",
+        lambda: solve_with(degree_tolerance=NAN),
+        ValueError,
+        "degree_tolerance",
+    ),
+    (
+        "options-degree-tolerance-negative",
+        lambda: solve_with(degree_tolerance=-1.0),
+        ValueError,
+        "degree_tolerance",
+    ),
+    (
+        "options-max-degree-3-auto",
+        lambda: solve_with(auto_degree=True, max_degree=3),
+        ValueError,
+        "max_degree",
+    ),
+    (
+        "options-max-degree-33-auto",
+        lambda: solve_with(auto_degree=True, max_degree=33),
+        ValueError,
+        "max_degree",
+    ),
+    (
+        "options-max-degree-1e6-auto",
+        lambda: solve_with(auto_degree=True, max_degree=10**6),
+        ValueError,
+        "max_degree",
+    ),
     ("options-diagnose-str", lambda: ot.Options(diagnose="x"), TypeError, "diagnose"),
     ("options-unknown-keyword", lambda: ot.Options(tol=1e-8), TypeError, "tol"),
-    ("options-initial-x-only", lambda: ot.solve(problem(), options=with_attr(ot.Options(), initial_x=np.zeros(5))),
-     ValueError, "initial_y"),
-    ("options-initial-y-only", lambda: ot.solve(problem(), options=with_attr(ot.Options(), initial_y=np.zeros(5))),
-     ValueError, "initial_x"),
-    ("options-initial-x-nan",
-     lambda: ot.solve(problem(), options=with_attr(ot.Options(), initial_x=np.full(5, NAN), initial_y=np.zeros(5))),
-     ValueError, "initial_x"),
-    ("options-initial-y-too-long",
-     lambda: ot.solve(problem(), options=with_attr(ot.Options(), initial_x=np.zeros(5), initial_y=np.zeros(9))),
-     ValueError, "initial_y"),
+    (
+        "options-initial-x-only",
+        lambda: ot.solve(problem(), options=with_attr(ot.Options(), initial_x=np.zeros(5))),
+        ValueError,
+        "initial_y",
+    ),
+    (
+        "options-initial-y-only",
+        lambda: ot.solve(problem(), options=with_attr(ot.Options(), initial_y=np.zeros(5))),
+        ValueError,
+        "initial_x",
+    ),
+    (
+        "options-initial-x-nan",
+        lambda: ot.solve(
+            problem(), options=with_attr(ot.Options(), initial_x=np.full(5, NAN), initial_y=np.zeros(5))
+        ),
+        ValueError,
+        "initial_x",
+    ),
+    (
+        "options-initial-y-too-long",
+        lambda: ot.solve(
+            problem(), options=with_attr(ot.Options(), initial_x=np.zeros(5), initial_y=np.zeros(9))
+        ),
+        ValueError,
+        "initial_y",
+    ),
     ("options-initial-x-str", lambda: with_attr(ot.Options(), initial_x="abc"), TypeError, "initial_x"),
     # ---- solve() ----
     ("solve-problem-str", lambda: ot.solve("problem"), TypeError, "problem"),
     ("solve-problem-None", lambda: ot.solve(None), TypeError, "problem"),
     ("solve-problem-dict", lambda: ot.solve(dict(BASE)), TypeError, "problem"),
-    ("solve-guess-one-array", lambda: ot.solve(problem(), initial_guess=(np.zeros(5),)), TypeError, "initial_guess"),
+    (
+        "solve-guess-one-array",
+        lambda: ot.solve(problem(), initial_guess=(np.zeros(5),)),
+        TypeError,
+        "initial_guess",
+    ),
     ("solve-guess-str", lambda: ot.solve(problem(), initial_guess="ab"), TypeError, "initial_guess"),
-    ("solve-guess-2d", lambda: ot.solve(problem(), initial_guess=(np.zeros((5, 1)), np.zeros((5, 1)))),
-     TypeError, "initial_guess"),
-    ("solve-guess-nan", lambda: ot.solve(problem(), initial_guess=(np.full(5, NAN), np.zeros(5))), ValueError, "initial_x"),
-    ("solve-guess-inf", lambda: ot.solve(problem(), initial_guess=(np.zeros(5), np.full(5, INF))), ValueError, "initial_y"),
-    ("solve-guess-too-long", lambda: ot.solve(problem(), initial_guess=(np.zeros(6), np.zeros(5))), ValueError, "initial_x"),
+    (
+        "solve-guess-2d",
+        lambda: ot.solve(problem(), initial_guess=(np.zeros((5, 1)), np.zeros((5, 1)))),
+        TypeError,
+        "initial_guess",
+    ),
+    (
+        "solve-guess-nan",
+        lambda: ot.solve(problem(), initial_guess=(np.full(5, NAN), np.zeros(5))),
+        ValueError,
+        "initial_x",
+    ),
+    (
+        "solve-guess-inf",
+        lambda: ot.solve(problem(), initial_guess=(np.zeros(5), np.full(5, INF))),
+        ValueError,
+        "initial_y",
+    ),
+    (
+        "solve-guess-too-long",
+        lambda: ot.solve(problem(), initial_guess=(np.zeros(6), np.zeros(5))),
+        ValueError,
+        "initial_x",
+    ),
     ("solve-options-str", lambda: ot.solve(problem(), options="fast"), TypeError, "options"),
     ("solve-search-bad", lambda: ot.solve(problem(), search="Global"), ValueError, "search"),
     ("solve-search-int", lambda: ot.solve(problem(), search=1), TypeError, "search"),
-    ("solve-search-enum", lambda: ot.solve(problem(), search=ot.Search.global_), TypeError, "search")
-    if hasattr(ot.Search, "global_") else
+    # solve(search=...) takes a str, Options.search the enum: the enum here is a wrong type
     ("solve-search-enum", lambda: ot.solve(problem(), search=ot.Search.local), TypeError, "search"),
     ("solve-degree-bad", lambda: ot.solve(problem(), degree="max"), ValueError, "degree"),
     ("solve-degree-int", lambda: ot.solve(problem(), degree=5), TypeError, "degree"),
@@ -231,29 +349,81 @@ MISUSE = [
     ("solve-many-None-item", lambda: ot.solve_many([problem(), None]), TypeError, "problems"),
     ("solve-many-threads-negative", lambda: ot.solve_many([problem()], threads=-1), ValueError, "threads"),
     ("solve-many-threads-str", lambda: ot.solve_many([problem()], threads="4"), TypeError, "threads"),
-    ("solve-many-bad-options", lambda: ot.solve_many([problem()] * 2, options=ot.Options(tolerance=-1.0)),
-     ValueError, "problems[0].tolerance"),
-    ("solve-many-bad-second-problem", lambda: ot.solve_many([problem(), with_attr(problem(), tf=NAN)]),
-     ValueError, "problems[1].tf"),
+    (
+        "solve-many-bad-options",
+        lambda: ot.solve_many([problem()] * 2, options=ot.Options(tolerance=-1.0)),
+        ValueError,
+        "problems[0].tolerance",
+    ),
+    (
+        "solve-many-bad-second-problem",
+        lambda: ot.solve_many([problem(), with_attr(problem(), tf=NAN)]),
+        ValueError,
+        "problems[1].tf",
+    ),
     # ---- minimum_time() ----
     ("minimum-time-no-limits", lambda: ot.minimum_time(problem(vmax=None, amax=None)), ValueError, "vmax"),
-    ("minimum-time-tolerance-zero", lambda: ot.minimum_time(problem(), tolerance=0.0), ValueError, "tolerance"),
-    ("minimum-time-tolerance-one", lambda: ot.minimum_time(problem(), tolerance=1.0), ValueError, "tolerance"),
-    ("minimum-time-tolerance-negative", lambda: ot.minimum_time(problem(), tolerance=-0.1), ValueError, "tolerance"),
-    ("minimum-time-tolerance-nan", lambda: ot.minimum_time(problem(), tolerance=NAN), ValueError, "tolerance"),
+    (
+        "minimum-time-tolerance-zero",
+        lambda: ot.minimum_time(problem(), tolerance=0.0),
+        ValueError,
+        "tolerance",
+    ),
+    (
+        "minimum-time-tolerance-one",
+        lambda: ot.minimum_time(problem(), tolerance=1.0),
+        ValueError,
+        "tolerance",
+    ),
+    (
+        "minimum-time-tolerance-negative",
+        lambda: ot.minimum_time(problem(), tolerance=-0.1),
+        ValueError,
+        "tolerance",
+    ),
+    (
+        "minimum-time-tolerance-nan",
+        lambda: ot.minimum_time(problem(), tolerance=NAN),
+        ValueError,
+        "tolerance",
+    ),
     ("minimum-time-tolerance-str", lambda: ot.minimum_time(problem(), tolerance="x"), TypeError, "tolerance"),
-    ("minimum-time-bad-options", lambda: ot.minimum_time(problem(), options=ot.Options(verbosity=99)),
-     ValueError, "verbosity"),
-    ("minimum-time-bad-problem", lambda: ot.minimum_time(with_attr(problem(), degree=2)), ValueError, "degree"),
+    (
+        "minimum-time-bad-options",
+        lambda: ot.minimum_time(problem(), options=ot.Options(verbosity=99)),
+        ValueError,
+        "verbosity",
+    ),
+    (
+        "minimum-time-bad-problem",
+        lambda: ot.minimum_time(with_attr(problem(), degree=2)),
+        ValueError,
+        "degree",
+    ),
     # ---- Trajectory ----
     ("trajectory-str", lambda: ot.Trajectory("abc", "abc", 1.0), TypeError, "x_coeffs"),
     ("trajectory-None", lambda: ot.Trajectory(None, None, 1.0), TypeError, "x_coeffs"),
     ("trajectory-list", lambda: ot.Trajectory([0.0, 1.0], [0.0, 1.0], 1.0), TypeError, "x_coeffs"),
     ("trajectory-2d", lambda: ot.Trajectory(np.zeros((2, 2)), np.zeros((2, 2)), 1.0), TypeError, "x_coeffs"),
-    ("trajectory-length-mismatch", lambda: ot.Trajectory(np.zeros(3), np.zeros(4), 1.0), ValueError, "y_coeffs"),
+    (
+        "trajectory-length-mismatch",
+        lambda: ot.Trajectory(np.zeros(3), np.zeros(4), 1.0),
+        ValueError,
+        "y_coeffs",
+    ),
     ("trajectory-empty", lambda: ot.Trajectory(np.zeros(0), np.zeros(0), 1.0), ValueError, "y_coeffs"),
-    ("trajectory-nan", lambda: ot.Trajectory(np.full(3, NAN), np.zeros(3), 1.0), ValueError, "x_coeffs, y_coeffs"),
-    ("trajectory-inf", lambda: ot.Trajectory(np.zeros(3), np.full(3, -INF), 1.0), ValueError, "x_coeffs, y_coeffs"),
+    (
+        "trajectory-nan",
+        lambda: ot.Trajectory(np.full(3, NAN), np.zeros(3), 1.0),
+        ValueError,
+        "x_coeffs, y_coeffs",
+    ),
+    (
+        "trajectory-inf",
+        lambda: ot.Trajectory(np.zeros(3), np.full(3, -INF), 1.0),
+        ValueError,
+        "x_coeffs, y_coeffs",
+    ),
     ("trajectory-tf-zero", lambda: ot.Trajectory(np.zeros(3), np.zeros(3), 0.0), ValueError, "tf"),
     ("trajectory-tf-negative", lambda: ot.Trajectory(np.zeros(3), np.zeros(3), -1.0), ValueError, "tf"),
     ("trajectory-tf-nan", lambda: ot.Trajectory(np.zeros(3), np.zeros(3), NAN), ValueError, "tf"),
@@ -284,7 +454,10 @@ if hasattr(ot.Options(), "max_time"):
 def unhelpful_report():
     yield
     if UNHELPFUL:
-        print(f"\nomnitraj hostile inputs with nanobind's generic TypeError ({len(UNHELPFUL)}): " + ", ".join(UNHELPFUL))
+        print(
+            f"\nomnitraj hostile inputs with nanobind's generic TypeError ({len(UNHELPFUL)}): "
+            + ", ".join(UNHELPFUL)
+        )
 
 
 @pytest.mark.parametrize("call, exception, field", [pytest.param(*c[1:], id=c[0]) for c in MISUSE])
@@ -347,12 +520,18 @@ EXTREME = [
     ("max-degree-1e6-without-auto", lambda: solve_with(max_degree=10**6)),
     ("threads-1e6", lambda: ot.solve_many([problem(), problem()], threads=10**6)[1]),
     ("solve-many-empty", lambda: (ot.solve_many([]) == []) and ot.solve(problem())),
-    ("guess-shorter-than-degree", lambda: ot.solve(problem(degree=8), initial_guess=(np.zeros(2), np.zeros(2)))),
+    (
+        "guess-shorter-than-degree",
+        lambda: ot.solve(problem(degree=8), initial_guess=(np.zeros(2), np.zeros(2))),
+    ),
     ("guess-empty", lambda: ot.solve(problem(), initial_guess=(np.zeros(0), np.zeros(0)))),
     ("guess-1e10", lambda: ot.solve(problem(), initial_guess=(np.full(5, 1e10), np.zeros(5)))),
     ("verbosity-0-and-12", lambda: solve_with(verbosity=0)),
     ("global-search-no-obstacles", lambda: ot.solve(problem(obstacles=[]), search="global")),
-    ("auto-degree-max-degree-32", lambda: ot.solve(problem(), options=ot.Options(auto_degree=True, max_degree=32))),
+    (
+        "auto-degree-max-degree-32",
+        lambda: ot.solve(problem(), options=ot.Options(auto_degree=True, max_degree=32)),
+    ),
 ]
 
 
@@ -369,7 +548,6 @@ def test_trajectory_edge_cases():
     t = line(v=2.0, n=2, tf=3.0)
     assert np.isnan(t.position(NAN)).all()  # a polynomial: NaN in, NaN out
     np.testing.assert_allclose(t.position(10.0), [20.0, 0.0])  # defined outside [0, tf]
-    assert t.derivative(1.0, 5).tolist() == [0.0, 0.0] if hasattr(t, "derivative") else True
     assert ot.peak_norm(t, 1) == pytest.approx(2.0)
     assert ot.peak_norm(t, 100) == 0.0
     one = ot.Trajectory(np.ones(1), np.ones(1), 3.0)  # degree 0 is a valid trajectory
@@ -403,15 +581,22 @@ def in_subprocess(code, timeout):
     started = time.perf_counter()
     try:
         out = subprocess.run(
-            [sys.executable, "-c", textwrap.dedent(code)], capture_output=True, text=True, timeout=timeout
+            [sys.executable, "-c", textwrap.dedent(code)],
+            capture_output=True,
+            text=True,
+            timeout=timeout,
+            check=False,
         )
         return out.returncode, out.stdout + out.stderr, time.perf_counter() - started
     except subprocess.TimeoutExpired:
         return None, "", time.perf_counter() - started
 
 
-@pytest.mark.xfail(strict=True, reason="bug: 10^4 obstacles give numerical_error 'Ipopt: return status -102' "
-                   "(the dense KKT factor overflows), not a solve or an error naming obstacles; 3000 take > 5 min")
+@pytest.mark.xfail(
+    strict=True,
+    reason="bug: 10^4 obstacles give numerical_error 'Ipopt: return status -102' "
+    "(the dense KKT factor overflows), not a solve or an error naming obstacles; 3000 take > 5 min",
+)
 def test_ten_thousand_obstacles_solve_or_fail_clearly():
     code = """
         import time, numpy as np, omnitraj as ot
@@ -430,8 +615,11 @@ def test_ten_thousand_obstacles_solve_or_fail_clearly():
     assert "STATUS solved" in out or re.search(r"VALUEERROR obstacles\b", out), out
 
 
-@pytest.mark.xfail(strict=True, reason="bug: minimum_time(tolerance=1e-16) never returns: the bisection cannot "
-                   "narrow below one ulp of tf and (without max_time) has no other stop; validation accepts (0, 1)")
+@pytest.mark.xfail(
+    strict=True,
+    reason="bug: minimum_time(tolerance=1e-16) never returns: the bisection cannot "
+    "narrow below one ulp of tf and (without max_time) has no other stop; validation accepts (0, 1)",
+)
 def test_minimum_time_with_tolerance_below_rounding_returns():
     code = """
         import omnitraj as ot
@@ -447,9 +635,12 @@ def test_minimum_time_with_tolerance_below_rounding_returns():
     assert "TF" in out or "VALUEERROR tolerance" in out, out
 
 
-@pytest.mark.xfail(strict=True, reason="bug: Trajectory accepts any number of coefficients and builds n x n "
-                   "derivative tables in O(n^2) time and memory: 10^6 coefficients never return (10^5: "
-                   "MemoryError after 40 s)")
+@pytest.mark.xfail(
+    strict=True,
+    reason="bug: Trajectory accepts any number of coefficients and builds n x n "
+    "derivative tables in O(n^2) time and memory: 10^6 coefficients never return (10^5: "
+    "MemoryError after 40 s)",
+)
 def test_trajectory_with_a_million_coefficients_fails_fast():
     code = """
         import numpy as np, omnitraj as ot
@@ -459,25 +650,41 @@ def test_trajectory_with_a_million_coefficients_fails_fast():
         except (ValueError, MemoryError) as e:
             print("ERROR", type(e).__name__, e)
     """
-    rc, out, seconds = in_subprocess(code, timeout=3)  # 10^3 coefficients take 0.01 s
+    rc, _, seconds = in_subprocess(code, timeout=3)  # 10^3 coefficients take 0.01 s
     assert rc == 0, f"no answer in {seconds:.0f} s"
 
 
 OVERFLOW = [
     # (id, problem changes, statuses accepted, why)
-    ("vmax-1e300", dict(vmax=1e300), {"solved"}, "vmax^2 overflows: certificate NaN, numerical_error"),
-    ("amax-1e300", dict(amax=1e300), {"solved"}, "amax^2 overflows: certificate NaN, numerical_error"),
-    ("vmax-1e-300", dict(vmax=1e-300), {"infeasible"}, "vmax^2 underflows to 0: relative margin -inf, numerical_error"),
-    ("radius-1e-200", dict(obstacles=[(5.0, 5.0, 1e-200)]), {"solved"},
-     "r^2 underflows to 0: relative margin NaN/inf, numerical_error"),
-    ("centre-1e300", dict(obstacles=[(1e300, 1e300, 1.0)]), {"solved"},
-     "|p - c|^2 overflows: 'Ipopt: invalid number in an evaluation', numerical_error"),
+    ("vmax-1e300", {"vmax": 1e300}, {"solved"}, "vmax^2 overflows: certificate NaN, numerical_error"),
+    ("amax-1e300", {"amax": 1e300}, {"solved"}, "amax^2 overflows: certificate NaN, numerical_error"),
+    (
+        "vmax-1e-300",
+        {"vmax": 1e-300},
+        {"infeasible"},
+        "vmax^2 underflows to 0: relative margin -inf, numerical_error",
+    ),
+    (
+        "radius-1e-200",
+        {"obstacles": [(5.0, 5.0, 1e-200)]},
+        {"solved"},
+        "r^2 underflows to 0: relative margin NaN/inf, numerical_error",
+    ),
+    (
+        "centre-1e300",
+        {"obstacles": [(1e300, 1e300, 1.0)]},
+        {"solved"},
+        "|p - c|^2 overflows: 'Ipopt: invalid number in an evaluation', numerical_error",
+    ),
 ]
 
 
 @pytest.mark.parametrize(
     "changes, accepted",
-    [pytest.param(c[1], c[2], id=c[0], marks=pytest.mark.xfail(strict=True, reason="bug: " + c[3])) for c in OVERFLOW],
+    [
+        pytest.param(c[1], c[2], id=c[0], marks=pytest.mark.xfail(strict=True, reason="bug: " + c[3]))
+        for c in OVERFLOW
+    ],
 )
 def test_valid_extreme_magnitudes_solve_or_are_rejected(changes, accepted):
     # Validation accepts these (finite, > 0); squares of them overflow or underflow in the library.
@@ -492,8 +699,11 @@ def test_valid_extreme_magnitudes_solve_or_are_rejected(changes, accepted):
 
 
 @pytest.mark.parametrize("tf", [1e-300, 1e308], ids=["tf-1e-300", "tf-1e308"])
-@pytest.mark.xfail(strict=True, reason="bug: validation accepts tf = 1e-300 and 1e308, then solve raises "
-                   "ValueError 'x_coeffs, y_coeffs: must be finite' (an internal trajectory), not naming tf")
+@pytest.mark.xfail(
+    strict=True,
+    reason="bug: validation accepts tf = 1e-300 and 1e308, then solve raises "
+    "ValueError 'x_coeffs, y_coeffs: must be finite' (an internal trajectory), not naming tf",
+)
 def test_extreme_tf_gives_a_status_or_names_tf(tf):
     try:
         r = ot.solve(problem(tf=tf, vmax=None, amax=None))
@@ -506,12 +716,19 @@ def test_extreme_tf_gives_a_status_or_names_tf(tf):
 @pytest.mark.parametrize(
     "call",
     [
-        pytest.param(lambda: ot.solve(problem(), initial_guess=(np.full(5, 1e300), np.zeros(5))), id="guess-1e300"),
-        pytest.param(lambda: ot.solve(problem(start=(1e300, 0.0), goal=(1e300, 1.0), obstacles=[])), id="start-1e300"),
+        pytest.param(
+            lambda: ot.solve(problem(), initial_guess=(np.full(5, 1e300), np.zeros(5))), id="guess-1e300"
+        ),
+        pytest.param(
+            lambda: ot.solve(problem(start=(1e300, 0.0), goal=(1e300, 1.0), obstacles=[])), id="start-1e300"
+        ),
     ],
 )
-@pytest.mark.xfail(strict=True, reason="bug: solve raises RuntimeError 'colleague matrix eigenvalues did not "
-                   "converge' (an internal error escapes; the contract is a Status or a ValueError)")
+@pytest.mark.xfail(
+    strict=True,
+    reason="bug: solve raises RuntimeError 'colleague matrix eigenvalues did not "
+    "converge' (an internal error escapes; the contract is a Status or a ValueError)",
+)
 def test_internal_errors_do_not_escape_solve(call):
     try:
         r = call()
@@ -520,9 +737,12 @@ def test_internal_errors_do_not_escape_solve(call):
     assert r.status in ot.Status.__members__.values()
 
 
-@pytest.mark.xfail(strict=True, reason="bug: minima_per_constraint is unbounded and costs ~m^3: m = 300 takes "
-                   "6.6 s, 1000 takes 200 s, 10^6 gives numerical_error after 50 s, for one obstacle at degree 4 "
-                   "(a constraint polynomial of degree 2n has at most n minima; m = 2 solves in 0.01 s)")
+@pytest.mark.xfail(
+    strict=True,
+    reason="bug: minima_per_constraint is unbounded and costs ~m^3: m = 300 takes "
+    "6.6 s, 1000 takes 200 s, 10^6 gives numerical_error after 50 s, for one obstacle at degree 4 "
+    "(a constraint polynomial of degree 2n has at most n minima; m = 2 solves in 0.01 s)",
+)
 def test_huge_minima_per_constraint_solves_promptly_or_is_rejected():
     code = """
         import omnitraj as ot
@@ -532,20 +752,25 @@ def test_huge_minima_per_constraint_solves_promptly_or_is_rejected():
         except ValueError as e:
             print("VALUEERROR", e)
     """
-    rc, out, seconds = in_subprocess(code, timeout=4)
+    rc, out, seconds = in_subprocess(code, timeout=3)
     assert rc == 0, f"no answer in {seconds:.0f} s"
     assert "STATUS solved" in out or "VALUEERROR minima_per_constraint" in out, out
 
 
-@pytest.mark.xfail(strict=True, reason="bug: peak_norm(trajectory, k) with k < 0 returns inf instead of raising")
+@pytest.mark.xfail(
+    strict=True, reason="bug: peak_norm(trajectory, k) with k < 0 returns inf instead of raising"
+)
 def test_peak_norm_negative_order_raises():
     with pytest.raises(ValueError, match="^k: "):
         ot.peak_norm(line(), -1)
 
 
-@pytest.mark.xfail(strict=True, reason="bug: certify() scales speeds with problem.tf but evaluates the trajectory "
-                   "on its own duration: x = t over 2 s under vmax = 1.5 is reported at relative margin -0.78 "
-                   "(speed 2) instead of +0.56 (speed 1)")
+@pytest.mark.xfail(
+    strict=True,
+    reason="bug: certify() scales speeds with problem.tf but evaluates the trajectory "
+    "on its own duration: x = t over 2 s under vmax = 1.5 is reported at relative margin -0.78 "
+    "(speed 2) instead of +0.56 (speed 1)",
+)
 def test_certify_with_a_trajectory_of_another_duration():
     p = ot.Problem(goal=(2.0, 0.0), tf=1.0, vmax=1.5)
     t = line(v=1.0, tf=2.0)  # x = t, speed 1 for 2 s

@@ -24,7 +24,6 @@ import math
 import numpy as np
 import omnitraj as ot
 import pytest
-
 import reference as ref
 
 POSITION_TOL = 1e-6
@@ -36,14 +35,24 @@ SAMPLES = np.linspace(0.0, 1.0, 101)  # tau = t / tf
 def base_problems():
     paper = ot.paper_scenario(1).problem  # r = 0.1, vmax = 1, amax = 1.5; obstacle 1 is active
     return {
-        "paper1": dict(
-            start=np.array([0.0, 0.0, 0.0, 0.0]), goal=np.array([1.0, 1.0, 0.0, 0.0]), tf=3.0,
-            obstacles=[(o.x, o.y, o.radius) for o in paper.obstacles], vmax=1.0, amax=1.5, degree=4,
-        ),
-        "moving": dict(
-            start=np.array([0.0, 0.0, 0.5, 0.2]), goal=np.array([2.0, 1.0, 0.0, -0.3]), tf=4.0,
-            obstacles=[(1.0, 0.55, 0.25), (1.6, 0.35, 0.15)], vmax=0.8, amax=1.0, degree=7,
-        ),
+        "paper1": {
+            "start": np.array([0.0, 0.0, 0.0, 0.0]),
+            "goal": np.array([1.0, 1.0, 0.0, 0.0]),
+            "tf": 3.0,
+            "obstacles": [(o.x, o.y, o.radius) for o in paper.obstacles],
+            "vmax": 1.0,
+            "amax": 1.5,
+            "degree": 4,
+        },
+        "moving": {
+            "start": np.array([0.0, 0.0, 0.5, 0.2]),
+            "goal": np.array([2.0, 1.0, 0.0, -0.3]),
+            "tf": 4.0,
+            "obstacles": [(1.0, 0.55, 0.25), (1.6, 0.35, 0.15)],
+            "vmax": 0.8,
+            "amax": 1.0,
+            "degree": 7,
+        },
     }
 
 
@@ -51,15 +60,24 @@ def extent(p):
     """The size of the problem's shape (independent of where it is) [m]."""
     s, g = p["start"], p["goal"]
     return max(
-        math.hypot(*(g[:2] - s[:2])), math.hypot(*s[2:]) * p["tf"], math.hypot(*g[2:]) * p["tf"],
+        math.hypot(*(g[:2] - s[:2])),
+        math.hypot(*s[2:]) * p["tf"],
+        math.hypot(*g[2:]) * p["tf"],
         *(2 * o[2] for o in p["obstacles"]),
     )
 
 
 def build(p, Q, R):
     return ot.Problem(
-        start=p["start"], goal=p["goal"], tf=p["tf"], obstacles=p["obstacles"], vmax=p["vmax"], amax=p["amax"],
-        Q=Q, R=R, degree=p["degree"],
+        start=p["start"],
+        goal=p["goal"],
+        tf=p["tf"],
+        obstacles=p["obstacles"],
+        vmax=p["vmax"],
+        amax=p["amax"],
+        Q=Q,
+        R=R,
+        degree=p["degree"],
     )
 
 
@@ -83,7 +101,7 @@ def rotation(angle):
 
 
 def solve(problem):
-    r = ot.solve(problem)
+    r = ot.solve(problem, options=ot.Options(diagnose=False))
     assert r.success, (r.status, r.message, [str(c) for c in r.certificate])
     ref.assert_solution_valid(problem, r.x_coeffs, r.y_coeffs)
     return r
@@ -97,8 +115,10 @@ def states(problem, r):
     return pos, vel
 
 
-def compare(base, transformed, matrix, shift, s=1.0, k=1.0, cost_factor=1.0, Q=np.eye(4), R=np.eye(2)):
+def compare(base, transformed, matrix, shift, s=1.0, k=1.0, cost_factor=1.0, Q=None, R=None):
     """Solves both and checks the transformed solution; returns the errors for the report."""
+    Q = np.eye(4) if Q is None else Q
+    R = np.eye(2) if R is None else R
     p0 = build(base, Q, R)
     D = np.diag([k**-2, k**-2, k**-1, k**-1])
     p1 = build(transformed, D @ Q @ D, R)
@@ -133,7 +153,14 @@ Q_ISOTROPIC = np.array([[0.8, 0, 0.2, 0], [0, 0.8, 0, 0.2], [0.2, 0, 0.5, 0], [0
 )
 def test_translation(name, shift):
     base = base_problems()[name]
-    compare(base, affine(base, np.eye(2), np.array(shift)), np.eye(2), np.array(shift), Q=Q_NO_POSITION, R=R_GENERAL)
+    compare(
+        base,
+        affine(base, np.eye(2), np.array(shift)),
+        np.eye(2),
+        np.array(shift),
+        Q=Q_NO_POSITION,
+        R=R_GENERAL,
+    )
 
 
 @pytest.mark.parametrize("name", ["paper1", "moving"])
@@ -175,8 +202,18 @@ def scale_id(s, k):
 SCALES = [
     pytest.param(s, k, id=scale_id(s, k), marks=[SMALL_COST] if s**2 / k**3 <= 1e-6 else [])
     for s, k in [
-        (1.0, 1.0), (2.0, 1.0), (1.0, 3.0), (0.5, 0.25),
-        (1e-3, 1.0), (1e3, 1.0), (1.0, 1e-2), (1.0, 1e2), (1e-3, 1e-2), (1e3, 1e2), (1e3, 1e-2), (1e-3, 1e2),
+        (1.0, 1.0),
+        (2.0, 1.0),
+        (1.0, 3.0),
+        (0.5, 0.25),
+        (1e-3, 1.0),
+        (1e3, 1.0),
+        (1.0, 1e-2),
+        (1.0, 1e2),
+        (1e-3, 1e-2),
+        (1e3, 1e2),
+        (1e3, 1e-2),
+        (1e-3, 1e2),
     ]
 ]
 
@@ -188,7 +225,9 @@ def test_space_and_time_scaling(name, weights, s, k):
     base = base_problems()[name]
     Q = np.zeros((4, 4)) if weights == "R-only" else Q_ISOTROPIC
     R = np.eye(2) if weights == "R-only" else R_GENERAL
-    compare(base, affine(base, np.eye(2), np.zeros(2), s, k), np.eye(2), np.zeros(2), s, k, s**2 / k**3, Q=Q, R=R)
+    compare(
+        base, affine(base, np.eye(2), np.zeros(2), s, k), np.eye(2), np.zeros(2), s, k, s**2 / k**3, Q=Q, R=R
+    )
 
 
 # --- the certificate alone: a fixed trajectory, the problem transformed ------------------------------
@@ -209,8 +248,14 @@ def test_certificate_is_translation_invariant(offset):
     x, y = r.x_coeffs.copy(), r.y_coeffs.copy()
     x[0] += offset
     y[0] -= offset
-    moved = ot.Problem(start=(offset, -offset), goal=(1 + offset, 1 - offset), tf=p.tf,
-                       obstacles=[(o.x + offset, o.y - offset, o.radius) for o in p.obstacles], vmax=p.vmax, amax=p.amax)
+    moved = ot.Problem(
+        start=(offset, -offset),
+        goal=(1 + offset, 1 - offset),
+        tf=p.tf,
+        obstacles=[(o.x + offset, o.y - offset, o.radius) for o in p.obstacles],
+        vmax=p.vmax,
+        amax=p.amax,
+    )
     c0, c1 = ot.certify(p, r.trajectory), ot.certify(moved, ot.Trajectory(x, y, p.tf))
     for a, b in zip(c0, c1):
         assert b.relative_margin == pytest.approx(a.relative_margin, rel=0, abs=1e-9), (a, b)

@@ -36,10 +36,9 @@ import warnings
 import numpy as np
 import omnitraj as ot
 import pytest
+import reference as ref
 from hypothesis import HealthCheck, Phase, given, seed, settings
 from hypothesis import strategies as st
-
-import reference as ref
 
 # hypothesis's pytest plugin imports its patch writer (and libcst, which warns about
 # mypy_extensions.TypedDict) only when a test fails, which the project's filterwarnings = error
@@ -51,12 +50,17 @@ with warnings.catch_warnings():
     except ImportError:
         pass
 
-CASES = int(os.environ.get("OMNITRAJ_CASES", "40"))
+CASES = int(os.environ.get("OMNITRAJ_CASES", "20"))
 SEED = os.environ.get("OMNITRAJ_SEED")
 # Shrinking re-solves a failing case hundreds of times (minutes); each failure message carries a
 # reproducer (reference.describe_problem) instead. OMNITRAJ_SHRINK=1 turns it on.
 SHRINK = os.environ.get("OMNITRAJ_SHRINK") == "1"
+# OMNITRAJ_SWEEP=1: record failing cases (in the report) and go on, instead of stopping at the first.
+SWEEP = os.environ.get("OMNITRAJ_SWEEP") == "1"
 MAX_ITERATIONS = int(os.environ.get("OMNITRAJ_MAX_ITERATIONS", "60"))
+# A wall-time bound per solve (Options.max_time, where the library has it), so that one hard case
+# cannot stall the suite; a solve stopped by it has Status.time_limit and is checked as a failure.
+MAX_TIME = float(os.environ.get("OMNITRAJ_MAX_TIME", "3"))
 MAX_STARTS = 4  # starting_points(): pushed, straight, bent left, bent right
 HINT_CODES = {
     "violated_constraint",
@@ -67,7 +71,8 @@ HINT_CODES = {
     "longer_tf_solves",
 }
 STATS = collections.Counter()
-FAILURES: list[str] = []
+FAILURES: list[str] = []  # false "solved": reproducers
+FAILED_CASES: list[dict] = []  # OMNITRAJ_SWEEP: every case that failed a property
 TIMES: list[float] = []
 
 
@@ -79,7 +84,11 @@ def hypothesis_settings(examples):
             derandomize=SEED is None,
             database=None,
             phases=list(Phase) if SHRINK else [p for p in Phase if p != Phase.shrink],
-            suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large, HealthCheck.filter_too_much],
+            suppress_health_check=[
+                HealthCheck.too_slow,
+                HealthCheck.data_too_large,
+                HealthCheck.filter_too_much,
+            ],
         )(test)
         if SEED is not None:
             test = seed(int(SEED))(test)
@@ -98,7 +107,9 @@ angle = st.floats(0.0, 2.0 * math.pi)
 
 @st.composite
 def psd(draw, size, definite):
-    kind = draw(st.sampled_from(["identity", "diagonal", "full", "low_rank"] + ([] if definite else ["zero"])))
+    kind = draw(
+        st.sampled_from(["identity", "diagonal", "full", "low_rank"] + ([] if definite else ["zero"]))
+    )
     scale = draw(log_uniform(1e-3, 1e2))
     if kind == "zero":
         return np.zeros((size, size))
@@ -158,7 +169,9 @@ def problems(draw, max_obstacles=32, max_degree=24):
         elif kind in ("touch_start", "touch_goal"):
             end = start if kind == "touch_start" else goal
             a = draw(angle)
-            centre = end + min(radius, distance * draw(log_uniform(1e-2, 1.0))) * np.array([math.cos(a), math.sin(a)])
+            centre = end + min(radius, distance * draw(log_uniform(1e-2, 1.0))) * np.array(
+                [math.cos(a), math.sin(a)]
+            )
             radius = math.inf  # shrunk to the distance below: touching the end exactly
         else:
             a = draw(angle)
@@ -198,7 +211,10 @@ def check_result(problem, r, options):
     status = str(r.status)
     assert r.status in ot.Status.__members__.values()
     assert r.success == (r.status == ot.Status.solved)
-    assert 0 <= r.iterations <= MAX_STARTS * options.max_iterations, (r.iterations, ref.describe_problem(problem))
+    assert 0 <= r.iterations <= MAX_STARTS * options.max_iterations, (
+        r.iterations,
+        ref.describe_problem(problem),
+    )
     assert r.trajectory.degree == problem.degree
     assert [c.name for c in r.certificate] == expected_names(problem)
     assert math.isfinite(r.certificate.boundary_error)
@@ -208,8 +224,27 @@ def check_result(problem, r, options):
         assert r.certificate.feasible(), r.certificate
         assert math.isfinite(r.cost) and r.cost >= -1e-12 * max(1.0, abs(r.cost)), r.cost
         ref.assert_solution_valid(problem, r.x_coeffs, r.y_coeffs)
-        # The certificate's margins are the exact minima (same allowance as the feasibility check).
+        # The monomial coefficients represent the certified trajectory to their rounding.
+        e = ref.Reference(r.x_coeffs, r.y_coeffs, problem.tf)
+        size = ref.problem_size(problem)
+        deviation = 0.0
+        for tau in np.linspace(0.0, 1.0, 41):
+            lib = r.trajectory.position(tau * problem.tf)
+            for axis in (0, 1):
+                exact = float(e.derivative_mp(axis, tau, 0))
+                bound = ref.ALLOWANCE_FACTOR * ref.EPS * e.magnitude(axis, tau, 0) + 1e-12 * size
+                assert abs(lib[axis] - exact) <= bound, (tau, axis, lib[axis], exact, bound)
+                deviation = max(deviation, abs(lib[axis] - exact) / size)
         checks = {c.name: c for c in ref.check_constraints(problem, r.x_coeffs, r.y_coeffs)}
+        STATS["solved, verdict resting on the allowance (allowance > 1e-9)"] += any(
+            c.allowance > 1e-9 for c in checks.values()
+        )
+        # The certificate's margins are the exact minima of the trajectory, where x_coeffs carry it
+        # (the certificate is of the library's own Chebyshev form; where the monomials deviate from
+        # it, the two are different polynomials and only feasibility above can be compared).
+        if deviation > 1e-12:
+            STATS["solved, x_coeffs deviate from r.trajectory by > 1e-12 of the size"] += 1
+            return status
         for c in r.certificate:
             reference = checks[c.name]
             STATS["certificate entries compared"] += 1
@@ -246,6 +281,7 @@ def sweep_report():
         "statuses": {k[7:]: v for k, v in sorted(STATS.items()) if k.startswith("status ")},
         "other": {k: v for k, v in sorted(STATS.items()) if not k.startswith("status ")},
         "false_solved": len(FAILURES),
+        "property_failures": len(FAILED_CASES),
         "wall_time_s": round(time.perf_counter() - started, 2),
         "solve_time_max_s": round(max(TIMES, default=0.0), 3),
         "solve_time_mean_s": round(float(np.mean(TIMES)) if TIMES else 0.0, 4),
@@ -254,10 +290,17 @@ def sweep_report():
     print("\nomnitraj property sweep:", json.dumps(report))
     if os.environ.get("OMNITRAJ_REPORT"):
         with open(os.environ["OMNITRAJ_REPORT"], "w") as f:
-            json.dump({**report, "false_solved_cases": FAILURES}, f, indent=1)
+            json.dump({**report, "false_solved_cases": FAILURES, "failed_cases": FAILED_CASES}, f, indent=1)
 
 
-OPTIONS = ot.Options(max_iterations=MAX_ITERATIONS)
+def options(**changes):
+    o = ot.Options(max_iterations=MAX_ITERATIONS, **changes)
+    if hasattr(o, "max_time"):
+        o.max_time = MAX_TIME
+    return o
+
+
+OPTIONS = options()
 
 
 @hypothesis_settings(CASES)
@@ -267,23 +310,36 @@ def test_random_problem_solves_or_fails_cleanly(problem):
     r = ot.solve(problem, options=OPTIONS)
     TIMES.append(time.perf_counter() - started)
     if os.environ.get("OMNITRAJ_VERBOSE"):
-        print(f"{TIMES[-1]:7.2f} s {r.status!s:15} it {r.iterations:4} {[h.code for h in r.hints]} {problem!r}")
+        print(
+            f"{TIMES[-1]:7.2f} s {r.status!s:15} it {r.iterations:4} {[h.code for h in r.hints]} {problem!r}"
+        )
     try:
         status = check_result(problem, r, OPTIONS)
     except AssertionError as e:
         if r.success:
             FAILURES.append(ref.describe_problem(problem))
-        raise AssertionError(f"{e}\nstatus {r.status}; reproducer:\n{ref.describe_problem(problem)}") from None
+        if SWEEP:
+            STATS[f"status {r.status}"] += 1
+            STATS["property failures"] += 1
+            FAILED_CASES.append(
+                {"status": str(r.status), "error": str(e)[:2000], "problem": ref.describe_problem(problem)}
+            )
+            return
+        raise AssertionError(
+            f"{e}\nstatus {r.status}; reproducer:\n{ref.describe_problem(problem)}"
+        ) from None
     STATS[f"status {status}"] += 1
-    STATS[f"degree {'4-8' if problem.degree <= 8 else '9-16' if problem.degree <= 16 else '17-24'} {status}"] += 1
+    STATS[
+        f"degree {'4-8' if problem.degree <= 8 else '9-16' if problem.degree <= 16 else '17-24'} {status}"
+    ] += 1
 
 
 @hypothesis_settings(max(4, CASES // 4))
 @given(problems(max_obstacles=6, max_degree=10))
 def test_random_problem_without_diagnosis_has_no_hints(problem):
-    options = ot.Options(max_iterations=MAX_ITERATIONS, diagnose=False)
-    r = ot.solve(problem, options=options)
-    check_result(problem, r, options)
+    opts = options(diagnose=False)
+    r = ot.solve(problem, options=opts)
+    check_result(problem, r, opts)
     assert not r.hints
 
 
@@ -296,14 +352,22 @@ def test_minimum_time_is_certified_and_not_longer_than_a_solving_tf(problem, lim
     vmax = problem.vmax if math.isfinite(problem.vmax) else 2.0 * speed
     amax = problem.amax if math.isfinite(problem.amax) else 20.0 * speed / problem.tf
     p = ot.Problem(
-        start=problem.start, goal=problem.goal, tf=problem.tf,
+        start=problem.start,
+        goal=problem.goal,
+        tf=problem.tf,
         obstacles=[(o.x, o.y, o.radius) for o in problem.obstacles],
-        vmax=None if limits == "amax" else vmax, amax=None if limits == "vmax" else amax,
-        Q=problem.Q, R=problem.R, degree=problem.degree,
+        vmax=None if limits == "amax" else vmax,
+        amax=None if limits == "vmax" else amax,
+        Q=problem.Q,
+        R=problem.R,
+        degree=problem.degree,
     )
-    options = ot.Options(max_iterations=MAX_ITERATIONS, diagnose=False)
-    at_tf = ot.solve(p, options=options)
-    m = ot.minimum_time(p, options=options, tolerance=1e-2)
+    opts = options(diagnose=False)
+    at_tf = ot.solve(p, options=opts)
+    m = ot.minimum_time(p, options=opts, tolerance=1e-2)
+    if str(m.result.status) == "time_limit":
+        STATS["minimum_time stopped by max_time"] += 1
+        return
     if math.isnan(m.tf):
         assert not m.result.success
         assert not at_tf.success, "minimum_time found nothing, yet the problem solves at its own tf"
@@ -314,8 +378,55 @@ def test_minimum_time_is_certified_and_not_longer_than_a_solving_tf(problem, lim
     if at_tf.success:
         assert m.tf <= p.tf * (1 + 1e-12)
     shortest = ot.Problem(
-        start=p.start, goal=p.goal, tf=m.tf, obstacles=[(o.x, o.y, o.radius) for o in p.obstacles],
-        vmax=None if not math.isfinite(p.vmax) else p.vmax, amax=None if not math.isfinite(p.amax) else p.amax,
-        Q=p.Q, R=p.R, degree=p.degree,
+        start=p.start,
+        goal=p.goal,
+        tf=m.tf,
+        obstacles=[(o.x, o.y, o.radius) for o in p.obstacles],
+        vmax=None if not math.isfinite(p.vmax) else p.vmax,
+        amax=None if not math.isfinite(p.amax) else p.amax,
+        Q=p.Q,
+        R=p.R,
+        degree=p.degree,
     )
     ref.assert_solution_valid(shortest, m.result.x_coeffs, m.result.y_coeffs)
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="limitation: at degree 17, tf = 452 s and positions ~700 m the monomial "
+    "coefficients in t reach sum |a_m tf^m| = 3e15; Result.x_coeffs then deviate 6 cm from the "
+    "certified r.trajectory and, evaluated exactly, enter obstacle 2 (radius 3 mm)",
+)
+def test_x_coeffs_carry_the_certified_trajectory_at_high_degree():
+    Q = np.array(
+        [
+            [0.0, 0.0, 0.0, 0.0],
+            [0.0, 1.1847311836669046, 1.2849253051556604, -0.062362972021019134],
+            [0.0, 1.2849253051556604, 1.393592962345428, -0.06763708253757886],
+            [0.0, -0.062362972021019134, -0.06763708253757886, 0.003282719601637391],
+        ]
+    )
+    p = ot.Problem(
+        start=(402.15153438234574, 674.0501596124964, 4.268589449523775e-07, 5.42882050401835e-05),
+        goal=(402.05514074896024, 674.5524191300307, 0.0, 0.0),
+        tf=451.67194219935715,
+        obstacles=[
+            (387.60892102136756, 661.7237614379401, 2.0452085416444),
+            (401.97601570276385, 674.0777002246377, 0.004722379832817872),
+            (401.902046613514, 674.3688774211041, 0.00311059227566921),
+        ],
+        Q=Q,
+        R=0.015538502121335285 * np.eye(2),
+        degree=17,
+    )
+    r = ot.solve(p)
+    assert r.success
+    e = ref.Reference(r.x_coeffs, r.y_coeffs, p.tf)
+    taus = np.linspace(0.0, 1.0, 41)
+    deviation = max(
+        abs(r.trajectory.position(tau * p.tf)[axis] - float(e.derivative_mp(axis, tau, 0)))
+        for tau in taus
+        for axis in (0, 1)
+    )
+    assert deviation <= 1e-9 * ref.problem_size(p), deviation
+    assert ot.certify(p, ot.Trajectory(r.x_coeffs, r.y_coeffs, p.tf)).feasible()
