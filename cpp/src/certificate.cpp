@@ -1,4 +1,5 @@
 #include <omnitraj/certificate.hpp>
+#include <omnitraj/chebyshev.hpp>
 #include <omnitraj/extrema.hpp>
 
 #include <algorithm>
@@ -43,12 +44,29 @@ Certificate certify(const Problem& problem, const Trajectory& trajectory) {
   const int n = trajectory.degree();
   IntervalMinimizer minimizer(2 * n);
   Eigen::VectorXd g(2 * n + 1);
-  for (const ConstraintSpec& spec : constraint_specs(problem)) {
+  // The limits are judged on the trajectory's own duration, which is what its speeds follow from.
+  Problem judged = problem;
+  judged.tf = trajectory.duration();
+  for (const ConstraintSpec& spec : constraint_specs(judged)) {
     const int k = spec.order;
     if (k > n) continue;
     auto gk = g.head(2 * (n - k) + 1);
     constraint_polynomial(spec, trajectory.x_chebyshev(k), trajectory.y_chebyshev(k), gk);
-    const Extremum worst = minimizer.minimize(gk);
+    // The expanded g only locates the candidates: its coefficients carry rounding of the size of
+    // |p|^2 (a long path past a small obstacle), so each candidate's margin is evaluated from
+    // p(tau) itself, weight |p^(k)(tau) - c|^2 + offset, whose rounding is relative to the margin.
+    const auto direct = [&](double tau) {
+      const Eigen::Vector2d d(cheb::evaluate(trajectory.x_chebyshev(k), tau) - spec.centre(0),
+                              cheb::evaluate(trajectory.y_chebyshev(k), tau) - spec.centre(1));
+      return spec.weight * d.squaredNorm() + spec.offset;
+    };
+    Extremum worst{direct(0.0), 0.0};
+    if (const double at_one = direct(1.0); at_one < worst.value) worst = {at_one, 1.0};
+    const int count = minimizer.find_critical_points(gk);
+    for (int i = 0; i < count; ++i) {
+      const double tau = minimizer.critical_point(i);
+      if (const double value = direct(tau); value < worst.value) worst = {value, tau};
+    }
     certificate.constraints.push_back(
         {spec.name(), spec.kind, spec.index, worst.value, spec.scale, worst.tau * trajectory.duration()});
   }

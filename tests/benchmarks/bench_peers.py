@@ -22,6 +22,7 @@ Progress goes to stderr; the tables (markdown) go to stdout.
 import argparse
 import datetime
 import hashlib
+import json
 import math
 import multiprocessing
 import os
@@ -256,22 +257,66 @@ def run_cell(case, name, build, repeats, budget, timeout):
     return row
 
 
-def run_all(cases, repeats, budget, timeout):
+class Checkpoint:
+    """Finished cells as JSON lines, so that a run that was stopped can resume (--checkpoint PATH).
+
+    A cell is reused only if it was measured with the same settings and the same omnitraj build, and its
+    worker did not die (a killed worker is measured again)."""
+
+    def __init__(self, path, settings):
+        self.path, self.settings, self.done, self.reused = path, settings, {}, 0
+        if path and os.path.exists(path):
+            with open(path) as handle:
+                for line in handle:
+                    record = json.loads(line)
+                    if record["settings"] == settings and not record["error"].startswith("worker "):
+                        self.done[(record["case"], record["method"])] = record
+
+    def lookup(self, case, method):
+        record = self.done.get((case.label, method))
+        if record is None:
+            return None
+        self.reused += 1
+        verdict = Verdict(**record["verdict"]) if record["verdict"] else None
+        return Row(case, method, record["median"], record["runs"], record["status"], record["cost"],
+                   record["iterations"], verdict, record["error"], timed_out=record["timed_out"])
+
+    def save(self, row):
+        if not self.path:
+            return
+        record = {"settings": self.settings, "case": row.case.label, "method": row.method,
+                  "median": row.median, "runs": row.runs, "status": row.status, "cost": row.cost,
+                  "iterations": row.iterations, "verdict": row.verdict.__dict__ if row.verdict else None,
+                  "error": row.error, "timed_out": row.timed_out}
+        with open(self.path, "a") as handle:
+            handle.write(json.dumps(record) + "\n")
+
+
+def run_all(cases, repeats, budget, timeout, checkpoint):
     rows = []
     for case in cases:
-        case_rows = []
         for name, build in methods():
             began = time.perf_counter()
-            row = run_cell(case, name, build, repeats, budget, timeout)
+            row = checkpoint.lookup(case, name)
+            source = "checkpoint"
+            if row is None:
+                row = run_cell(case, name, build, repeats, budget, timeout)
+                checkpoint.save(row)
+                source = f"{time.perf_counter() - began:.1f} s"
             print(f"  {case.label:32s} {name:20s} {fmt_ms(row.median):>10s} ms x{row.runs:<3d} {row.status}"
-                  f"  ({time.perf_counter() - began:.1f} s)", file=sys.stderr, flush=True)
-            case_rows.append(row)
-        reference = next(r for r in case_rows if r.method == REFERENCE)
-        for row in case_rows:
-            usable = reference.median > 0 and not reference.timed_out
-            row.ratio = row.median / reference.median if usable else math.nan
-        rows += case_rows
+                  f"  ({source})", file=sys.stderr, flush=True)
+            rows.append(row)
+    set_ratios(rows)
     return rows
+
+
+def set_ratios(rows):
+    """ratio = median / omnitraj's median on the same case (nan if omnitraj has no time there)."""
+    references = {r.case.label: r for r in rows if r.method == REFERENCE}
+    for row in rows:
+        reference = references.get(row.case.label)
+        usable = reference is not None and reference.median > 0 and not reference.timed_out
+        row.ratio = row.median / reference.median if usable else math.nan
 
 
 # ---------------------------------------------------------------------------------------------------
@@ -382,11 +427,14 @@ def describe_feasible(row):
     return "yes" if v.feasible else f"NO (worst {fmt_margin(v.worst_margin)} at {v.worst_name})"
 
 
+def build_digest():
+    with open(omnitraj._core.__file__, "rb") as handle:
+        return hashlib.md5(handle.read()).hexdigest()[:12]
+
+
 def module_identity():
     """Which build of omnitraj this process loaded: the extension's path, mtime and md5 (read at start)."""
-    path = omnitraj._core.__file__
-    with open(path, "rb") as handle:
-        digest = hashlib.md5(handle.read()).hexdigest()[:12]
+    path, digest = omnitraj._core.__file__, build_digest()
     mtime = datetime.datetime.fromtimestamp(os.path.getmtime(path)).astimezone().isoformat(timespec="seconds")
     return f"{path} (modified {mtime}, md5 {digest})"
 
@@ -446,6 +494,9 @@ def main():
                         help="seconds after which one method on one problem (build, warm-up and timed solves, "
                              f"run in a child process) is killed and reported as timeout "
                              f"(default {DEFAULT_CELL_TIMEOUT:g}, --quick {QUICK_CELL_TIMEOUT:g})")
+    parser.add_argument("--checkpoint", metavar="PATH",
+                        help="append each finished cell to PATH (JSON lines) and reuse the cells already there "
+                             "(same settings and omnitraj build) to resume a stopped run")
     parser.add_argument("--detail", action="store_true", help="also print every random problem's rows")
     args = parser.parse_args()
     repeats = args.repeats or (5 if args.quick else 20)
@@ -459,9 +510,15 @@ def main():
     started = datetime.datetime.now().astimezone().isoformat(timespec="seconds")
     identity, load_before = module_identity(), load_average()
     cases = build_cases(seeds)
-    rows = run_all(cases, repeats, budget, timeout)
+    settings = {"build": build_digest(), "repeats": repeats, "budget": budget, "timeout": timeout,
+                "ipopt_max_wall_time": IPOPT_MAX_WALL_TIME, "blas_threads": os.environ.get("OPENBLAS_NUM_THREADS")}
+    checkpoint = Checkpoint(args.checkpoint, settings)
+    rows = run_all(cases, repeats, budget, timeout, checkpoint)
 
     print(machine_header(repeats, budget, seeds, identity, load_before, started, timeout))
+    if checkpoint.reused:
+        print(f"- {checkpoint.reused} of {len(rows)} cells reused from {args.checkpoint} (an earlier session, "
+              f"same settings and omnitraj build); the date and load above are this session's")
     print("\n## Paper scenarios (Table I), degrees " + ", ".join(map(str, PAPER_DEGREES)) + "\n")
     print(detail_table([r for r in rows if r.case.group == "paper"]))
     print(f"\n## Random problems, degree {RANDOM_DEGREE}, {seeds} seeds per obstacle count\n")
@@ -471,7 +528,7 @@ def main():
         print(detail_table([r for r in rows if r.case.group.startswith("random")]))
     print("\n## Summary\n")
     print(summary(rows))
-    print(f"\nTotal runtime: {time.perf_counter() - began:.0f} s")
+    print(f"\nTotal runtime: {time.perf_counter() - began:.0f} s" + (" (this session)" if checkpoint.reused else ""))
 
 
 if __name__ == "__main__":

@@ -393,3 +393,24 @@ def test_random_well_scaled_trajectories(degree, tf, seed_, tau0, side, clearanc
     except ValueError:
         return  # the obstacle contains an end: not a certify() case
     check(p, x, y, label=f"degree {degree} tf {tf} seed {seed_}")
+
+
+# accuracy relative to the constraint's own scale ---------------------------------------------------------------
+
+
+@pytest.mark.parametrize("grow", [1e-6, -1e-6], ids=["enters", "clears"])
+def test_small_obstacle_beside_a_long_path(grow):
+    # x = 0.1 + 1234.567 tau, y = 0.2 + 229.6 tau over tf = 1 s; the obstacle touches the line at
+    # tau = 0.4321 from its left, radius grown by `grow` (true relative margin about -2 grow).
+    x = np.array([0.1, 1234.567, 0.0, 0.0, 0.0])
+    y = np.array([0.2, 0.7654321 * 1000.0 * 0.3, 0.0, 0.0, 0.0])
+    tau0, r = 0.4321, 1e-3
+    px, py = P.polyval(tau0, x), P.polyval(tau0, y)
+    n = np.array([-y[1], x[1]]) / math.hypot(x[1], y[1])
+    p = problem_for(x, y, 1.0, obstacles=[(px + r * n[0], py + r * n[1], r * (1 + grow))])
+    truth = ref.check_constraints(p, x, y)[0]
+    assert truth.value == pytest.approx(-2 * grow, rel=1e-3)
+    c = ot.certify(p, ot.Trajectory(x, y, 1.0))
+    # the certificate's own tolerance, relative to r^2: feasibility is decided at 1e-9 of it
+    assert c[0].relative_margin == pytest.approx(truth.value, rel=0, abs=1e-9), (c[0], str(truth))
+    assert c.feasible() == (truth.value >= -1e-9)

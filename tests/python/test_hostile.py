@@ -765,12 +765,6 @@ def test_peak_norm_negative_order_raises():
         ot.peak_norm(line(), -1)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="bug: certify() scales speeds with problem.tf but evaluates the trajectory "
-    "on its own duration: x = t over 2 s under vmax = 1.5 is reported at relative margin -0.78 "
-    "(speed 2) instead of +0.56 (speed 1)",
-)
 def test_certify_with_a_trajectory_of_another_duration():
     p = ot.Problem(goal=(2.0, 0.0), tf=1.0, vmax=1.5)
     t = line(v=1.0, tf=2.0)  # x = t, speed 1 for 2 s

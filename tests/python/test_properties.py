@@ -14,14 +14,23 @@ For every case:
 * success: Certificate.feasible(), and an independent mpmath check of every constraint over
   [0, tf] (relative 1e-9 of r^2, vmax^2, amax^2) and of the eight boundary conditions (1e-9 of
   the problem size), each with the allowance for the rounding of the output coefficients
-  documented in reference.py; the certificate's margins match the reference minima;
+  documented in reference.py; Result.x_coeffs agree with the library's own r.trajectory to
+  their rounding; where they agree to 1e-12 of the problem size, the certificate's margins match
+  the reference minima (1e-9 relative, plus 1e-10 of the margin itself);
 * failure: a certificate with an entry per constraint, and (Options.diagnose, the default) hints
-  well formed, with a "violated_constraint" hint for every violated constraint.
+  well formed, with a "violated_constraint" hint for every violated constraint (a failure may
+  carry no hint at all: the library gives them only where it can show a reason; counted).
 
-Environment: OMNITRAJ_CASES (default 40) examples; OMNITRAJ_SEED (default: derandomized) seeds
-hypothesis; OMNITRAJ_REPORT=path writes the sweep's statistics as JSON there. A long sweep:
+Environment: OMNITRAJ_CASES (default 20) examples of the main test (a quarter and an eighth of
+that for the other two); OMNITRAJ_SEED (default: derandomized) seeds hypothesis;
+OMNITRAJ_MAX_ITERATIONS (60) and OMNITRAJ_MAX_TIME (3 s, Options.max_time) bound each solve;
+OMNITRAJ_REPORT=path writes the statistics as JSON; OMNITRAJ_SWEEP=1 records failing cases and goes
+on instead of stopping at the first; OMNITRAJ_PROGRESS=path logs every case before it is solved
+(a crash leaves its case behind); OMNITRAJ_SHRINK=1 lets hypothesis shrink a failure (slow).
+A long sweep (1000 cases: about 14 minutes):
 
-    OMNITRAJ_CASES=1000 OMNITRAJ_REPORT=/tmp/sweep.json pytest tests/python/test_properties.py -s
+    OMNITRAJ_SWEEP=1 OMNITRAJ_CASES=1000 OMNITRAJ_SEED=20261213 OMNITRAJ_REPORT=/tmp/sweep.json \
+        pytest tests/python/test_properties.py -k cleanly -s
 """
 
 from __future__ import annotations
@@ -74,6 +83,16 @@ STATS = collections.Counter()
 FAILURES: list[str] = []  # false "solved": reproducers
 FAILED_CASES: list[dict] = []  # OMNITRAJ_SWEEP: every case that failed a property
 TIMES: list[float] = []
+
+
+def progress(line):
+    """OMNITRAJ_PROGRESS=path: append a line and sync it (a crash then leaves its case behind)."""
+    path = os.environ.get("OMNITRAJ_PROGRESS")
+    if path:
+        with open(path, "a") as f:
+            f.write(line + "\n")
+            f.flush()
+            os.fsync(f.fileno())
 
 
 def hypothesis_settings(examples):
@@ -223,7 +242,11 @@ def check_result(problem, r, options):
         assert not r.hints
         assert r.certificate.feasible(), r.certificate
         assert math.isfinite(r.cost) and r.cost >= -1e-12 * max(1.0, abs(r.cost)), r.cost
-        ref.assert_solution_valid(problem, r.x_coeffs, r.y_coeffs)
+        try:
+            ref.assert_solution_valid(problem, r.x_coeffs, r.y_coeffs)
+        except AssertionError:  # a false "solved": the trajectory returned violates the problem
+            FAILURES.append(ref.describe_problem(problem))
+            raise
         # The monomial coefficients represent the certified trajectory to their rounding.
         e = ref.Reference(r.x_coeffs, r.y_coeffs, problem.tf)
         size = ref.problem_size(problem)
@@ -306,8 +329,10 @@ OPTIONS = options()
 @hypothesis_settings(CASES)
 @given(problems())
 def test_random_problem_solves_or_fails_cleanly(problem):
+    progress(f"case {len(TIMES) + 1}: {ref.describe_problem(problem)}")
     started = time.perf_counter()
     r = ot.solve(problem, options=OPTIONS)
+    progress(f"  -> {r.status} in {time.perf_counter() - started:.2f} s")
     TIMES.append(time.perf_counter() - started)
     if os.environ.get("OMNITRAJ_VERBOSE"):
         print(
@@ -316,8 +341,6 @@ def test_random_problem_solves_or_fails_cleanly(problem):
     try:
         status = check_result(problem, r, OPTIONS)
     except AssertionError as e:
-        if r.success:
-            FAILURES.append(ref.describe_problem(problem))
         if SWEEP:
             STATS[f"status {r.status}"] += 1
             STATS["property failures"] += 1
