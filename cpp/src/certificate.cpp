@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <stdexcept>
 
 namespace omnitraj {
 
@@ -14,9 +16,13 @@ bool Certificate::feasible(double tolerance) const {
 }
 
 const ConstraintMargin* Certificate::worst() const {
-  const auto it = std::min_element(constraints.begin(), constraints.end(), [](const auto& a, const auto& b) {
-    return a.relative_margin() < b.relative_margin();
-  });
+  // A NaN margin (no proof either way) ranks below every number.
+  const auto key = [](const ConstraintMargin& c) {
+    const double m = c.relative_margin();
+    return std::isnan(m) ? -std::numeric_limits<double>::infinity() : m;
+  };
+  const auto it = std::min_element(constraints.begin(), constraints.end(),
+                                   [&](const auto& a, const auto& b) { return key(a) < key(b); });
   return it == constraints.end() ? nullptr : &*it;
 }
 
@@ -49,7 +55,10 @@ Certificate certify(const Problem& problem, const Trajectory& trajectory) {
   judged.tf = trajectory.duration();
   for (const ConstraintSpec& spec : constraint_specs(judged)) {
     const int k = spec.order;
-    if (k > n) continue;
+    if (k > n) {  // the derivative vanishes: the constraint is the constant offset
+      certificate.constraints.push_back({spec.name(), spec.kind, spec.index, spec.offset, spec.scale, 0.0});
+      continue;
+    }
     auto gk = g.head(2 * (n - k) + 1);
     constraint_polynomial(spec, trajectory.x_chebyshev(k), trajectory.y_chebyshev(k), gk);
     // The expanded g only locates the candidates: its coefficients carry rounding of the size of
@@ -63,6 +72,7 @@ Certificate certify(const Problem& problem, const Trajectory& trajectory) {
     Extremum worst{direct(0.0), 0.0};
     if (const double at_one = direct(1.0); at_one < worst.value) worst = {at_one, 1.0};
     const int count = minimizer.find_critical_points(gk);
+    if (count < 0) worst = {std::numeric_limits<double>::quiet_NaN(), 0.0};  // no extremum known: no proof
     for (int i = 0; i < count; ++i) {
       const double tau = minimizer.critical_point(i);
       if (const double value = direct(tau); value < worst.value) worst = {value, tau};
@@ -74,6 +84,7 @@ Certificate certify(const Problem& problem, const Trajectory& trajectory) {
 }
 
 double peak_norm(const Trajectory& trajectory, int k) {
+  if (k < 0) throw std::invalid_argument("k: must be >= 0 (the order of the derivative)");
   const int n = trajectory.degree();
   if (k > n) return 0.0;
   ConstraintSpec spec;
@@ -82,7 +93,8 @@ double peak_norm(const Trajectory& trajectory, int k) {
   Eigen::VectorXd g(2 * (n - k) + 1);
   constraint_polynomial(spec, trajectory.x_chebyshev(k), trajectory.y_chebyshev(k), g);
   IntervalMinimizer minimizer(2 * (n - k));
-  return std::sqrt(std::max(0.0, -minimizer.minimize(g).value));
+  const double peak_squared = -minimizer.minimize(g).value;
+  return std::isnan(peak_squared) ? peak_squared : std::sqrt(std::max(0.0, peak_squared));
 }
 
 }  // namespace omnitraj

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace omnitraj::detail {
@@ -23,6 +24,13 @@ bool solves(const Problem& problem, const Options& options, Deadline deadline) {
 
 std::vector<Hint> diagnose(const Problem& problem, const Options& options, const Result& result, Deadline deadline) {
   std::vector<Hint> hints;
+  if (result.status == Status::max_iterations)
+    hints.push_back({"iteration_limit",
+                     "Ipopt reached Options.max_iterations = " + std::to_string(options.max_iterations) +
+                         " in a local solve without converging; raise it or give an initial guess",
+                     double(options.max_iterations)});
+  if (result.status == Status::time_limit)
+    hints.push_back({"time_limit", "stopped at Options.max_time = " + format(options.max_time) + " s", options.max_time});
   for (const ConstraintMargin& c : result.certificate.constraints) {
     if (c.relative_margin() >= -1e-9) continue;
     std::string what = c.name + " violated by " + format(-c.margin) + " (relative " + format(-c.relative_margin()) + ")";
@@ -79,7 +87,7 @@ std::vector<Hint> diagnose(const Problem& problem, const Options& options, const
     if (solves(higher, probe, deadline))
       hints.push_back({"higher_degree_solves", "degree " + std::to_string(higher.degree) + " solves", double(higher.degree)});
   }
-  if (problem.vmax != no_limit || problem.amax != no_limit) {
+  if ((problem.vmax != no_limit || problem.amax != no_limit) && 2.0 * needed_tf <= Problem::max_tf) {
     Problem longer = problem;
     longer.tf = 2.0 * needed_tf;
     const double remaining = std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
@@ -91,6 +99,9 @@ std::vector<Hint> diagnose(const Problem& problem, const Options& options, const
                        shortest.tf});
     }
   }
+  if (hints.empty())
+    hints.push_back({"no_plain_reason", result.message + "; no constraint is violated at the point returned and no probe solves",
+                     std::numeric_limits<double>::quiet_NaN()});
   return hints;
 }
 

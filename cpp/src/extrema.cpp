@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace omnitraj {
@@ -64,6 +65,7 @@ int IntervalMinimizer::find_critical_points(const Eigen::Ref<const Eigen::Vector
   count_ = 0;
   const Eigen::Index degree = p.size() - 1;
   if (degree > max_degree_) throw std::invalid_argument("p: degree exceeds the workspace");
+  if (!p.allFinite()) return -1;
   if (degree < 2) return 0;  // constant or linear: extrema only at the end points
   auto q = derivative_.head(degree);
   cheb::derivative(p, q);
@@ -102,7 +104,7 @@ int IntervalMinimizer::find_critical_points(const Eigen::Ref<const Eigen::Vector
   for (Eigen::Index j = m; j < size_n; ++j) colleague_(j, j) = 4.0;
   balance(colleague_.topLeftCorner(m, m));
   schur_.computeFromHessenberg(colleague_, unused_q_, /*computeU=*/false);
-  if (schur_.info() != Eigen::Success) throw std::runtime_error("colleague matrix eigenvalues did not converge");
+  if (schur_.info() != Eigen::Success) return -1;
   const Eigen::MatrixXd& t = schur_.matrixT();
   for (Eigen::Index j = 0; j < size_n;) {
     if (j + 1 == size_n || t(j + 1, j) == 0.0) {
@@ -132,6 +134,7 @@ Extremum IntervalMinimizer::minimize(const Eigen::Ref<const Eigen::VectorXd>& p)
   const double at_one = cheb::evaluate(p, 1.0);
   if (at_one < best.value) best = {at_one, 1.0};
   const int n = find_critical_points(p);
+  if (n < 0) return {std::numeric_limits<double>::quiet_NaN(), 0.0};
   for (int i = 0; i < n; ++i) {
     const double value = cheb::evaluate(p, critical_(i));
     if (value < best.value) best = {value, critical_(i)};

@@ -19,9 +19,7 @@ bool IpoptAdapter::ensure(const Number* x) {
   const Eigen::Map<const Eigen::VectorXd> z(x, nlp_.num_free());
   // Compared by value, not by Ipopt's new_x flags: the slots are a function of the point alone.
   if (evaluated_ && z == last_x_) return true;
-  try {
-    nlp_.evaluate(z);
-  } catch (const std::exception&) {
+  if (!nlp_.evaluate(z)) {
     evaluated_ = false;
     return false;  // Ipopt treats a failed evaluation by cutting the step
   }
@@ -48,6 +46,17 @@ bool IpoptAdapter::get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, N
     g_l[j] = 0.0;
     g_u[j] = 2e19;
   }
+  return true;
+}
+
+// Ipopt's tolerances are absolute: it sees z in units of the motion's size and the cost in units
+// of its curvature there (ReducedNlp::cost_scale). The slots are relative already.
+bool IpoptAdapter::get_scaling_parameters(Number& obj_scaling, bool& use_x_scaling, Index n, Number* x_scaling,
+                                          bool& use_g_scaling, Index, Number*) {
+  obj_scaling = nlp_.cost_scale();
+  use_x_scaling = true;
+  for (Index i = 0; i < n; ++i) x_scaling[i] = 1.0 / nlp_.length_scale();
+  use_g_scaling = false;
   return true;
 }
 

@@ -63,6 +63,7 @@ Ipopt::IpoptApplication& thread_application(int verbosity) {
     o.SetNumericValue("constr_viol_tol", 1e-10);
     o.SetNumericValue("bound_relax_factor", 0.0);
     o.SetStringValue("mu_strategy", "adaptive");
+    o.SetStringValue("nlp_scaling_method", "user-scaling");
   }
   // The print level is read when the journalist is made, in Initialize; "" reads no options
   // file, so a stray ipopt.opt in the working directory cannot change a solve.
@@ -84,7 +85,11 @@ LocalSolve solve_from(const Problem& problem, const Options& options, ReducedNlp
   // Debian's sequential MUMPS keeps global state and crashes when two threads factorize at once.
   static std::mutex mumps;
   std::unique_lock<std::mutex> lock(mumps, std::defer_lock);
-  if (options.linear_solver == LinearSolver::mumps) {
+  // Measured crossover: below it the dense factorization wins by its lower overhead; above it the
+  // constraint rows' sparsity wins (1000 obstacles: 51 s dense, 0.08 s MUMPS).
+  const bool use_mumps = options.linear_solver == LinearSolver::mumps ||
+                         (options.linear_solver == LinearSolver::automatic && nlp.num_free() + nlp.num_slots() > 64);
+  if (use_mumps) {
     app.Options()->SetStringValue("linear_solver", "mumps");
     lock.lock();
   } else {

@@ -34,15 +34,4 @@ void multiply_add(ConstRef p, ConstRef q, double scale, Eigen::Ref<Eigen::Vector
   }
 }
 
-void shift_unit_to_symmetric(Eigen::Ref<Eigen::VectorXd> c) {
-  // Horner in the ring of polynomials in s: r <- r * (s + 1) / 2 + c_m, from the top down.
-  // After the step for m, r's coefficients occupy c(m .. n-1), so no other storage is needed.
-  const Eigen::Index n = c.size();
-  for (Eigen::Index m = n - 2; m >= 0; --m) {
-    c(m) += 0.5 * c(m + 1);
-    for (Eigen::Index j = m + 1; j < n - 1; ++j) c(j) = 0.5 * (c(j) + c(j + 1));
-    c(n - 1) *= 0.5;
-  }
-}
-
 }  // namespace omnitraj::poly

@@ -5,21 +5,30 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 namespace omnitraj {
 namespace {
 
-void require_finite_state(const Eigen::Vector4d& state, const std::string& field) {
+const std::string max_text = detail::format(Problem::max_magnitude);
+const std::string min_text = detail::format(Problem::min_magnitude);
+
+void require_state(const Eigen::Vector4d& state, const std::string& field) {
   static const char* const names[] = {"x", "y", "vx", "vy"};
-  for (int i = 0; i < 4; ++i)
+  for (int i = 0; i < 4; ++i) {
     if (!std::isfinite(state(i))) throw InvalidInput(field, std::string("must be finite, ") + names[i] + " is " + detail::format(state(i)));
+    if (std::abs(state(i)) > Problem::max_magnitude)
+      throw InvalidInput(field, std::string(names[i]) + " = " + detail::format(state(i)) + " exceeds " + max_text + " in magnitude");
+  }
 }
 
 void require_limit(double limit, const std::string& field) {
   if (std::isnan(limit)) throw InvalidInput(field, "is NaN; leave it out (or +infinity) for no limit");
-  if (!(limit > 0.0)) throw InvalidInput(field, "must be > 0 (got " + detail::format(limit) + "); leave it out for no limit");
+  if (!(limit >= Problem::min_magnitude && limit <= Problem::max_magnitude))
+    throw InvalidInput(field, "must be in [" + min_text + ", " + max_text + "] (got " + detail::format(limit) +
+                                  "); leave it out for no limit");
 }
 
 // Symmetry to rounding level, then the smallest eigenvalue against a tolerance relative to the
@@ -28,6 +37,7 @@ template <int N>
 void require_symmetric(const Eigen::Matrix<double, N, N>& m, const std::string& field, bool definite) {
   if (!m.allFinite()) throw InvalidInput(field, "must be finite");
   const double size = m.cwiseAbs().maxCoeff();
+  if (size > Problem::max_magnitude) throw InvalidInput(field, "entries must be at most " + max_text + " in magnitude");
   if ((m - m.transpose()).cwiseAbs().maxCoeff() > 1e-12 * size) throw InvalidInput(field, "must be symmetric");
   const double lowest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>>(m, Eigen::EigenvaluesOnly).eigenvalues()(0);
   if (definite && !(lowest > 1e-12 * size))
@@ -39,9 +49,11 @@ void require_symmetric(const Eigen::Matrix<double, N, N>& m, const std::string& 
 }  // namespace
 
 void validate(const Problem& p) {
-  require_finite_state(p.start, "start");
-  require_finite_state(p.goal, "goal");
-  if (!std::isfinite(p.tf) || !(p.tf > 0.0)) throw InvalidInput("tf", "must be finite and > 0 (got " + detail::format(p.tf) + ")");
+  require_state(p.start, "start");
+  require_state(p.goal, "goal");
+  if (!(p.tf >= Problem::min_tf && p.tf <= Problem::max_tf))
+    throw InvalidInput("tf", "must be in [" + detail::format(Problem::min_tf) + ", " + detail::format(Problem::max_tf) +
+                                 "] s (got " + detail::format(p.tf) + ")");
   if (p.degree < 4 || p.degree > Problem::max_degree)
     throw InvalidInput("degree", "must be in [4, " + std::to_string(Problem::max_degree) + "] (got " + std::to_string(p.degree) +
                                      "); eight boundary conditions fix four coefficients per axis");
@@ -53,8 +65,10 @@ void validate(const Problem& p) {
     const Obstacle& o = p.obstacles[i];
     const std::string field = "obstacles[" + std::to_string(i) + "]";
     if (!std::isfinite(o.x) || !std::isfinite(o.y)) throw InvalidInput(field, "centre must be finite");
-    if (!std::isfinite(o.radius) || !(o.radius > 0.0))
-      throw InvalidInput(field + ".radius", "must be finite and > 0 (got " + detail::format(o.radius) + ")");
+    if (std::max(std::abs(o.x), std::abs(o.y)) > Problem::max_magnitude)
+      throw InvalidInput(field, "centre exceeds " + max_text + " m in magnitude");
+    if (!(o.radius >= Problem::min_magnitude && o.radius <= Problem::max_magnitude))
+      throw InvalidInput(field + ".radius", "must be in [" + min_text + ", " + max_text + "] m (got " + detail::format(o.radius) + ")");
     for (const auto& [state, name] : {std::pair{&p.start, "start"}, std::pair{&p.goal, "goal"}}) {
       const double clearance = std::hypot((*state)(0) - o.x, (*state)(1) - o.y) - o.radius;
       if (clearance < -1e-12 * o.radius)

@@ -35,7 +35,11 @@ void differentiate(const Eigen::Ref<const Eigen::VectorXd>& c, Eigen::Ref<Eigen:
 }  // namespace
 
 ReducedNlp::ReducedNlp(const Problem& problem, int minima_per_constraint)
-    : n_(problem.degree), nf_(problem.degree - 3), tf_(problem.tf), minima_per_constraint_(minima_per_constraint) {
+    : n_(problem.degree),
+      nf_(problem.degree - 3),
+      tf_(problem.tf),
+      // A constraint polynomial of degree 2n has at most n local minima: more slots stay padding.
+      minima_per_constraint_(std::min(minima_per_constraint, problem.degree)) {
   Eigen::VectorXd bubble_monomial(5);  // tau^2 (1 - tau)^2
   bubble_monomial << 0.0, 0.0, 1.0, -2.0, 1.0;
   const Eigen::VectorXd bubble = cheb::from_monomial(bubble_monomial);
@@ -66,6 +70,11 @@ ReducedNlp::ReducedNlp(const Problem& problem, int minima_per_constraint)
   g_ = A.transpose() * (P * c0);
   c_ = 0.5 * c0.dot(P * c0);
   hz_.resize(2 * nf_);
+
+  const double motion = std::max({(f.head<2>() - s.head<2>()).norm(), s.tail<2>().norm() * tf_, f.tail<2>().norm() * tf_});
+  double largest_radius = 0.0;
+  for (const Obstacle& o : problem.obstacles) largest_radius = std::max(largest_radius, o.radius);
+  length_scale_ = motion > 0.0 ? motion : largest_radius > 0.0 ? largest_radius : 1.0;
 
   specs_ = constraint_specs(problem);
   for (std::size_t j = 0; j < specs_.size(); ++j) {
@@ -154,7 +163,7 @@ void ReducedNlp::cost_gradient(const Eigen::Ref<const Eigen::VectorXd>& z, Eigen
   gradient += g_;
 }
 
-void ReducedNlp::evaluate(const Eigen::Ref<const Eigen::VectorXd>& z) {
+bool ReducedNlp::evaluate(const Eigen::Ref<const Eigen::VectorXd>& z) {
   for (int k = 0; k < 4; ++k) {
     x_[k].noalias() = x_offset_[k] + basis_[k] * z.head(nf_);
     y_[k].noalias() = y_offset_[k] + basis_[k] * z.tail(nf_);
@@ -171,6 +180,7 @@ void ReducedNlp::evaluate(const Eigen::Ref<const Eigen::VectorXd>& z) {
     cheb::derivative(g1, g2);
     IntervalMinimizer& minimizer = minimizers_[k];
     const int count = minimizer.find_critical_points(g);
+    if (count < 0) return false;
     // Strict local minima, plus the lowest critical point if it is a degenerate minimum below
     // both ends: that one decides feasibility even where g_tautau vanishes.
     const double at_ends = std::min(cheb::evaluate(g, 0.0), cheb::evaluate(g, 1.0));
@@ -208,6 +218,7 @@ void ReducedNlp::evaluate(const Eigen::Ref<const Eigen::VectorXd>& z) {
       fill_slot(s, slots_[s].end_tau, 0.0);
     }
   }
+  return values_.allFinite() && jacobian_.allFinite();
 }
 
 void ReducedNlp::fill_slot(int s, double tau, double curvature) {

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <vector>
 
 namespace omnitraj::detail {
@@ -41,9 +42,17 @@ class ReducedNlp {
   double cost(const Eigen::Ref<const Eigen::VectorXd>& z) const;
   void cost_gradient(const Eigen::Ref<const Eigen::VectorXd>& z, Eigen::Ref<Eigen::VectorXd> gradient) const;
   const Eigen::MatrixXd& cost_hessian() const { return H_; }
+  /// The size of the motion [m], translation invariant: the start-goal distance or |v| tf at an
+  /// end, else the largest radius, else 1. The unit of z as Ipopt sees it.
+  double length_scale() const { return length_scale_; }
+  /// 1 / (length_scale^2 H_00): the cost in units in which the curvature of the first basis
+  /// function (the slowest bend of the path) is one, so that Ipopt's absolute tolerances mean the
+  /// same at every scale of space, time and weights, and at every degree.
+  double cost_scale() const { return 1.0 / (length_scale_ * length_scale_ * std::max(H_(0, 0), H_(nf_, nf_))); }
 
-  /// Computes every slot's value, gradient and curvature at z.
-  void evaluate(const Eigen::Ref<const Eigen::VectorXd>& z);
+  /// Computes every slot's value, gradient and curvature at z; false where a constraint
+  /// polynomial's extrema cannot be computed (z too large for double precision).
+  bool evaluate(const Eigen::Ref<const Eigen::VectorXd>& z);
   /// Slot values in distance form (>= 0 is feasible) from the last evaluate().
   const Eigen::VectorXd& slot_values() const { return values_; }
   /// Slot gradients, one row per slot, from the last evaluate().
@@ -72,6 +81,7 @@ class ReducedNlp {
   Eigen::MatrixXd H_;
   Eigen::VectorXd g_;
   double c_ = 0.0;
+  double length_scale_ = 1.0;
   mutable Eigen::VectorXd hz_;          // H z, so that cost() does not allocate
 
   std::vector<ConstraintSpec> specs_;

@@ -22,6 +22,13 @@ void validate(const Options& o, const Problem& p) {
       throw InvalidInput(name, "has " + std::to_string(guess->size()) + " coefficients, more than degree + 1 = " +
                                    std::to_string(p.degree + 1));
     if (!guess->allFinite()) throw InvalidInput(name, "must be finite");
+    // Only a_4.. are used; in normalized time they are a_m tf^m [m]. A bound far above any
+    // path within Problem::max_magnitude keeps the squares in the constraint polynomials finite.
+    double power = std::pow(p.tf, 4);
+    for (Eigen::Index m = 4; m < guess->size(); ++m, power *= p.tf)
+      if (std::abs((*guess)(m)) * power > 1e30)
+        throw InvalidInput(name, "coefficient " + std::to_string(m) + " times tf^" + std::to_string(m) +
+                                     " exceeds 1e30 m: far beyond any path of the problem");
   }
   if (!std::isfinite(o.tolerance) || !(o.tolerance > 0.0))
     throw InvalidInput("tolerance", "must be finite and > 0 (got " + detail::format(o.tolerance) + ")");
@@ -133,15 +140,15 @@ MinimumTime minimum_time(const Problem& problem, const Options& options, double 
   double low = problem.vmax != no_limit ? distance / problem.vmax : 0.0;
   if (problem.amax != no_limit && problem.start.tail<2>().isZero() && problem.goal.tail<2>().isZero())
     low = std::max(low, 2.0 * std::sqrt(distance / problem.amax));
-  double high = std::max(problem.tf, 2.0 * low);
-  for (int doubling = 0;; ++doubling, high *= 2.0) {
+  double high = std::min(std::max(problem.tf, 2.0 * low), Problem::max_tf);
+  for (;; high *= 2.0) {
     detail::LocalSolve s = attempt(high);
     if (s.result.success()) {
       best = std::move(s);
       break;
     }
     low = high;
-    if (doubling == 30 || s.result.status == Status::time_limit) {
+    if (2.0 * high > Problem::max_tf || s.result.status == Status::time_limit) {
       out.tf = std::numeric_limits<double>::quiet_NaN();
       out.result = std::move(s.result);
       out.result.solve_time = seconds_since(started);
@@ -150,6 +157,7 @@ MinimumTime minimum_time(const Problem& problem, const Options& options, double 
   }
   while (high - low > tolerance * high && std::chrono::steady_clock::now() < deadline) {
     const double middle = low > 0.0 ? 0.5 * (low + high) : 0.5 * high;
+    if (!(middle > low && middle < high)) break;  // the bracket is one rounding step wide
     detail::LocalSolve s = attempt(middle);
     if (s.result.success()) {
       high = middle;

@@ -34,6 +34,7 @@ Trajectory::Trajectory(Eigen::VectorXd x_coeffs, Eigen::VectorXd y_coeffs, doubl
 
 Trajectory Trajectory::from_chebyshev(Eigen::VectorXd x_chebyshev, Eigen::VectorXd y_chebyshev, double tf) {
   require(std::isfinite(tf) && tf > 0.0, "tf: must be finite and > 0");
+  require(x_chebyshev.size() <= max_coefficients, "x_chebyshev: at most 1024 coefficients (degree 1023)");
   Eigen::VectorXd x = rescale(cheb::to_monomial(x_chebyshev), 1.0 / tf);
   Eigen::VectorXd y = rescale(cheb::to_monomial(y_chebyshev), 1.0 / tf);
   return Trajectory(std::move(x), std::move(y), std::move(x_chebyshev), std::move(y_chebyshev), tf);
@@ -44,6 +45,7 @@ Trajectory::Trajectory(Eigen::VectorXd x_coeffs, Eigen::VectorXd y_coeffs, Eigen
     : x_(std::move(x_coeffs)), y_(std::move(y_coeffs)), tf_(tf) {
   require(std::isfinite(tf) && tf > 0.0, "tf: must be finite and > 0");
   require(x_.size() > 0 && x_.size() == y_.size(), "y_coeffs: must have as many coefficients as x_coeffs, at least one");
+  require(x_.size() <= max_coefficients, "x_coeffs: at most 1024 coefficients (degree 1023)");
   require(x_.allFinite() && y_.allFinite(), "x_coeffs, y_coeffs: must be finite");
   // Given Chebyshev series are kept as they are: they are what the solver computed with, and a
   // round trip through the monomial form would round them.

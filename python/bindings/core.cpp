@@ -119,6 +119,7 @@ NB_MODULE(_core, m) {
       });
 
   nb::enum_<LinearSolver>(m, "LinearSolver", "The linear solver Ipopt factorizes its KKT systems with.")
+      .value("automatic", LinearSolver::automatic, "Dense up to 64 variables and constraints, MUMPS beyond.")
       .value("dense", LinearSolver::dense, "Dense Bunch-Kaufman behind Ipopt's MA27 interface; reentrant.")
       .value("mumps", LinearSolver::mumps, "Debian Ipopt's MUMPS; solves with it are serialized.");
 

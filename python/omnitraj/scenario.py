@@ -17,7 +17,7 @@ The format (every length in m, speed in m/s, acceleration in m/s^2, time in s)::
       "degree": 4,                           optional, polynomial degree n (eqs. 12-13), default 4
       "options": {                           optional, omnitraj.Options; each key optional
         "tolerance": 1e-8, "max_iterations": 500, "verbosity": 0,
-        "minima_per_constraint": 2, "linear_solver": "dense" or "mumps"
+        "minima_per_constraint": 2, "linear_solver": "automatic", "dense" or "mumps"
       },
       "published": {"x": [a_0, ...], "y": [b_0, ...]}
                                              optional, a reference solution in ascending powers

@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <limits>
 #include <random>
 #include <stdexcept>
 #include <vector>
@@ -204,6 +205,15 @@ void test_degenerate_degrees() {
   }
   CHECK(threw);
   CHECK(minimizer.max_degree() == max_degree);
+
+  // Non-finite coefficients (overflowed squares) have no known extrema: -1 and a NaN minimum,
+  // which no caller can mistake for a margin.
+  for (const double bad : {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()}) {
+    VectorXd p = mono({1.0, -0.6, 1.0, 0.5});
+    p(2) = bad;
+    CHECK(minimizer.find_critical_points(p) == -1);
+    CHECK(std::isnan(minimizer.minimize(p).value));
+  }
 }
 
 void test_minimum_at_end_points() {

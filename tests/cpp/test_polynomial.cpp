@@ -1,4 +1,4 @@
-// omnitraj::poly (monomials: evaluation, derivatives, products, the shift [0, 1] -> [-1, 1]) and
+// omnitraj::poly (monomials: evaluation, derivatives, products) and
 // omnitraj::cheb (Chebyshev series on [0, 1], the basis the library computes in), against
 // hand-computed values and against references computed independently in long double.
 
@@ -114,41 +114,6 @@ void test_hand_computed() {
   // Storage beyond p.size() + q.size() - 1 is left alone.
   poly::multiply_add(p, q, -2.0, out);
   CHECK(out == (VectorXd(4) << 1.0, 1.0, 1.0, 1.0).finished());
-
-  // Shift: p(tau) = tau on [0, 1] is (s + 1) / 2; p = tau^2 is (s^2 + 2s + 1) / 4; 1 + tau^3 - tau.
-  VectorXd s1(2);
-  s1 << 0.0, 1.0;
-  poly::shift_unit_to_symmetric(s1);
-  CHECK(s1 == (VectorXd(2) << 0.5, 0.5).finished());
-  VectorXd s2(3);
-  s2 << 0.0, 0.0, 1.0;
-  poly::shift_unit_to_symmetric(s2);
-  CHECK(s2 == (VectorXd(3) << 0.25, 0.5, 0.25).finished());
-  VectorXd s3(4);
-  s3 << 1.0, -1.0, 0.0, 1.0;  // ((s+1)^3 / 8) - (s+1)/2 + 1 = 5/8 - 1/8 s + 3/8 s^2 + 1/8 s^3
-  poly::shift_unit_to_symmetric(s3);
-  CHECK(s3 == (VectorXd(4) << 0.625, -0.125, 0.375, 0.125).finished());
-  VectorXd s0(1);
-  s0 << 4.0;
-  poly::shift_unit_to_symmetric(s0);
-  CHECK(s0(0) == 4.0);
-}
-
-// tau^m shifts to binomial(m, j) / 2^m: dyadic numbers with at most 53 significant bits for
-// m <= 40, and the shift's additions and halvings of such numbers are exact, so equality is exact.
-void test_shift_monomials_exact() {
-  for (int m = 0; m <= 40; ++m) {
-    VectorXd c = VectorXd::Zero(m + 1);
-    c(m) = 1.0;
-    poly::shift_unit_to_symmetric(c);
-    bool exact = true;
-    double binomial = 1.0;  // binomial(m, j), exact in double for m <= 40
-    for (int j = 0; j <= m; ++j) {
-      exact &= c(j) == std::ldexp(binomial, -m);
-      binomial = binomial * (m - j) / (j + 1);
-    }
-    CHECK(exact);
-  }
 }
 
 void test_random_evaluation() {
@@ -199,26 +164,6 @@ void test_random_multiply_add() {
     CHECK_NEAR(poly::evaluate(added, x), scale * poly::evaluate(p, x) * poly::evaluate(q, x),
                8.0 * (dp + dq + 2) * eps * size + 8.0 * (dp + dq + 2) * eps * magnitude(before, x));
   }
-}
-
-void test_random_shift() {
-  int cases = 0;
-  for (int degree = 0; degree <= 40; ++degree) {
-    for (int trial = 0; trial < 25; ++trial) {
-      const VectorXd c = random_poly(degree);
-      VectorXd shifted = c;
-      poly::shift_unit_to_symmetric(shifted);
-      // On [0, 1] |p| <= sum |c_m| =: S, and the shifted coefficients also sum to at most S in
-      // absolute value (each monomial's sum to exactly 1), so errors are judged relative to S.
-      const double size = c.cwiseAbs().sum();
-      CHECK(shifted.cwiseAbs().sum() <= size * (1.0 + 1e-13));
-      for (int point = 0; point < 8; ++point, ++cases) {
-        const double tau = point == 0 ? 0.0 : point == 1 ? 1.0 : point == 2 ? 0.5 : uniform(0.0, 1.0);
-        CHECK_NEAR(poly::evaluate(c, tau), poly::evaluate(shifted, 2.0 * tau - 1.0), 8.0 * (degree + 1) * eps * size);
-      }
-    }
-  }
-  std::printf("shift: %d point comparisons, degrees 0..40\n", cases);
 }
 
 // ---- Chebyshev series: p(tau) = sum c_k T_k(2 tau - 1) ----
@@ -315,10 +260,8 @@ void test_chebyshev_random() {
 
 int main() {
   test_hand_computed();
-  test_shift_monomials_exact();
   test_random_evaluation();
   test_random_multiply_add();
-  test_random_shift();
   test_chebyshev_hand_computed();
   test_chebyshev_random();
   return check::report();

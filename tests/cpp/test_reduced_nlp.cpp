@@ -23,6 +23,8 @@
 #include <algorithm>
 #include <limits>
 #include <random>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 using Eigen::MatrixXd;
@@ -520,6 +522,40 @@ void test_unconstrained_optimum_every_degree() {
 
 }  // namespace
 
+// Edges of the certificate: a line (degree 1) still lists every constraint, its acceleration
+// limit as the constant amax^2; a trajectory whose squares overflow gets NaN margins, never a proof;
+// a negative derivative order is refused.
+void test_certificate_edges() {
+  Problem p;
+  p.start << 0.0, 0.0, 1.0, 0.0;
+  p.goal << 1.0, 0.0, 1.0, 0.0;
+  p.tf = 1.0;
+  p.obstacles = {{0.5, 0.5, 0.1}};
+  p.vmax = 2.0;
+  p.amax = 3.0;
+  const omnitraj::Trajectory line((VectorXd(2) << 0.0, 1.0).finished(), VectorXd::Zero(2), 1.0);
+  const omnitraj::Certificate c = omnitraj::certify(p, line);
+  CHECK(c.constraints.size() == 3);
+  CHECK_NEAR(c.constraints[0].margin, 0.25 - 0.01, 1e-15);  // closest at x = 0.5
+  CHECK_NEAR(c.constraints[1].margin, 4.0 - 1.0, 1e-15);
+  CHECK(c.constraints[2].margin == 9.0);
+  CHECK(c.feasible());
+
+  const omnitraj::Trajectory huge((VectorXd(5) << 0.0, 0.0, 1e200, -1e200, 1e180).finished(), VectorXd::Zero(5), 1.0);
+  const omnitraj::Certificate h = omnitraj::certify(p, huge);
+  CHECK(!h.feasible());
+  CHECK(std::isnan(h.worst()->relative_margin()));
+  CHECK(std::isnan(omnitraj::peak_norm(huge, 1)));
+
+  bool threw = false;
+  try {
+    omnitraj::peak_norm(line, -1);
+  } catch (const std::invalid_argument& e) {
+    threw = std::string(e.what()).rfind("k: ", 0) == 0;
+  }
+  CHECK(threw);
+}
+
 int main() {
   test_boundary_conditions();
   test_quadrature_rule();
@@ -529,5 +565,6 @@ int main() {
   test_hessian_accumulates();
   test_optimum_and_round_trip();
   test_unconstrained_optimum_every_degree();
+  test_certificate_edges();
   return check::report();
 }

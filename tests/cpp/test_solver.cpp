@@ -458,6 +458,17 @@ void test_validation() {
   problem_case("goal y NaN", [](Problem& p) { p.goal(1) = nan; }, "goal");
   problem_case("obstacle centre NaN", [](Problem& p) { p.obstacles[0].x = nan; }, "obstacles[0]");
   problem_case("obstacle centre inf", [](Problem& p) { p.obstacles[1].y = inf; }, "obstacles[1]");
+  // Finite but beyond the magnitudes whose squares and tf powers stay representable (problem.hpp).
+  problem_case("tf 1e-300", [](Problem& p) { p.tf = 1e-300; }, "tf");
+  problem_case("tf 1e308", [](Problem& p) { p.tf = 1e308; }, "tf");
+  problem_case("start x 1e300", [](Problem& p) { p.start(0) = 1e300; }, "start");
+  problem_case("goal vy -1e10", [](Problem& p) { p.goal(3) = -1e10; }, "goal");
+  problem_case("vmax 1e300", [](Problem& p) { p.vmax = 1e300; }, "vmax");
+  problem_case("amax 1e-300", [](Problem& p) { p.amax = 1e-300; }, "amax");
+  problem_case("radius 1e-200", [](Problem& p) { p.obstacles[0].radius = 1e-200; }, "obstacles[0].radius");
+  problem_case("radius 1e10", [](Problem& p) { p.obstacles[0].radius = 1e10; }, "obstacles[0].radius");
+  problem_case("obstacle centre 1e300", [](Problem& p) { p.obstacles[2].x = 1e300; }, "obstacles[2]");
+  problem_case("R 1e300", [](Problem& p) { p.R *= 1e300; }, "R");
 
   options_case("tolerance = 0", [](Options& o) { o.tolerance = 0.0; }, "tolerance");
   options_case("tolerance < 0", [](Options& o) { o.tolerance = -1e-8; }, "tolerance");
@@ -477,6 +488,11 @@ void test_validation() {
     o.initial_x = VectorXd::Zero(5);
     o.initial_y = VectorXd::Zero(5);
     o.initial_x(4) = nan;
+  }, "initial_x");
+  options_case("initial_x 1e300", [](Options& o) {
+    o.initial_x = VectorXd::Zero(5);
+    o.initial_y = VectorXd::Zero(5);
+    o.initial_x(4) = 1e300;
   }, "initial_x");
   options_case("verbosity 13", [](Options& o) { o.verbosity = 13; }, "verbosity");
   options_case("minima_per_constraint 0", [](Options& o) { o.minima_per_constraint = 0; }, "minima_per_constraint");
@@ -521,6 +537,15 @@ void test_validation() {
   p = base;
   p.start.head<2>() << 0.3, 0.3;  // on obstacle 0's circle, centre (0.3, 0.4), r = 0.1
   accepted("start on a circle", p, none);
+  p = base;
+  p.tf = Problem::max_tf;
+  p.vmax = Problem::min_magnitude;
+  p.amax = Problem::max_magnitude;
+  p.obstacles[0].radius = Problem::min_magnitude;
+  accepted("magnitudes at their bounds", p, none);
+  Options many_minima;
+  many_minima.minima_per_constraint = 1000000;  // more than a degree-2n polynomial has: padding
+  accepted("minima_per_constraint 10^6", base, many_minima);
 
   // solve_many names the problem; paper_scenario rejects unknown numbers.
   std::vector<Problem> many = {base, base};

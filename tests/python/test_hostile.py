@@ -506,15 +506,17 @@ def test_unusual_valid_problem_is_accepted_and_solves(make):
 
 # Valid but extreme: no exception, no crash, a Status; the certificate has an entry per constraint.
 EXTREME = [
-    ("tf-1e200", lambda: ot.solve(problem(tf=1e200, vmax=None, amax=None))),
-    ("Q-1e300", lambda: ot.solve(problem(Q=np.eye(4) * 1e300))),
-    ("R-1e300", lambda: ot.solve(problem(R=np.eye(2) * 1e300))),
+    # At the bounds of the documented magnitudes (Problem: 1e-9..1e9 SI, tf 1e-3..1e6 s).
+    ("tf-1e6", lambda: ot.solve(problem(tf=1e6, vmax=None, amax=None))),
+    ("tf-1e-3", lambda: ot.solve(problem(tf=1e-3, vmax=None, amax=None))),
+    ("Q-1e9", lambda: ot.solve(problem(Q=np.eye(4) * 1e9))),
+    ("R-1e9", lambda: ot.solve(problem(R=np.eye(2) * 1e9))),
     ("R-1e-300", lambda: ot.solve(problem(R=np.eye(2) * 1e-300))),
-    ("start-1e15-from-origin", lambda: ot.solve(problem(start=(1e15, 0.0), goal=(1e15, 1.0), obstacles=[]))),
-    ("goal-1e100-away", lambda: ot.solve(problem(goal=(1e100, 0.0), obstacles=[], vmax=None, amax=None))),
-    ("vmax-1e-100", lambda: ot.solve(problem(vmax=1e-100))),
-    ("radius-1e-100", lambda: ot.solve(problem(obstacles=[(5.0, 5.0, 1e-100)]))),
-    ("centre-1e100", lambda: ot.solve(problem(obstacles=[(1e100, 0.0, 1.0)]))),
+    ("start-1e9-from-origin", lambda: ot.solve(problem(start=(1e9, 0.0), goal=(1e9, 1.0), obstacles=[]))),
+    ("goal-1e9-away", lambda: ot.solve(problem(goal=(1e9, 0.0), obstacles=[], vmax=None, amax=None))),
+    ("vmax-1e-9", lambda: ot.solve(problem(vmax=1e-9))),
+    ("radius-1e-9", lambda: ot.solve(problem(obstacles=[(5.0, 5.0, 1e-9)]))),
+    ("centre-1e9", lambda: ot.solve(problem(obstacles=[(1e9, 0.0, 1.0)]))),
     ("max-iterations-0", lambda: solve_with(max_iterations=0)),
     ("minima-30", lambda: solve_with(minima_per_constraint=30)),
     ("max-degree-1e6-without-auto", lambda: solve_with(max_degree=10**6)),
@@ -615,11 +617,6 @@ def test_ten_thousand_obstacles_solve_or_fail_clearly():
     assert "STATUS solved" in out or re.search(r"VALUEERROR obstacles\b", out), out
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="bug: minimum_time(tolerance=1e-16) never returns: the bisection cannot "
-    "narrow below one ulp of tf and (without max_time) has no other stop; validation accepts (0, 1)",
-)
 def test_minimum_time_with_tolerance_below_rounding_returns():
     code = """
         import omnitraj as ot
@@ -635,12 +632,6 @@ def test_minimum_time_with_tolerance_below_rounding_returns():
     assert "TF" in out or "VALUEERROR tolerance" in out, out
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="bug: Trajectory accepts any number of coefficients and builds n x n "
-    "derivative tables in O(n^2) time and memory: 10^6 coefficients never return (10^5: "
-    "MemoryError after 40 s)",
-)
 def test_trajectory_with_a_million_coefficients_fails_fast():
     code = """
         import numpy as np, omnitraj as ot
@@ -654,95 +645,59 @@ def test_trajectory_with_a_million_coefficients_fails_fast():
     assert rc == 0, f"no answer in {seconds:.0f} s"
 
 
-OVERFLOW = [
-    # (id, problem changes, statuses accepted, why)
-    ("vmax-1e300", {"vmax": 1e300}, {"solved"}, "vmax^2 overflows: certificate NaN, numerical_error"),
-    ("amax-1e300", {"amax": 1e300}, {"solved"}, "amax^2 overflows: certificate NaN, numerical_error"),
-    (
-        "vmax-1e-300",
-        {"vmax": 1e-300},
-        {"infeasible"},
-        "vmax^2 underflows to 0: relative margin -inf, numerical_error",
-    ),
-    (
-        "radius-1e-200",
-        {"obstacles": [(5.0, 5.0, 1e-200)]},
-        {"solved"},
-        "r^2 underflows to 0: relative margin NaN/inf, numerical_error",
-    ),
-    (
-        "centre-1e300",
-        {"obstacles": [(1e300, 1e300, 1.0)]},
-        {"solved"},
-        "|p - c|^2 overflows: 'Ipopt: invalid number in an evaluation', numerical_error",
-    ),
+BEYOND_RANGE = [
+    # Finite and of the right sign, but their squares (or powers of tf) over- or underflow: rejected
+    # by validation, naming the field, where they once came back as numerical_error.
+    ("vmax-1e300", {"vmax": 1e300}, "vmax"),
+    ("amax-1e300", {"amax": 1e300}, "amax"),
+    ("vmax-1e-300", {"vmax": 1e-300}, "vmax"),
+    ("radius-1e-200", {"obstacles": [(5.0, 5.0, 1e-200)]}, "obstacles[0].radius"),
+    ("radius-1e10", {"obstacles": [(5.0, 5.0, 1e10)]}, "obstacles[0].radius"),
+    ("centre-1e300", {"obstacles": [(1e300, 1e300, 1.0)]}, "obstacles[0]"),
+    ("centre-1e10", {"obstacles": [(1e10, 0.0, 1.0)]}, "obstacles[0]"),
+    ("tf-1e-300", {"tf": 1e-300, "vmax": None, "amax": None}, "tf"),
+    ("tf-1e308", {"tf": 1e308, "vmax": None, "amax": None}, "tf"),
+    ("tf-1e200", {"tf": 1e200}, "tf"),
+    ("Q-1e300", {"Q": np.eye(4) * 1e300}, "Q"),
+    ("R-1e300", {"R": np.eye(2) * 1e300}, "R"),
+    ("start-1e15", {"start": (1e15, 0.0), "goal": (1e15, 1.0), "obstacles": []}, "start"),
+    ("goal-1e100", {"goal": (1e100, 0.0), "obstacles": []}, "goal"),
+    ("goal-speed-1e10", {"goal": (1.0, 1.0, 1e10, 0.0)}, "goal"),
 ]
 
 
-@pytest.mark.parametrize(
-    "changes, accepted",
-    [
-        pytest.param(c[1], c[2], id=c[0], marks=pytest.mark.xfail(strict=True, reason="bug: " + c[3]))
-        for c in OVERFLOW
-    ],
-)
-def test_valid_extreme_magnitudes_solve_or_are_rejected(changes, accepted):
-    # Validation accepts these (finite, > 0); squares of them overflow or underflow in the library.
-    # Expected: the plain outcome (a far-away or point obstacle does not matter, a limit of 1e300 is
-    # no limit, vmax = 1e-300 is infeasible), or a ValueError naming the field.
-    try:
-        r = ot.solve(problem(**changes))
-    except ValueError as e:
-        assert str(e).split(":")[0].startswith(tuple(changes)), e
-        return
-    assert str(r.status) in accepted, (r.status, r.message, list(r.certificate))
-
-
-@pytest.mark.parametrize("tf", [1e-300, 1e308], ids=["tf-1e-300", "tf-1e308"])
-@pytest.mark.xfail(
-    strict=True,
-    reason="bug: validation accepts tf = 1e-300 and 1e308, then solve raises "
-    "ValueError 'x_coeffs, y_coeffs: must be finite' (an internal trajectory), not naming tf",
-)
-def test_extreme_tf_gives_a_status_or_names_tf(tf):
-    try:
-        r = ot.solve(problem(tf=tf, vmax=None, amax=None))
-    except ValueError as e:
-        assert str(e).startswith("tf: "), e
-        return
-    assert r.status in ot.Status.__members__.values()
+@pytest.mark.parametrize("changes, field", [pytest.param(c[1], c[2], id=c[0]) for c in BEYOND_RANGE])
+def test_magnitudes_beyond_the_documented_range_name_the_field(changes, field):
+    with pytest.raises(ValueError, match="^" + re.escape(field) + ": "):
+        problem(**changes)
 
 
 @pytest.mark.parametrize(
-    "call",
+    "call, field",
     [
         pytest.param(
-            lambda: ot.solve(problem(), initial_guess=(np.full(5, 1e300), np.zeros(5))), id="guess-1e300"
+            lambda: ot.solve(problem(), initial_guess=(np.full(5, 1e300), np.zeros(5))), "initial_x", id="guess-1e300"
         ),
         pytest.param(
-            lambda: ot.solve(problem(start=(1e300, 0.0), goal=(1e300, 1.0), obstacles=[])), id="start-1e300"
+            lambda: ot.solve(problem(start=(1e300, 0.0), goal=(1e300, 1.0), obstacles=[])), "start", id="start-1e300"
         ),
     ],
 )
-@pytest.mark.xfail(
-    strict=True,
-    reason="bug: solve raises RuntimeError 'colleague matrix eigenvalues did not "
-    "converge' (an internal error escapes; the contract is a Status or a ValueError)",
-)
-def test_internal_errors_do_not_escape_solve(call):
-    try:
-        r = call()
-    except ValueError:
-        return
-    assert r.status in ot.Status.__members__.values()
+def test_inputs_whose_squares_overflow_name_the_field(call, field):
+    # These once let "colleague matrix eigenvalues did not converge" (a RuntimeError) escape.
+    with pytest.raises(ValueError, match="^" + field + ": "):
+        call()
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="bug: minima_per_constraint is unbounded and costs ~m^3: m = 300 takes "
-    "6.6 s, 1000 takes 200 s, 10^6 gives numerical_error after 50 s, for one obstacle at degree 4 "
-    "(a constraint polynomial of degree 2n has at most n minima; m = 2 solves in 0.01 s)",
-)
+def test_certificate_of_an_overflowing_trajectory_proves_nothing():
+    # Squares of 1e200 overflow: no extremum can be computed, the margins are NaN, never feasible.
+    t = ot.Trajectory(np.array([0.0, 0.0, 1e200, -1e200, 1e180]), np.zeros(5), 1.0)
+    c = ot.certify(problem(goal=(1e-200, 0.0), vmax=None, amax=None), t)
+    assert not c.feasible()
+    assert np.isnan(c.worst().relative_margin)
+    assert np.isnan(ot.peak_norm(t, 1))
+
+
 def test_huge_minima_per_constraint_solves_promptly_or_is_rejected():
     code = """
         import omnitraj as ot
@@ -757,9 +712,6 @@ def test_huge_minima_per_constraint_solves_promptly_or_is_rejected():
     assert "STATUS solved" in out or "VALUEERROR minima_per_constraint" in out, out
 
 
-@pytest.mark.xfail(
-    strict=True, reason="bug: peak_norm(trajectory, k) with k < 0 returns inf instead of raising"
-)
 def test_peak_norm_negative_order_raises():
     with pytest.raises(ValueError, match="^k: "):
         ot.peak_norm(line(), -1)

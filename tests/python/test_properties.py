@@ -17,9 +17,10 @@ For every case:
   documented in reference.py; Result.x_coeffs agree with the library's own r.trajectory to
   their rounding; where they agree to 1e-12 of the problem size, the certificate's margins match
   the reference minima (1e-9 relative, plus 1e-10 of the margin itself);
-* failure: a certificate with an entry per constraint, and (Options.diagnose, the default) hints
-  well formed, with a "violated_constraint" hint for every violated constraint (a failure may
-  carry no hint at all: the library gives them only where it can show a reason; counted).
+* failure: a certificate with an entry per constraint, and (Options.diagnose, the default) at
+  least one well-formed hint: a "violated_constraint" hint for every violated constraint, the
+  limit that stopped a max_iterations or time_limit status, and "no_plain_reason" (counted) where
+  nothing else can be shown.
 
 Environment: OMNITRAJ_CASES (default 20) examples of the main test (a quarter and an eighth of
 that for the other two); OMNITRAJ_SEED (default: derandomized) seeds hypothesis;
@@ -78,7 +79,11 @@ HINT_CODES = {
     "rest_to_rest_exceeds_amax",
     "higher_degree_solves",
     "longer_tf_solves",
+    "iteration_limit",
+    "time_limit",
+    "no_plain_reason",
 }
+STATUS_HINTS = {"max_iterations": "iteration_limit", "time_limit": "time_limit"}
 STATS = collections.Counter()
 FAILURES: list[str] = []  # false "solved": reproducers
 FAILED_CASES: list[dict] = []  # OMNITRAJ_SWEEP: every case that failed a property
@@ -290,8 +295,10 @@ def check_result(problem, r, options):
         violated = {c.name for c in r.certificate if not c.relative_margin >= -1e-9}
         hinted = sum(h.code == "violated_constraint" for h in r.hints)
         assert hinted == len(violated), (violated, list(r.hints))
-        STATS["failures with hints"] += bool(r.hints)
-        STATS["failures without hints"] += not r.hints
+        assert r.hints, "a failure without a hint"
+        if status in STATUS_HINTS:
+            assert STATUS_HINTS[status] in {h.code for h in r.hints}, list(r.hints)
+        STATS["failures with only no_plain_reason"] += [h.code for h in r.hints] == ["no_plain_reason"]
     return status
 
 

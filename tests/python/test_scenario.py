@@ -190,7 +190,7 @@ MALFORMED = [
     (("options",), [], "options: must be an object (got a list)"),
     (("options", "max_iterations"), 10.5, "options.max_iterations: must be an integer (got 10.5)"),
     (("options", "tolerance"), "small", 'options.tolerance: must be a number (got "small")'),
-    (("options", "linear_solver"), "ma57", 'options.linear_solver: must be "dense" or "mumps" (got "ma57")'),
+    (("options", "linear_solver"), "ma57", 'options.linear_solver: must be "automatic" or "dense" or "mumps" (got "ma57")'),
     (("published", "y"), DELETE, "published.y: missing (required)"),
     (("published", "x", 2), "a", 'published.x[2]: must be a number (got "a")'),
     (("published", "x"), [], "published.x: must not be empty"),

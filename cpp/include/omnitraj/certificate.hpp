@@ -14,7 +14,8 @@ struct ConstraintMargin {
   std::string name;                                   ///< "obstacle 0", "velocity" or "acceleration"
   ConstraintKind kind = ConstraintKind::obstacle;
   int index = -1;                                     ///< the obstacle's index; -1 for a limit
-  /// min over t of d^2 - r^2 [m^2] (eq. 11), vmax^2 - |v|^2 [m^2/s^2] (eq. 6) or amax^2 - |a|^2 [m^2/s^4] (eq. 7).
+  /// min over t of d^2 - r^2 [m^2] (eq. 11), vmax^2 - |v|^2 [m^2/s^2] (eq. 6) or amax^2 - |a|^2 [m^2/s^4] (eq. 7);
+  /// NaN where the extrema cannot be computed (a trajectory too large for double precision).
   double margin = 0.0;
   double scale = 1.0;                                 ///< r^2, vmax^2 or amax^2, the margin's unit of judgement
   double time = 0.0;                                  ///< where the minimum is taken [s]
@@ -31,7 +32,7 @@ struct Certificate {
 
   /// True when every relative margin is >= -tolerance and the boundary error is <= tolerance.
   bool feasible(double tolerance = 1e-9) const;
-  /// The constraint with the smallest relative margin, or nullptr when there are none.
+  /// The constraint with the smallest relative margin (a NaN one first), or nullptr when there are none.
   const ConstraintMargin* worst() const;
 };
 
@@ -43,7 +44,8 @@ Certificate certify(const Problem& problem, const Trajectory& trajectory);
 /// the start-goal distance [m], at least 1e-300 so that a motionless problem still divides.
 double problem_size(const Problem& problem);
 
-/// max over t in [0, tf] of |d^k/dt^k (x, y)| [m/s^k], exact: k = 1 gives the peak speed.
+/// max over t in [0, tf] of |d^k/dt^k (x, y)| [m/s^k], exact: k = 1 gives the peak speed; k >= 0
+/// (std::invalid_argument otherwise).
 double peak_norm(const Trajectory& trajectory, int k);
 
 }  // namespace omnitraj

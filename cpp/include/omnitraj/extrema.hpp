@@ -24,12 +24,14 @@ class IntervalMinimizer {
   /// Workspace for polynomials of degree <= max_degree (>= 0).
   explicit IntervalMinimizer(int max_degree);
 
-  /// Computes the critical points of p inside [0, 1]; returns how many; read them with
+  /// Computes the critical points of p inside [0, 1]; returns how many, or -1 when p is not
+  /// finite or the eigenvalue iteration fails (no extremum is known then); read them with
   /// critical_point(i) until the next call.
   int find_critical_points(const Eigen::Ref<const Eigen::VectorXd>& p);
   double critical_point(int i) const { return critical_(i); }
 
-  /// min over tau in [0, 1] of p(tau): the smaller of both end points and every critical point.
+  /// min over tau in [0, 1] of p(tau): the smaller of both end points and every critical point;
+  /// value NaN where find_critical_points fails.
   Extremum minimize(const Eigen::Ref<const Eigen::VectorXd>& p);
 
   int max_degree() const { return max_degree_; }

@@ -8,6 +8,7 @@ namespace omnitraj {
 
 /// The linear solver Ipopt factorizes its KKT systems with.
 enum class LinearSolver {
+  automatic,  ///< dense for NLPs of up to 64 variables and constraints, MUMPS beyond (where dense costs O(m^3))
   dense,  ///< dense Bunch-Kaufman (LAPACK) behind Ipopt's MA27 interface: fast on small NLPs, reentrant
   mumps,  ///< Debian Ipopt's MUMPS; not reentrant, so solves with it are serialized process-wide
 };
@@ -39,7 +40,7 @@ struct Options {
   /// How many local minima of each constraint polynomial become NLP constraints, >= 1 (solver.hpp).
   int minima_per_constraint = 2;
   /// Ipopt's linear solver.
-  LinearSolver linear_solver = LinearSolver::dense;
+  LinearSolver linear_solver = LinearSolver::automatic;
   /// Local or global search.
   Search search = Search::local;
   /// Threads for the global search's parallel local solves, >= 0 (0: one per core).

@@ -20,7 +20,4 @@ void derivative(ConstRef c, int k, Eigen::Ref<Eigen::VectorXd> out);
 /// Adds scale * p * q into out, which must hold at least p.size() + q.size() - 1 values.
 void multiply_add(ConstRef p, ConstRef q, double scale, Eigen::Ref<Eigen::VectorXd> out);
 
-/// Rewrites p(tau) on tau in [0, 1] as p((s + 1) / 2) on s in [-1, 1], in place.
-void shift_unit_to_symmetric(Eigen::Ref<Eigen::VectorXd> c);
-
 }  // namespace omnitraj::poly

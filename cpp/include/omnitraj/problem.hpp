@@ -41,6 +41,13 @@ struct Problem {
   /// The largest degree accepted: beyond it, monomials in double precision lose the exactness
   /// the certificate promises (constraint polynomials have degree 2n).
   static constexpr int max_degree = 32;
+  /// The magnitudes accepted, in SI units: positions, velocities, radii, limits and weights at
+  /// most max_magnitude, radii and limits at least min_magnitude, tf in [min_tf, max_tf] [s]. Within
+  /// them, squares and the powers tf^(+-2n) in the NLP stay far from overflow and underflow.
+  static constexpr double max_magnitude = 1e9;
+  static constexpr double min_magnitude = 1e-9;
+  static constexpr double min_tf = 1e-3;
+  static constexpr double max_tf = 1e6;
 };
 
 /// Throws InvalidInput naming the first field out of its domain; returns if the problem is valid.

@@ -13,7 +13,7 @@ namespace omnitraj {
 struct Hint {
   /// A stable identifier: "violated_constraint", "distance_exceeds_vmax_tf",
   /// "endpoint_speed_exceeds_vmax", "rest_to_rest_exceeds_amax", "higher_degree_solves",
-  /// "longer_tf_solves".
+  /// "longer_tf_solves", "iteration_limit", "time_limit"; "no_plain_reason" when none of them applies.
   std::string code;
   /// The reason in words, with its numbers.
   std::string message;

@@ -14,6 +14,9 @@ class Trajectory {
  public:
   Trajectory() = default;
 
+  /// The most coefficients per axis accepted: the derivative tables take O(n^2) memory.
+  static constexpr int max_coefficients = 1024;
+
   /// From coefficients in ascending powers of physical time t [m / s^m] and the duration tf [s].
   Trajectory(Eigen::VectorXd x_coeffs, Eigen::VectorXd y_coeffs, double tf);
 
