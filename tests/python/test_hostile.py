@@ -1,15 +1,15 @@
 """Hostile input to every field of Problem, Options, solve, solve_many, minimum_time, Trajectory and
 the free functions: wrong types, wrong shapes, NaN, +-inf, negative, empty and huge values.
 
-Contract tested: misuse raises ValueError (TypeError for a wrong type) whose message names the
-field, and never crashes; a valid but extreme input returns a Result with a Status. Calls that may
+Contract tested: misuse raises TypeError for a wrong type, ValueError for a wrong shape, size or
+value, and never crashes; a valid but extreme input returns a Result with a Status. Calls that may
 hang or exhaust memory run in a subprocess with a timeout.
 
-Messages: the library's own ValueErrors read "field: reason". Wrong types and shapes of Q, R, the
-setters and Trajectory's arrays are rejected by nanobind before the library sees them, with its
-generic "incompatible function arguments" TypeError, which lists the whole signature (so it does
-contain the field's name, but does not single it out): those are collected as "unhelpful" and
-printed at the end of the module (run with -s to see them).
+Messages: every error reads "field: reason", the library's own ValueErrors and the bindings'
+TypeErrors alike (a missing, unknown or positional argument is named the same way); nanobind's
+generic "incompatible function arguments" message, which lists the whole signature, is a failure.
+Anything numpy.asarray(value, dtype=float) takes from real numbers is accepted wherever an array
+is, in constructors and setters alike (test_array_likes_are_accepted_everywhere).
 """
 
 from __future__ import annotations
@@ -26,8 +26,6 @@ import pytest
 
 NAN, INF = float("nan"), float("inf")
 BASE = {"goal": (1.0, 1.0), "tf": 3.0, "obstacles": [(0.3, 0.4, 0.1)], "vmax": 1.0, "amax": 1.5}
-GENERIC = "incompatible function arguments"
-UNHELPFUL: list[str] = []
 
 
 def problem(**changes):
@@ -50,8 +48,7 @@ def line(x0=0.0, v=1.0, n=2, tf=1.0):
     return ot.Trajectory(c, np.zeros(n), tf)
 
 
-# (id, call, exception, field): the call must raise `exception` (or, for TypeError, ValueError)
-# and name `field`. A ValueError from the library must read "field: ...".
+# (id, call, exception, field): the call must raise `exception` with a message "field: ...".
 MISUSE = [
     # ---- Problem(start=...) and goal ----
     ("start-str", lambda: problem(start="abc"), TypeError, "start"),
@@ -60,7 +57,7 @@ MISUSE = [
     ("start-len3", lambda: problem(start=(0.0, 0.0, 0.0)), ValueError, "start"),
     ("start-len5", lambda: problem(start=(0.0,) * 5), ValueError, "start"),
     ("start-empty", lambda: problem(start=()), ValueError, "start"),
-    ("start-2d", lambda: problem(start=np.zeros((2, 2))), TypeError, "start"),
+    ("start-2d", lambda: problem(start=np.zeros((2, 2))), ValueError, "start"),
     ("start-mixed-types", lambda: problem(start=("a", 0.0)), TypeError, "start"),
     ("start-nan", lambda: problem(start=(NAN, 0.0)), ValueError, "start"),
     ("start-inf", lambda: problem(start=(0.0, 0.0, INF, 0.0)), ValueError, "start"),
@@ -83,11 +80,18 @@ MISUSE = [
     ("obstacles-str", lambda: problem(obstacles="abc"), TypeError, "obstacles"),
     ("obstacles-None", lambda: problem(obstacles=None), TypeError, "obstacles"),
     ("obstacles-dict", lambda: problem(obstacles={"x": 1.0}), TypeError, "obstacles"),
-    ("obstacles-flat", lambda: problem(obstacles=[0.5, 0.5, 0.1]), TypeError, "obstacles"),
+    ("obstacles-flat", lambda: problem(obstacles=[0.5, 0.5, 0.1]), TypeError, "obstacles[0]"),
+    ("obstacles-flat-array", lambda: problem(obstacles=np.array([0.5, 0.5, 0.1])), ValueError, "obstacles"),
     ("obstacles-row-len2", lambda: problem(obstacles=[(0.5, 0.5)]), ValueError, "obstacles[0]"),
     ("obstacles-row-len4", lambda: problem(obstacles=[(0.5, 0.5, 0.1, 1.0)]), ValueError, "obstacles[0]"),
     ("obstacles-row-empty", lambda: problem(obstacles=[()]), ValueError, "obstacles[0]"),
-    ("obstacles-array-3x2", lambda: problem(obstacles=np.zeros((3, 2))), ValueError, "obstacles[0]"),
+    ("obstacles-array-3x2", lambda: problem(obstacles=np.zeros((3, 2))), ValueError, "obstacles"),
+    (
+        "obstacles-object-array",
+        lambda: problem(obstacles=np.array([(0.5, 0.5), (1, 1, 1)], dtype=object)),
+        TypeError,
+        "obstacles",
+    ),
     (
         "obstacles-second-bad",
         lambda: problem(obstacles=[(2, 2, 0.1), (0.5, 0.5)]),
@@ -95,10 +99,10 @@ MISUSE = [
         "obstacles[1]",
     ),
     (
-        "obstacles-Obstacle-objects",
-        lambda: problem(obstacles=[ot.Obstacle(0.5, 0.5, 0.1)]),
+        "obstacles-None-entry",
+        lambda: problem(obstacles=[ot.Obstacle(2, 2, 0.1), None]),
         TypeError,
-        "obstacles",
+        "obstacles[1]",
     ),
     ("obstacle-centre-nan", lambda: problem(obstacles=[(NAN, 0.5, 0.1)]), ValueError, "obstacles[0]"),
     ("obstacle-centre-inf", lambda: problem(obstacles=[(0.5, INF, 0.1)]), ValueError, "obstacles[0]"),
@@ -118,10 +122,12 @@ MISUSE = [
         ValueError,
         "obstacles[1]",
     ),
-    ("obstacle-str-entry", lambda: problem(obstacles=[("a", 0.5, 0.1)]), TypeError, "obstacles"),
+    ("obstacle-str-entry", lambda: problem(obstacles=[("a", 0.5, 0.1)]), TypeError, "obstacles[0]"),
     # ---- vmax, amax ----
     ("vmax-str", lambda: problem(vmax="1"), TypeError, "vmax"),
     ("vmax-dict", lambda: problem(vmax={}), TypeError, "vmax"),
+    ("vmax-bool", lambda: problem(vmax=True), TypeError, "vmax"),
+    ("vmax-array", lambda: problem(vmax=np.ones(2)), TypeError, "vmax"),
     ("vmax-nan", lambda: problem(vmax=NAN), ValueError, "vmax"),
     ("vmax-zero", lambda: problem(vmax=0.0), ValueError, "vmax"),
     ("vmax-negative", lambda: problem(vmax=-1.0), ValueError, "vmax"),
@@ -134,10 +140,10 @@ MISUSE = [
     # ---- Q, R ----
     ("Q-str", lambda: problem(Q="I"), TypeError, "Q"),
     ("Q-dict", lambda: problem(Q={}), TypeError, "Q"),
-    ("Q-3x3", lambda: problem(Q=np.eye(3)), TypeError, "Q"),
-    ("Q-5x5", lambda: problem(Q=np.eye(5)), TypeError, "Q"),
-    ("Q-flat16", lambda: problem(Q=np.ones(16)), TypeError, "Q"),
-    ("Q-nested-list", lambda: problem(Q=np.eye(4).tolist()), TypeError, "Q"),
+    ("Q-3x3", lambda: problem(Q=np.eye(3)), ValueError, "Q"),
+    ("Q-5x5", lambda: problem(Q=np.eye(5)), ValueError, "Q"),
+    ("Q-flat16", lambda: problem(Q=np.ones(16)), ValueError, "Q"),
+    ("Q-ragged", lambda: problem(Q=[[1.0, 0.0], [0.0, 1.0, 0.0]]), ValueError, "Q"),
     ("Q-complex", lambda: problem(Q=np.eye(4, dtype=complex)), TypeError, "Q"),
     ("Q-nan", lambda: problem(Q=np.full((4, 4), NAN)), ValueError, "Q"),
     ("Q-inf", lambda: problem(Q=np.diag([INF, 1.0, 1.0, 1.0])), ValueError, "Q"),
@@ -145,8 +151,8 @@ MISUSE = [
     ("Q-not-psd", lambda: problem(Q=np.diag([1.0, 1.0, 1.0, -0.1])), ValueError, "Q"),
     ("Q-negative", lambda: problem(Q=-np.eye(4)), ValueError, "Q"),
     ("R-str", lambda: problem(R="I"), TypeError, "R"),
-    ("R-1x1", lambda: problem(R=np.eye(1)), TypeError, "R"),
-    ("R-3x3", lambda: problem(R=np.eye(3)), TypeError, "R"),
+    ("R-1x1", lambda: problem(R=np.eye(1)), ValueError, "R"),
+    ("R-3x3", lambda: problem(R=np.eye(3)), ValueError, "R"),
     ("R-nan", lambda: problem(R=np.full((2, 2), NAN)), ValueError, "R"),
     ("R-inf", lambda: problem(R=np.diag([INF, 1.0])), ValueError, "R"),
     ("R-singular", lambda: problem(R=np.diag([1.0, 0.0])), ValueError, "R"),
@@ -159,13 +165,15 @@ MISUSE = [
     ("degree-33", lambda: problem(degree=33), ValueError, "degree"),
     ("degree-1e6", lambda: problem(degree=10**6), ValueError, "degree"),
     ("degree-minus-1", lambda: problem(degree=-1), ValueError, "degree"),
-    ("degree-2**40", lambda: problem(degree=2**40), TypeError, "degree"),
+    ("degree-2**40", lambda: problem(degree=2**40), ValueError, "degree"),
     ("degree-float", lambda: problem(degree=4.5), TypeError, "degree"),
     ("degree-float-integral", lambda: problem(degree=5.0), TypeError, "degree"),
     ("degree-str", lambda: problem(degree="4"), TypeError, "degree"),
     ("degree-None", lambda: problem(degree=None), TypeError, "degree"),
+    ("degree-bool", lambda: problem(degree=True), TypeError, "degree"),
+    ("tf-huge-int", lambda: problem(tf=10**400), ValueError, "tf"),
     ("problem-unknown-keyword", lambda: problem(speed=1.0), TypeError, "speed"),
-    ("problem-positional", lambda: ot.Problem((0, 0), (1, 1), 3.0), TypeError, "goal"),
+    ("problem-positional", lambda: ot.Problem((0, 0), (1, 1), 3.0), TypeError, "start"),
     # ---- Problem fields set after construction: solve() validates again ----
     ("set-tf-negative", lambda: ot.solve(with_attr(problem(), tf=-1.0)), ValueError, "tf"),
     ("set-tf-nan", lambda: ot.solve(with_attr(problem(), tf=NAN)), ValueError, "tf"),
@@ -177,8 +185,12 @@ MISUSE = [
         ValueError,
         "start",
     ),
-    ("set-start-len3", lambda: with_attr(problem(), start=np.zeros(3)), TypeError, "start"),
-    ("set-start-list", lambda: with_attr(problem(), start=[0.0, 0.0, 0.0, 0.0]), TypeError, "start"),
+    ("set-start-len3", lambda: with_attr(problem(), start=np.zeros(3)), ValueError, "start"),
+    ("set-start-str", lambda: with_attr(problem(), start="00"), TypeError, "start"),
+    ("set-tf-str", lambda: with_attr(problem(), tf="3"), TypeError, "tf"),
+    ("set-vmax-str", lambda: with_attr(problem(), vmax="1"), TypeError, "vmax"),
+    ("set-Q-3x3", lambda: with_attr(problem(), Q=np.eye(3)), ValueError, "Q"),
+    ("set-degree-float", lambda: with_attr(problem(), degree=5.0), TypeError, "degree"),
     (
         "set-goal-inf",
         lambda: ot.solve(with_attr(problem(), goal=np.array([1, 1, INF, 0.0]))),
@@ -190,11 +202,12 @@ MISUSE = [
     ("set-amax-zero", lambda: ot.solve(with_attr(problem(), amax=0.0)), ValueError, "amax"),
     ("set-Q-not-psd", lambda: ot.solve(with_attr(problem(), Q=-np.eye(4))), ValueError, "Q"),
     ("set-R-singular", lambda: ot.solve(with_attr(problem(), R=np.zeros((2, 2)))), ValueError, "R"),
+    ("set-obstacles-None", lambda: with_attr(problem(), obstacles=None), TypeError, "obstacles"),
     (
-        "set-obstacles-tuples",
-        lambda: with_attr(problem(), obstacles=[(0.5, 0.5, 0.1)]),
-        TypeError,
-        "obstacles",
+        "set-obstacle-row-len2",
+        lambda: with_attr(problem(), obstacles=[(0.5, 0.5)]),
+        ValueError,
+        "obstacles[0]",
     ),
     (
         "set-obstacle-inside-start",
@@ -209,6 +222,8 @@ MISUSE = [
         "obstacles[0].radius",
     ),
     ("obstacle-ctor-str", lambda: ot.Obstacle("a", 0.0, 1.0), TypeError, "x"),
+    ("obstacle-ctor-None", lambda: ot.Obstacle(0.0, 0.0, None), TypeError, "radius"),
+    ("obstacle-set-str", lambda: with_attr(ot.Obstacle(), y="1"), TypeError, "y"),
     # ---- Options (checked against the problem when solving) ----
     ("options-tolerance-str", lambda: ot.Options(tolerance="x"), TypeError, "tolerance"),
     ("options-tolerance-zero", lambda: solve_with(tolerance=0.0), ValueError, "tolerance"),
@@ -217,7 +232,7 @@ MISUSE = [
     ("options-tolerance-inf", lambda: solve_with(tolerance=INF), ValueError, "tolerance"),
     ("options-max-iterations-negative", lambda: solve_with(max_iterations=-1), ValueError, "max_iterations"),
     ("options-max-iterations-float", lambda: ot.Options(max_iterations=1.5), TypeError, "max_iterations"),
-    ("options-max-iterations-2**31", lambda: ot.Options(max_iterations=2**31), TypeError, "max_iterations"),
+    ("options-max-iterations-2**31", lambda: ot.Options(max_iterations=2**31), ValueError, "max_iterations"),
     ("options-max-iterations-None", lambda: ot.Options(max_iterations=None), TypeError, "max_iterations"),
     ("options-verbosity-13", lambda: solve_with(verbosity=13), ValueError, "verbosity"),
     ("options-verbosity-negative", lambda: solve_with(verbosity=-1), ValueError, "verbosity"),
@@ -230,9 +245,14 @@ MISUSE = [
     ),
     ("options-linear-solver-str", lambda: ot.Options(linear_solver="dense"), TypeError, "linear_solver"),
     ("options-linear-solver-float", lambda: ot.Options(linear_solver=0.5), TypeError, "linear_solver"),
+    ("options-linear-solver-int", lambda: ot.Options(linear_solver=0), TypeError, "linear_solver"),
     ("options-search-str", lambda: ot.Options(search="global"), TypeError, "search"),
     ("options-threads-negative", lambda: solve_with(threads=-1), ValueError, "threads"),
     ("options-auto-degree-str", lambda: ot.Options(auto_degree="yes"), TypeError, "auto_degree"),
+    ("options-auto-degree-int", lambda: ot.Options(auto_degree=1), TypeError, "auto_degree"),
+    ("options-positional", lambda: ot.Options(1e-8), TypeError, "tolerance"),
+    ("options-set-verbosity-str", lambda: with_attr(ot.Options(), verbosity="5"), TypeError, "verbosity"),
+    ("options-set-search-str", lambda: with_attr(ot.Options(), search="global"), TypeError, "search"),
     (
         "options-degree-tolerance-zero",
         lambda: solve_with(degree_tolerance=0.0),
@@ -300,6 +320,12 @@ MISUSE = [
         "initial_y",
     ),
     ("options-initial-x-str", lambda: with_attr(ot.Options(), initial_x="abc"), TypeError, "initial_x"),
+    (
+        "options-initial-x-2d",
+        lambda: with_attr(ot.Options(), initial_x=np.zeros((2, 2))),
+        ValueError,
+        "initial_x",
+    ),
     # ---- solve() ----
     ("solve-problem-str", lambda: ot.solve("problem"), TypeError, "problem"),
     ("solve-problem-None", lambda: ot.solve(None), TypeError, "problem"),
@@ -307,15 +333,15 @@ MISUSE = [
     (
         "solve-guess-one-array",
         lambda: ot.solve(problem(), initial_guess=(np.zeros(5),)),
-        TypeError,
+        ValueError,
         "initial_guess",
     ),
     ("solve-guess-str", lambda: ot.solve(problem(), initial_guess="ab"), TypeError, "initial_guess"),
     (
         "solve-guess-2d",
         lambda: ot.solve(problem(), initial_guess=(np.zeros((5, 1)), np.zeros((5, 1)))),
-        TypeError,
-        "initial_guess",
+        ValueError,
+        "initial_x",
     ),
     (
         "solve-guess-nan",
@@ -338,15 +364,19 @@ MISUSE = [
     ("solve-options-str", lambda: ot.solve(problem(), options="fast"), TypeError, "options"),
     ("solve-search-bad", lambda: ot.solve(problem(), search="Global"), ValueError, "search"),
     ("solve-search-int", lambda: ot.solve(problem(), search=1), TypeError, "search"),
-    # solve(search=...) takes a str, Options.search the enum: the enum here is a wrong type
-    ("solve-search-enum", lambda: ot.solve(problem(), search=ot.Search.local), TypeError, "search"),
     ("solve-degree-bad", lambda: ot.solve(problem(), degree="max"), ValueError, "degree"),
-    ("solve-degree-int", lambda: ot.solve(problem(), degree=5), TypeError, "degree"),
+    ("solve-degree-float", lambda: ot.solve(problem(), degree=5.0), TypeError, "degree"),
+    ("solve-degree-bool", lambda: ot.solve(problem(), degree=True), TypeError, "degree"),
+    ("solve-degree-3", lambda: ot.solve(problem(), degree=3), ValueError, "degree"),
     ("solve-unknown-keyword", lambda: ot.solve(problem(), tolerance=1e-8), TypeError, "tolerance"),
+    ("solve-missing-problem", lambda: ot.solve(), TypeError, "problem"),
+    ("solve-problem-twice", lambda: ot.solve(problem(), problem=problem()), TypeError, "problem"),
+    ("solve-four-positional", lambda: ot.solve(problem(), None, None, "global"), TypeError, "search"),
     # ---- solve_many() ----
     ("solve-many-str", lambda: ot.solve_many("problems"), TypeError, "problems"),
     ("solve-many-None", lambda: ot.solve_many(None), TypeError, "problems"),
-    ("solve-many-None-item", lambda: ot.solve_many([problem(), None]), TypeError, "problems"),
+    ("solve-many-None-item", lambda: ot.solve_many([problem(), None]), TypeError, "problems[1]"),
+    ("solve-many-options-str", lambda: ot.solve_many([problem()], options="x"), TypeError, "options"),
     ("solve-many-threads-negative", lambda: ot.solve_many([problem()], threads=-1), ValueError, "threads"),
     ("solve-many-threads-str", lambda: ot.solve_many([problem()], threads="4"), TypeError, "threads"),
     (
@@ -403,8 +433,8 @@ MISUSE = [
     # ---- Trajectory ----
     ("trajectory-str", lambda: ot.Trajectory("abc", "abc", 1.0), TypeError, "x_coeffs"),
     ("trajectory-None", lambda: ot.Trajectory(None, None, 1.0), TypeError, "x_coeffs"),
-    ("trajectory-list", lambda: ot.Trajectory([0.0, 1.0], [0.0, 1.0], 1.0), TypeError, "x_coeffs"),
-    ("trajectory-2d", lambda: ot.Trajectory(np.zeros((2, 2)), np.zeros((2, 2)), 1.0), TypeError, "x_coeffs"),
+    ("trajectory-2d", lambda: ot.Trajectory(np.zeros((2, 2)), np.zeros((2, 2)), 1.0), ValueError, "x_coeffs"),
+    ("trajectory-y-str", lambda: ot.Trajectory([0.0, 1.0], "ab", 1.0), TypeError, "y_coeffs"),
     (
         "trajectory-length-mismatch",
         lambda: ot.Trajectory(np.zeros(3), np.zeros(4), 1.0),
@@ -430,7 +460,11 @@ MISUSE = [
     ("trajectory-tf-inf", lambda: ot.Trajectory(np.zeros(3), np.zeros(3), INF), ValueError, "tf"),
     ("trajectory-tf-str", lambda: ot.Trajectory(np.zeros(3), np.zeros(3), "1"), TypeError, "tf"),
     ("trajectory-position-str", lambda: line().position("x"), TypeError, "t"),
-    ("trajectory-position-2d", lambda: line().position(np.zeros((2, 2))), TypeError, "t"),
+    ("trajectory-position-2d", lambda: line().position(np.zeros((2, 2))), ValueError, "t"),
+    ("trajectory-velocity-None", lambda: line().velocity(None), TypeError, "t"),
+    ("trajectory-acceleration-bool", lambda: line().acceleration(True), TypeError, "t"),
+    ("certificate-index-str", lambda: ot.certify(problem(), line())["0"], TypeError, "index"),
+    ("certificate-feasible-str", lambda: ot.certify(problem(), line()).feasible("0"), TypeError, "tolerance"),
     # ---- free functions ----
     ("certify-str", lambda: ot.certify(problem(), "trajectory"), TypeError, "trajectory"),
     ("certify-problem-None", lambda: ot.certify(None, line()), TypeError, "problem"),
@@ -450,28 +484,11 @@ if hasattr(ot.Options(), "max_time"):
     ]
 
 
-@pytest.fixture(scope="module", autouse=True)
-def unhelpful_report():
-    yield
-    if UNHELPFUL:
-        print(
-            f"\nomnitraj hostile inputs with nanobind's generic TypeError ({len(UNHELPFUL)}): "
-            + ", ".join(UNHELPFUL)
-        )
-
-
 @pytest.mark.parametrize("call, exception, field", [pytest.param(*c[1:], id=c[0]) for c in MISUSE])
-def test_misuse_raises_naming_the_field(request, call, exception, field):
-    expected = (TypeError, ValueError) if exception is TypeError else exception
-    with pytest.raises(expected) as info:
+def test_misuse_raises_naming_the_field(call, exception, field):
+    with pytest.raises(exception) as info:
         call()
-    message = str(info.value)
-    if isinstance(info.value, ValueError) and not isinstance(info.value, TypeError):
-        assert re.match(rf"^{re.escape(field)}: ", message), message
-    elif GENERIC in message or not re.search(rf"\b{re.escape(field)}\b", message):
-        # A TypeError is the contract for a wrong type; how helpful its message is gets reported.
-        named = re.search(rf"\b{re.escape(field)}\b", message) is not None
-        UNHELPFUL.append(request.node.callspec.id + ("" if named else " (field not named)"))
+    assert re.match(rf"^{re.escape(field)}: ", str(info.value)), str(info.value)
 
 
 # Valid inputs, some unusual: accepted, and a solve returns a status (most solve).
@@ -482,12 +499,23 @@ ACCEPTED = [
     ("obstacles-empty-list", lambda: problem(obstacles=[])),
     ("obstacles-numpy-array", lambda: problem(obstacles=np.array([[0.3, 0.4, 0.1]]))),
     ("obstacles-empty-array", lambda: problem(obstacles=np.zeros((0, 3)))),
+    ("obstacles-Obstacle-objects", lambda: problem(obstacles=[ot.Obstacle(0.3, 0.4, 0.1)])),
+    (
+        "obstacles-mixed",
+        lambda: problem(obstacles=[ot.Obstacle(0.3, 0.4, 0.1), [5, 5, 0.1], np.array([6, 6, 0.1])]),
+    ),
+    ("obstacles-tuple-of-tuples", lambda: problem(obstacles=((0.3, 0.4, 0.1),))),
     ("obstacle-touching-start", lambda: problem(obstacles=[(0.1, 0.0, 0.1)])),
     ("obstacle-touching-goal", lambda: problem(obstacles=[(1.0, 1.2, 0.2)])),
     ("obstacles-identical", lambda: problem(obstacles=[(0.3, 0.4, 0.1)] * 5)),
     ("vmax-inf", lambda: problem(vmax=INF)),
     ("limits-None", lambda: problem(vmax=None, amax=None)),
     ("Q-int-array", lambda: problem(Q=np.eye(4, dtype=int))),
+    ("Q-nested-list", lambda: problem(Q=np.eye(4).tolist())),
+    ("Q-float32", lambda: problem(Q=np.eye(4, dtype=np.float32))),
+    ("R-nested-tuple", lambda: problem(R=((1, 0), (0, 2)))),
+    ("tf-numpy-scalars", lambda: problem(tf=np.float32(3.0), vmax=np.int64(1), amax=np.array(1.5))),
+    ("degree-numpy-int", lambda: problem(degree=np.int64(5))),
     ("Q-fortran-order", lambda: problem(Q=np.asfortranarray(np.diag([1.0, 2.0, 3.0, 4.0])))),
     ("Q-zero", lambda: problem(Q=np.zeros((4, 4)))),
     ("Q-rounding-asymmetry", lambda: problem(Q=np.eye(4) + np.triu(np.full((4, 4), 1e-17), 1))),
@@ -502,6 +530,59 @@ def test_unusual_valid_problem_is_accepted_and_solves(make):
     p = make()
     r = ot.solve(p)
     assert r.success, (r.status, r.message, list(r.certificate))
+
+
+def test_array_likes_are_accepted_everywhere():
+    # A setter converts as the constructor does: lists, tuples, int arrays, 2 or 4 state values.
+    p = problem()
+    p.start, p.goal = (0, 0.5), [1, 1, 0, 0]
+    p.Q, p.R = np.diag([1, 2, 3, 4]).tolist(), ((2, 0), (0, 2))
+    p.obstacles = [(0.3, 0.4, 0.1), ot.Obstacle(5, 5, 0.1)]
+    p.vmax, p.amax, p.tf, p.degree = None, None, 3, np.int32(6)
+    q = ot.Problem(
+        start=(0, 0.5),
+        goal=[1, 1, 0, 0],
+        Q=np.diag([1, 2, 3, 4]).tolist(),
+        R=((2, 0), (0, 2)),
+        obstacles=np.array([[0.3, 0.4, 0.1], [5, 5, 0.1]]),
+        tf=3,
+        degree=6,
+    )
+    assert p.to_json() == q.to_json()
+    np.testing.assert_array_equal(p.start, [0, 0.5, 0, 0])
+    assert p.vmax == p.amax == INF
+    p.obstacles = np.zeros((0, 3))
+    assert p.obstacles == []
+    o = ot.Options()
+    o.initial_x, o.initial_y = [0, 1, 0, 0, 0], (0, 0, 0, 0, 0)
+    np.testing.assert_array_equal(o.initial_x, [0, 1, 0, 0, 0])
+    assert ot.solve(p, options=o).success
+
+
+def test_getters_are_views_that_edit_in_place():
+    p = problem()
+    p.start[0] = 0.5
+    p.Q[0, 0] = 2.0
+    p.obstacles[0].radius = 0.2
+    assert p.start[0] == 0.5 and p.Q[0, 0] == 2.0 and p.obstacles[0].radius == 0.2
+
+
+def test_solve_takes_search_as_str_or_enum_and_a_fixed_degree():
+    p = problem()
+    assert ot.solve(p, search=ot.Search.local).cost == ot.solve(p, search="local").cost
+    r = ot.solve(p, degree=6)
+    assert r.success and r.trajectory.degree == 6 and p.degree == 4  # the problem is not changed
+    assert ot.solve(p, None, None, degree=np.int64(5)).trajectory.degree == 5
+
+
+def test_trajectory_takes_sequences_and_times_of_any_real_type():
+    t = ot.Trajectory([0, 1], (0.0, 2.0), 2)
+    np.testing.assert_array_equal(t.x_coeffs, [0.0, 1.0])
+    for at in (1, 1.0, np.float32(1.0), np.array(1.0)):
+        np.testing.assert_allclose(t.position(at), [1.0, 2.0])
+    np.testing.assert_allclose(t.velocity([0, 1]), [[1.0, 2.0], [1.0, 2.0]])
+    c = ot.certify(ot.Problem(start=(0, 0, 1, 2), goal=(2, 4, 1, 2), tf=2.0, vmax=3.0), t)
+    assert c[-1].name == c[len(c) - 1].name and c.feasible(np.float64(1e-9))
 
 
 # Valid but extreme: no exception, no crash, a Status; the certificate has an entry per constraint.

@@ -1,0 +1,256 @@
+// Python values to the library's types. Every error names the field in the library's own form,
+// "field: reason": a TypeError for a wrong type, a ValueError (InvalidInput) for a wrong shape or
+// size. Values themselves (finite, positive, ...) are the library's validate() to judge.
+#pragma once
+
+#include <omnitraj/omnitraj.hpp>
+
+#include <nanobind/eigen/dense.h>
+#include <nanobind/nanobind.h>
+#include <nanobind/stl/string.h>
+#include <nanobind/stl/vector.h>
+
+#include <climits>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace omnitraj::python {
+
+namespace nb = nanobind;
+
+[[noreturn]] inline void type_error(const std::string& field, const std::string& reason) {
+  throw nb::type_error((field + ": " + reason).c_str());
+}
+
+/// The type of a value as a user would name it: "str", "None", "numpy.ndarray", "omnitraj.Problem".
+inline std::string type_of(nb::handle value) {
+  if (value.is_none()) return "None";
+  const std::string module = nb::cast<std::string>(value.type().attr("__module__"));
+  const std::string name = nb::cast<std::string>(value.type().attr("__qualname__"));
+  if (module == "builtins") return name;
+  return (module.rfind("omnitraj.", 0) == 0 ? "omnitraj" : module) + "." + name;
+}
+
+inline nb::module_ numpy() { return nb::module_::import_("numpy"); }
+
+// Python's bool and numpy's: both have __index__, yet True is no degree and no tolerance.
+inline bool is_bool(nb::handle value) {
+  return PyBool_Check(value.ptr()) || nb::isinstance(value, numpy().attr("bool_"));
+}
+
+// "1 value", "3 values".
+inline std::string how_many(std::size_t n) { return std::to_string(n) + (n == 1 ? " value" : " values"); }
+
+inline bool is_str(nb::handle value) { return PyUnicode_Check(value.ptr()) || PyBytes_Check(value.ptr()); }
+
+inline std::vector<std::size_t> shape(nb::handle array) {
+  return nb::cast<std::vector<std::size_t>>(array.attr("shape"));
+}
+
+inline std::size_t ndim(nb::handle array) { return shape(array).size(); }
+
+inline std::string shape_of(nb::handle array) { return nb::repr(array.attr("shape")).c_str(); }
+
+/// value as a float64 numpy array, as numpy.asarray(value, dtype=float) makes it, but only from
+/// real numbers (bool, int, float): strings and complex numbers, which numpy would parse or
+/// truncate, are a TypeError that says what `expected` was.
+inline nb::object real_array(nb::handle value, const std::string& field, const std::string& expected) {
+  nb::object array;
+  try {
+    array = numpy().attr("asarray")(value);
+  } catch (nb::python_error& e) {
+    if (e.matches(PyExc_ValueError)) throw InvalidInput(field, "expected " + expected + ", got a ragged sequence");
+    if (!e.matches(PyExc_TypeError)) throw;
+    type_error(field, "expected " + expected + ", got " + type_of(value));
+  }
+  const std::string kind = nb::cast<std::string>(array.attr("dtype").attr("kind"));
+  if (kind.find_first_of("biuf") == std::string::npos) {
+    std::string got = type_of(value);
+    if (nb::isinstance(value, numpy().attr("ndarray")))
+      got = "an array of " + nb::cast<std::string>(array.attr("dtype").attr("name"));
+    else if (ndim(array) > 0)
+      got += kind == "c" ? " with complex numbers" : kind == "U" || kind == "S" ? " with strings" : " with non-numbers";
+    type_error(field, "expected " + expected + ", got " + got);
+  }
+  return numpy().attr("asarray")(array, nb::arg("dtype") = "float64");
+}
+
+/// A real number: int, float or a numpy scalar or 0-d array of them; not bool.
+inline double to_float(nb::handle value, const std::string& field) {
+  if (PyFloat_Check(value.ptr())) return PyFloat_AS_DOUBLE(value.ptr());
+  if (PyLong_Check(value.ptr()) && !PyBool_Check(value.ptr())) {
+    const double result = PyLong_AsDouble(value.ptr());
+    if (result == -1.0 && PyErr_Occurred()) {
+      PyErr_Clear();
+      throw InvalidInput(field, "too large for a float");
+    }
+    return result;
+  }
+  if (is_bool(value) || is_str(value)) type_error(field, "expected a float, got " + type_of(value));
+  const nb::object array = real_array(value, field, "a float");
+  if (ndim(array) != 0) type_error(field, "expected a float, got an array of shape " + shape_of(array));
+  return nb::cast<double>(array.attr("item")());
+}
+
+/// A limit [unit of the field]: a float, or None for no limit.
+inline double to_limit(nb::handle value, const std::string& field) {
+  return value.is_none() ? no_limit : to_float(value, field);
+}
+
+/// An int that fits in a C int: Python's or numpy's, not bool and not a float, even 5.0.
+inline int to_int(nb::handle value, const std::string& field) {
+  if (is_bool(value) || !PyIndex_Check(value.ptr())) type_error(field, "expected an int, got " + type_of(value));
+  const nb::object index = nb::steal(PyNumber_Index(value.ptr()));
+  if (!index.is_valid()) {  // a float array, whose __index__ refuses
+    PyErr_Clear();
+    type_error(field, "expected an int, got " + type_of(value));
+  }
+  int overflow = 0;
+  const long long result = PyLong_AsLongLongAndOverflow(index.ptr(), &overflow);
+  if (overflow != 0 || result < INT_MIN || result > INT_MAX)
+    throw InvalidInput(field, std::string(nb::repr(index).c_str()) + " is out of range of a 32-bit int");
+  return static_cast<int>(result);
+}
+
+/// True or False, Python's or numpy's; not 0, 1 or a string.
+inline bool to_bool(nb::handle value, const std::string& field) {
+  if (!is_bool(value)) type_error(field, "expected a bool, got " + type_of(value));
+  return PyObject_IsTrue(value.ptr()) == 1;
+}
+
+/// A member of the bound enum E, exactly: no conversion from int or str.
+template <class E>
+E to_enum(nb::handle value, const std::string& field) {
+  E result{};
+  if (!nb::try_cast<E>(value, result, false))
+    type_error(field, "expected an omnitraj." + nb::cast<std::string>(nb::type<E>().attr("__name__")) + ", got " +
+                          type_of(value));
+  return result;
+}
+
+/// The instance of the bound class T that value is, not a copy.
+template <class T>
+T& to_instance(nb::handle value, const std::string& field) {
+  if (!nb::isinstance<T>(value))
+    type_error(field, "expected an omnitraj." + nb::cast<std::string>(nb::type<T>().attr("__name__")) + ", got " +
+                          type_of(value));
+  return nb::cast<T&>(value);
+}
+
+/// A 1-D array of floats of any length; `expected` says what it stands for in type errors.
+inline Eigen::VectorXd to_vector(nb::handle value, const std::string& field, const std::string& expected) {
+  const nb::object array = real_array(value, field, expected);
+  if (ndim(array) == 0) type_error(field, "expected " + expected + ", got " + type_of(value));
+  if (ndim(array) != 1) throw InvalidInput(field, "expected a 1-D array, got shape " + shape_of(array));
+  return nb::cast<Eigen::VectorXd>(array);
+}
+
+inline Eigen::VectorXd to_vector(nb::handle value, const std::string& field) {
+  return to_vector(value, field, "a 1-D array of floats");
+}
+
+/// (x, y, vx, vy) [m, m/s], or (x, y) for a state at rest.
+inline Eigen::Vector4d to_state(nb::handle value, const std::string& field) {
+  const Eigen::VectorXd values = to_vector(value, field, "(x, y, vx, vy) or (x, y) as floats");
+  if (values.size() != 2 && values.size() != 4)
+    throw InvalidInput(field, "expected (x, y, vx, vy) or (x, y), got " + how_many(values.size()));
+  Eigen::Vector4d state = Eigen::Vector4d::Zero();
+  state.head(values.size()) = values;
+  return state;
+}
+
+/// An n x n array of floats (nested lists too).
+template <int n>
+Eigen::Matrix<double, n, n> to_square(nb::handle value, const std::string& field) {
+  const std::string size = std::to_string(n);
+  const nb::object array = real_array(value, field, "a " + size + "x" + size + " array of floats");
+  if (ndim(array) == 0)
+    type_error(field, "expected a " + size + "x" + size + " array of floats, got " + type_of(value));
+  if (shape(array) != std::vector<std::size_t>{std::size_t{n}, std::size_t{n}})
+    throw InvalidInput(field, "expected shape (" + size + ", " + size + "), got " + shape_of(array));
+  return nb::cast<Eigen::Matrix<double, n, n>>(array);
+}
+
+/// Obstacles from a list of Obstacle or (x, y, radius) [m], mixed as it may be, or an (m, 3) array.
+inline std::vector<Obstacle> to_obstacles(nb::handle value, const std::string& field) {
+  std::vector<Obstacle> obstacles;
+  if (PyList_Check(value.ptr()) || PyTuple_Check(value.ptr())) {
+    for (std::size_t i = 0; i < nb::len(value); ++i) {
+      const nb::object row = value[i];
+      const std::string item = field + "[" + std::to_string(i) + "]";
+      if (nb::isinstance<Obstacle>(row)) {
+        obstacles.push_back(nb::cast<Obstacle>(row));
+        continue;
+      }
+      const Eigen::VectorXd v = to_vector(row, item, "(x, y, radius) as floats or an omnitraj.Obstacle");
+      if (v.size() != 3)
+        throw InvalidInput(item, "expected (x, y, radius), got " + how_many(v.size()));
+      obstacles.push_back({v(0), v(1), v(2)});
+    }
+    return obstacles;
+  }
+  const nb::object array = real_array(value, field, "a list of (x, y, radius) or an (m, 3) array");
+  if (ndim(array) == 0)
+    type_error(field, "expected a list of (x, y, radius) or an (m, 3) array, got " + type_of(value));
+  const std::vector<std::size_t> dims = shape(array);
+  if (dims.size() != 2 || dims[1] != 3)
+    throw InvalidInput(field, "expected shape (m, 3), got " + shape_of(array));
+  const auto rows = nb::cast<Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>(array);
+  for (Eigen::Index i = 0; i < rows.rows(); ++i) obstacles.push_back({rows(i, 0), rows(i, 1), rows(i, 2)});
+  return obstacles;
+}
+
+/// The arguments of a call by name; the first `positional` of `names` (fewer than all) may also
+/// come by position.
+/// Too many positional arguments, an unknown keyword or a missing required argument is a
+/// TypeError naming the argument, like a wrong type.
+class Arguments {
+ public:
+  Arguments(std::string function, std::vector<const char*> names, std::size_t positional, const nb::args& args,
+            const nb::kwargs& kwargs)
+      : function_(std::move(function)), names_(std::move(names)), values_(names_.size()) {
+    if (args.size() > positional)
+      type_error(names_[positional], "must be given by keyword: " + function_ + "() takes " +
+                                         (positional ? std::to_string(positional) : std::string("no")) +
+                                         " positional arguments, got " + std::to_string(args.size()));
+    for (std::size_t i = 0; i < args.size(); ++i) values_[i] = args[i];
+    for (const auto& [key, value] : kwargs) {
+      const std::string name = nb::cast<std::string>(key);
+      const std::size_t i = index(name);
+      if (i == names_.size())
+        type_error(name, "unexpected keyword argument of " + function_ + "(); it takes " + list());
+      if (values_[i].is_valid()) type_error(name, "given twice, by position and by keyword");
+      values_[i] = value;
+    }
+  }
+
+  /// The argument `name`, or an invalid handle where it is not given.
+  nb::handle get(const char* name) const { return values_[index(name)]; }
+
+  /// The argument `name`, which must be given.
+  nb::handle required(const char* name) const {
+    const nb::handle value = get(name);
+    if (!value.is_valid()) type_error(name, "missing, a required argument of " + function_ + "()");
+    return value;
+  }
+
+ private:
+  std::size_t index(const std::string& name) const {
+    std::size_t i = 0;
+    while (i < names_.size() && name != names_[i]) ++i;
+    return i;
+  }
+
+  std::string list() const {
+    std::string out;
+    for (const char* name : names_) out += (out.empty() ? "" : ", ") + std::string(name);
+    return out;
+  }
+
+  std::string function_;
+  std::vector<const char*> names_;
+  std::vector<nb::handle> values_;
+};
+
+}  // namespace omnitraj::python
