@@ -675,11 +675,6 @@ def in_subprocess(code, timeout):
         return None, "", time.perf_counter() - started
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="bug: 10^4 obstacles give numerical_error 'Ipopt: return status -102' "
-    "(the dense KKT factor overflows), not a solve or an error naming obstacles; 3000 take > 5 min",
-)
 def test_ten_thousand_obstacles_solve_or_fail_clearly():
     code = """
         import time, numpy as np, omnitraj as ot

@@ -10,6 +10,10 @@
   amax * s / k^2. With Q' = D Q D, D = diag(k^-2, k^-2, k^-1, k^-1), and R' = R, every term of the
   integrand scales by s^2 / k^4 and dt by k, so J' = J s^2 / k^3 (Q = 0, R = I is the special case).
 
+Ipopt sees z in units of the motion's size and J in units of its curvature (reduced_nlp.hpp), so
+its absolute tol means the same at every s and k; before that, J scaled by s^2 / k^3 <= 1e-6 stopped
+early, up to 2e-1 above the optimum, and these cases failed.
+
 Tolerances (stated and checked): each solve is a local optimum to Ipopt's tol = 1e-8, so the two
 solutions agree to about that times the problem's conditioning: positions within POSITION_TOL of
 the problem's extent (distance, obstacle sizes, |v| tf) times s, velocities within VELOCITY_TOL of
@@ -187,20 +191,12 @@ def test_rotation_and_translation_together(name):
     compare(base, affine(base, m, d), m, d, Q=np.diag([0.0, 0.0, 0.4, 0.4]), R=0.6 * np.eye(2))
 
 
-SMALL_COST = pytest.mark.xfail(
-    strict=True,
-    reason="bug: Ipopt's tol (Options.tolerance, absolute) is not scaled to the cost: when J is scaled down "
-    "by s^2/k^3 <= 1e-6 the solve stops early yet reports solved, 1e-5..2e-1 above the optimum "
-    "(Options(tolerance=1e-8 * s^2 / k^3) recovers it)",
-)
-
-
 def scale_id(s, k):
     return f"s{s:g}-k{k:g}"
 
 
 SCALES = [
-    pytest.param(s, k, id=scale_id(s, k), marks=[SMALL_COST] if s**2 / k**3 <= 1e-6 else [])
+    pytest.param(s, k, id=scale_id(s, k))
     for s, k in [
         (1.0, 1.0),
         (2.0, 1.0),
