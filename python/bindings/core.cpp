@@ -369,7 +369,7 @@ NB_MODULE(_core, m) {
       .def_ro("trajectory", &Result::trajectory)
       .def_ro("cost", &Result::cost, "J (eq. 2), exact.")
       .def_ro("certificate", &Result::certificate)
-      .def_ro("iterations", &Result::iterations, "Ipopt iterations.")
+      .def_ro("iterations", &Result::iterations, "Ipopt iterations, summed over every local solve of the call.")
       .def_ro("solve_time", &Result::solve_time, "Wall time [s].")
       .def_ro("message", &Result::message, "Ipopt's word on how it stopped.")
       .def_ro("hints", &Result::hints, "Why the problem failed, where that can be shown.")

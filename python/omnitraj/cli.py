@@ -95,7 +95,7 @@ def run_solve(args):
     search = "global" if args.search_global else "local"
     print(f"solving {args.file} (degree {problem.degree}, {search} search)", file=sys.stderr)
     try:
-        result = _solve(problem, options, args.search_global)
+        result = solve(problem, options=options, search=search)
     except ValueError as error:
         raise ValueError(f"{args.file}: {error}") from None
 
@@ -109,19 +109,6 @@ def run_solve(args):
         title = f"{extras.get('name', os.path.basename(args.file))}: {result.status}, J = {result.cost:.5g}"
         _save(plot.plot_summary(problem, result.trajectory, published, title=title), args.plot)
     return EXIT_SOLVED if result.success else EXIT_NOT_SOLVED
-
-
-def _solve(problem, options, search_global):
-    if not search_global:
-        return solve(problem, options=options)
-    try:
-        return solve(problem, options=options, search="global")
-    except TypeError as error:
-        if "search" not in str(error):
-            raise
-        raise UsageError(
-            '--global: this build of omnitraj.solve() does not accept search="global" yet'
-        ) from None
 
 
 def format_summary(name, problem, result):
@@ -144,7 +131,7 @@ def format_summary(name, problem, result):
             f"    {c.name:<14}{c.margin:>12.4e}  {MARGIN_UNITS[c.kind.name]:<9}{c.relative_margin:>11.3e}"
             f"{c.time:>10.4f}  {ok}"
         )
-    optima = getattr(result, "optima", None)
+    optima = result.optima
     if optima:
         costs = ", ".join(f"{o.cost:.5g}" for o in optima)
         lines.append(f"  local optima found: {len(optima)} (J = {costs})")

@@ -59,13 +59,12 @@ def test_infeasible_scenario_exits_1(capsys, tmp_path):
     assert code == 1, err
     assert "infeasible" in out
     assert "velocity" in out and "VIOLATED" in out
-    if hasattr(ot.Result, "hints"):
-        assert "hints:" in out
+    assert "hints:" in out
 
 
 def test_hints_are_printed_when_the_result_has_them(capsys, monkeypatch):
     class WithHints:
-        """A real result with one hint more, as a result of a build with Result.hints has them."""
+        """A real (solved) result with a hint added, to check how hints are printed."""
 
         hints = (types.SimpleNamespace(code="longer_tf_solves", message="a longer tf solves", value=4.5),)
 
@@ -162,24 +161,10 @@ def test_degree_overrides_the_file(capsys, tmp_path):
 
 def test_global_search(capsys):
     code, out, err = run(capsys, "solve", PAPER_1, "--global")
-    if code == 2:  # a build whose solve() does not take search= yet
-        assert '--global: this build of omnitraj.solve() does not accept search="global"' in err
-        return
     assert code == 0, err
     local = ot.solve(ot.load_scenario(PAPER_1)[0])
     cost = float(out.split("cost J (eq. 2)")[1].split()[0])
     assert cost <= local.cost + 1e-6
-
-
-def test_global_search_unsupported_exits_2(capsys, monkeypatch):
-    def solve(problem, initial_guess=None, options=None):
-        return ot.solve(problem, initial_guess, options)
-
-    monkeypatch.setattr(cli, "solve", solve)
-    code, out, err = run(capsys, "solve", PAPER_1, "--global")
-    assert code == 2
-    assert '--global: this build of omnitraj.solve() does not accept search="global" yet' in err
-    assert out == ""
 
 
 def test_missing_matplotlib_exits_2_before_solving(capsys, monkeypatch, tmp_path):

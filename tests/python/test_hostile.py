@@ -474,14 +474,11 @@ MISUSE = [
     ("paper-scenario-3", lambda: ot.paper_scenario(3), ValueError, "number"),
     ("paper-scenario-negative", lambda: ot.paper_scenario(-1), ValueError, "number"),
     ("paper-scenario-str", lambda: ot.paper_scenario("1"), TypeError, "number"),
+    ("options-max-time-zero", lambda: solve_with(max_time=0.0), ValueError, "max_time"),
+    ("options-max-time-negative", lambda: solve_with(max_time=-1.0), ValueError, "max_time"),
+    ("options-max-time-nan", lambda: solve_with(max_time=NAN), ValueError, "max_time"),
+    ("options-max-time-str", lambda: ot.Options(max_time="1s"), TypeError, "max_time"),
 ]
-if hasattr(ot.Options(), "max_time"):
-    MISUSE += [
-        ("options-max-time-zero", lambda: solve_with(max_time=0.0), ValueError, "max_time"),
-        ("options-max-time-negative", lambda: solve_with(max_time=-1.0), ValueError, "max_time"),
-        ("options-max-time-nan", lambda: solve_with(max_time=NAN), ValueError, "max_time"),
-        ("options-max-time-str", lambda: ot.Options(max_time="1s"), TypeError, "max_time"),
-    ]
 
 
 @pytest.mark.parametrize("call, exception, field", [pytest.param(*c[1:], id=c[0]) for c in MISUSE])

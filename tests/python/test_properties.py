@@ -324,10 +324,7 @@ def sweep_report():
 
 
 def options(**changes):
-    o = ot.Options(max_iterations=MAX_ITERATIONS, **changes)
-    if hasattr(o, "max_time"):
-        o.max_time = MAX_TIME
-    return o
+    return ot.Options(max_iterations=MAX_ITERATIONS, max_time=MAX_TIME, **changes)
 
 
 OPTIONS = options()

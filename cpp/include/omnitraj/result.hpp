@@ -39,7 +39,7 @@ struct Result {
   double cost = 0.0;
   /// Exact worst margins of every constraint over [0, tf] and the boundary residual.
   Certificate certificate;
-  /// Ipopt's iteration count.
+  /// Ipopt's iterations, summed over every local solve of the call (starting points, degrees, nodes).
   int iterations = 0;
   /// Wall time of the solve [s], set-up and certificate included.
   double solve_time = 0.0;
