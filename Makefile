@@ -3,7 +3,7 @@
 PYTHON ?= python3
 BUILD ?= build/cpp
 
-.PHONY: setup cpp python demo test sanitize
+.PHONY: setup cpp python demo test sanitize tsan
 
 setup:
 	bash scripts/setup.sh
@@ -28,3 +28,10 @@ sanitize: setup
 	  -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 	cmake --build build/sanitize
 	OMNITRAJ_QUICK=1 ctest --test-dir build/sanitize --output-on-failure -E package
+
+# The concurrency test under ThreadSanitizer (only it: the other tests are single-threaded).
+tsan: setup
+	cmake -S . -B build/tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOMNITRAJ_BUILD_BENCHMARKS=OFF \
+	  -DOMNITRAJ_BUILD_EXAMPLES=OFF -DCMAKE_CXX_FLAGS="-fsanitize=thread"
+	cmake --build build/tsan --target test_threads
+	OMNITRAJ_QUICK=1 build/tsan/tests/cpp/test_threads
