@@ -43,8 +43,9 @@ struct MinimumTime {
 /// Bisection on tf with the exact certificate: the smallest tf at which the problem (its degree,
 /// obstacles and limits) solves, to a relative tolerance; problem.tf is the first upper bracket,
 /// doubled until it solves (up to Problem::max_tf; tf NaN if none does), and the bisection stops
-/// at the tolerance or where the bracket is one rounding step wide. Bisection rather than tf as a variable: every bracket end is then a
-/// certified solve or a failed one, and the NLP keeps its fixed, well-scaled time normalization.
+/// at the tolerance or where the bracket is one rounding step wide. Bisection rather than tf as a
+/// variable: every bracket end is then a certified solve or a failed one, and the NLP keeps its
+/// fixed, well-scaled time normalization.
 /// Throws InvalidInput without vmax or amax, where every tf > 0 may work.
 MinimumTime minimum_time(const Problem& problem, const Options& options = {}, double tolerance = 1e-3);
 
