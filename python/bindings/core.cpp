@@ -20,6 +20,7 @@ namespace {
 
 // Array arguments take whatever numpy.asarray(value, dtype=float) takes (convert.hpp).
 constexpr const char* array_like = "numpy.typing.ArrayLike";
+constexpr const char* search_like = "typing.Literal['local', 'global'] | Search";
 
 // A read-write property whose setter converts as the constructor does, so `p.start = (1, 2)` is
 // `Problem(start=(1, 2), ...)`. The getter returns the member itself: arrays are views to edit in place.
@@ -64,17 +65,17 @@ void set_degree(nb::handle value, Problem& problem, Options& options) {
   }
 }
 
-// solve(search=...): 'local', 'global' (a Python keyword, hence Search.global_) or a Search.
-Search to_search(nb::handle value) {
+// search=: 'local', 'global' (a Python keyword, hence Search.global_) or a Search.
+Search to_search(nb::handle value, const std::string& field) {
   if (!PyUnicode_Check(value.ptr())) {
     Search search{};
     if (!nb::try_cast<Search>(value, search, false))
-      type_error("search", "expected 'local', 'global' or an omnitraj.Search, got " + type_of(value));
+      type_error(field, "expected 'local', 'global' or an omnitraj.Search, got " + type_of(value));
     return search;
   }
   const std::string search = nb::cast<std::string>(value);
   if (search != "local" && search != "global")
-    throw InvalidInput("search", "must be 'local' or 'global', got '" + search + "'");
+    throw InvalidInput(field, "must be 'local' or 'global', got '" + search + "'");
   return search == "global" ? Search::global : Search::local;
 }
 
@@ -229,7 +230,7 @@ NB_MODULE(_core, m) {
         if (nb::handle v = in.get("minima_per_constraint"))
           o.minima_per_constraint = to_int(v, "minima_per_constraint");
         if (nb::handle v = in.get("linear_solver")) o.linear_solver = to_enum<LinearSolver>(v, "linear_solver");
-        if (nb::handle v = in.get("search")) o.search = to_enum<Search>(v, "search");
+        if (nb::handle v = in.get("search")) o.search = to_search(v, "search");
         if (nb::handle v = in.get("threads")) o.threads = to_int(v, "threads");
         if (nb::handle v = in.get("auto_degree")) o.auto_degree = to_bool(v, "auto_degree");
         if (nb::handle v = in.get("degree_tolerance")) o.degree_tolerance = to_float(v, "degree_tolerance");
@@ -242,7 +243,7 @@ NB_MODULE(_core, m) {
                ", max_time: float = " + py(defaults.max_time) + ", verbosity: int = " +
                std::to_string(defaults.verbosity) + ", minima_per_constraint: int = " +
                std::to_string(defaults.minima_per_constraint) + ", linear_solver: LinearSolver = " +
-               py_enum(m, defaults.linear_solver) + ", search: Search = " + py_enum(m, defaults.search) +
+               py_enum(m, defaults.linear_solver) + ", search: " + search_like + " = " + py_enum(m, defaults.search) +
                ", threads: int = " + std::to_string(defaults.threads) + ", auto_degree: bool = " +
                py(defaults.auto_degree) + ", degree_tolerance: float = " + py(defaults.degree_tolerance) +
                ", max_degree: int = " + std::to_string(defaults.max_degree) + ", diagnose: bool = " +
@@ -261,7 +262,7 @@ NB_MODULE(_core, m) {
         "Local minima of each constraint polynomial that become NLP constraints.");
   field(options, "linear_solver", &Options::linear_solver, &to_enum<LinearSolver>, "LinearSolver",
         "Ipopt's linear solver.");
-  field(options, "search", &Options::search, &to_enum<Search>, "Search", "Local or global search.");
+  field(options, "search", &Options::search, &to_search, search_like, "Local or global search.");
   field(options, "threads", &Options::threads, &to_int, "int", "Threads of the global search (0: one per core).");
   field(options, "auto_degree", &Options::auto_degree, &to_bool, "bool", "Raise the degree while the cost improves.");
   field(options, "degree_tolerance", &Options::degree_tolerance, &to_float, "float",
@@ -402,7 +403,7 @@ NB_MODULE(_core, m) {
         Problem problem = to_instance<Problem>(in.required("problem"), "problem");
         Options o = options_or_default(in.get("options"));
         if (nb::handle v = in.get("initial_guess"); v.is_valid() && !v.is_none()) set_guess(v, o);
-        if (nb::handle v = in.get("search"); v.is_valid() && !v.is_none()) o.search = to_search(v);
+        if (nb::handle v = in.get("search"); v.is_valid() && !v.is_none()) o.search = to_search(v, "search");
         if (nb::handle v = in.get("degree"); v.is_valid() && !v.is_none()) set_degree(v, problem, o);
         nb::gil_scoped_release release;
         return solve(problem, o);

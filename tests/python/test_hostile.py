@@ -246,13 +246,14 @@ MISUSE = [
     ("options-linear-solver-str", lambda: ot.Options(linear_solver="dense"), TypeError, "linear_solver"),
     ("options-linear-solver-float", lambda: ot.Options(linear_solver=0.5), TypeError, "linear_solver"),
     ("options-linear-solver-int", lambda: ot.Options(linear_solver=0), TypeError, "linear_solver"),
-    ("options-search-str", lambda: ot.Options(search="global"), TypeError, "search"),
+    ("options-search-str", lambda: ot.Options(search="everywhere"), ValueError, "search"),
+    ("options-search-int", lambda: ot.Options(search=1), TypeError, "search"),
     ("options-threads-negative", lambda: solve_with(threads=-1), ValueError, "threads"),
     ("options-auto-degree-str", lambda: ot.Options(auto_degree="yes"), TypeError, "auto_degree"),
     ("options-auto-degree-int", lambda: ot.Options(auto_degree=1), TypeError, "auto_degree"),
     ("options-positional", lambda: ot.Options(1e-8), TypeError, "tolerance"),
     ("options-set-verbosity-str", lambda: with_attr(ot.Options(), verbosity="5"), TypeError, "verbosity"),
-    ("options-set-search-str", lambda: with_attr(ot.Options(), search="global"), TypeError, "search"),
+    ("options-set-search-str", lambda: with_attr(ot.Options(), search="both"), ValueError, "search"),
     (
         "options-degree-tolerance-zero",
         lambda: solve_with(degree_tolerance=0.0),
@@ -570,6 +571,9 @@ def test_solve_takes_search_as_str_or_enum_and_a_fixed_degree():
     r = ot.solve(p, degree=6)
     assert r.success and r.trajectory.degree == 6 and p.degree == 4  # the problem is not changed
     assert ot.solve(p, None, None, degree=np.int64(5)).trajectory.degree == 5
+    # Options.search takes the same strings, in the constructor and the setter.
+    assert ot.Options(search="global").search == ot.Search.global_
+    assert with_attr(ot.Options(), search="local").search == ot.Search.local
 
 
 def test_trajectory_takes_sequences_and_times_of_any_real_type():
