@@ -657,7 +657,7 @@ def test_200_far_obstacles_solve_quickly():
     assert elapsed < 20.0, elapsed
 
 
-# ---- bugs: expected behaviour asserted, marked xfail(strict) with what happens instead -----------------
+# ---- effort and overflow: inputs that once hung, exhausted memory or overflowed, each now bounded ------
 
 
 def in_subprocess(code, timeout):
@@ -689,9 +689,11 @@ def test_ten_thousand_obstacles_solve_or_fail_clearly():
         except ValueError as e:
             print("VALUEERROR", e)
     """
+    # Once numerical_error (the dense KKT factorization of 2 * 10^4 constraints ran out of memory);
+    # LinearSolver.automatic hands it to MUMPS: about 3 s.
     rc, out, seconds = in_subprocess(code, timeout=60)
     assert rc == 0, f"no answer in {seconds:.0f} s (rc {rc}): {out[-500:]}"
-    assert "STATUS solved" in out or re.search(r"VALUEERROR obstacles\b", out), out
+    assert "STATUS solved" in out, out
 
 
 def test_minimum_time_with_tolerance_below_rounding_returns():
