@@ -252,7 +252,11 @@ def check_result(problem, r, options):
         except AssertionError:  # a false "solved": the trajectory returned violates the problem
             FAILURES.append(ref.describe_problem(problem))
             raise
-        # The monomial coefficients represent the certified trajectory to their rounding.
+        # The monomial coefficients represent the certified trajectory to their rounding. The
+        # library evaluates its Chebyshev series, whose rounding is relative to the series' whole
+        # size, sum_k |c_k| <= sum_m |a_m| tf^m (the magnitude at tau = 1), not to the monomial
+        # terms at tau: at tau = 0 those are a_0 alone. (Found with seed 777: a path bending away
+        # from an obstacle touching the start, a_2 ~ 6e4 in a 5 mm problem, x(0) off by 1.2e-13.)
         e = ref.Reference(r.x_coeffs, r.y_coeffs, problem.tf)
         size = ref.problem_size(problem)
         deviation = 0.0
@@ -260,7 +264,7 @@ def check_result(problem, r, options):
             lib = r.trajectory.position(tau * problem.tf)
             for axis in (0, 1):
                 exact = float(e.derivative_mp(axis, tau, 0))
-                bound = ref.ALLOWANCE_FACTOR * ref.EPS * e.magnitude(axis, tau, 0) + 1e-12 * size
+                bound = ref.ALLOWANCE_FACTOR * ref.EPS * e.magnitude(axis, 1.0, 0) + 1e-12 * size
                 assert abs(lib[axis] - exact) <= bound, (tau, axis, lib[axis], exact, bound)
                 deviation = max(deviation, abs(lib[axis] - exact) / size)
         checks = {c.name: c for c in ref.check_constraints(problem, r.x_coeffs, r.y_coeffs)}
