@@ -62,11 +62,7 @@ Ipopt::IpoptApplication& thread_application(int verbosity) {
     // default relaxation of bounds by 1e-8 a converged point cannot sit below zero by that much.
     o.SetNumericValue("constr_viol_tol", 1e-10);
     o.SetNumericValue("bound_relax_factor", 0.0);
-    // Monotone mu from 0.01: with the NLP scaled (ReducedNlp::cost_scale), one iteration more than
-    // the adaptive strategy but each without its quality-function solves: 25% less time on the
-    // paper's problems, as robust on the random sweep (300 cases: 144 solved against 143).
-    o.SetStringValue("mu_strategy", "monotone");
-    o.SetNumericValue("mu_init", 0.01);
+    o.SetStringValue("mu_strategy", "adaptive");
     o.SetStringValue("nlp_scaling_method", "user-scaling");
   }
   // The print level is read when the journalist is made, in Initialize; "" reads no options
