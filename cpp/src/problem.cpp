@@ -13,7 +13,12 @@ namespace omnitraj {
 namespace {
 
 const std::string max_text = detail::format(Problem::max_magnitude);
-const std::string min_text = detail::format(Problem::min_magnitude);
+
+// "must be in [low, high] unit (got value)".
+std::string range_reason(double low, double high, const std::string& unit, double value) {
+  return "must be in [" + detail::format(low) + ", " + detail::format(high) + "]" + (unit.empty() ? "" : " " + unit) +
+         " (got " + detail::format(value) + ")";
+}
 
 void require_state(const Eigen::Vector4d& state, const std::string& field) {
   static const char* const names[] = {"x", "y", "vx", "vy"};
@@ -27,8 +32,8 @@ void require_state(const Eigen::Vector4d& state, const std::string& field) {
 void require_limit(double limit, const std::string& field) {
   if (std::isnan(limit)) throw InvalidInput(field, "is NaN; leave it out (or +infinity) for no limit");
   if (!(limit >= Problem::min_magnitude && limit <= Problem::max_magnitude))
-    throw InvalidInput(field, "must be in [" + min_text + ", " + max_text + "] (got " + detail::format(limit) +
-                                  "); leave it out for no limit");
+    throw InvalidInput(field, range_reason(Problem::min_magnitude, Problem::max_magnitude, "", limit) +
+                                  "; leave it out for no limit");
 }
 
 // Symmetry to rounding level, then the smallest eigenvalue against a tolerance relative to the
@@ -52,8 +57,7 @@ void validate(const Problem& p) {
   require_state(p.start, "start");
   require_state(p.goal, "goal");
   if (!(p.tf >= Problem::min_tf && p.tf <= Problem::max_tf))
-    throw InvalidInput("tf", "must be in [" + detail::format(Problem::min_tf) + ", " + detail::format(Problem::max_tf) +
-                                 "] s (got " + detail::format(p.tf) + ")");
+    throw InvalidInput("tf", range_reason(Problem::min_tf, Problem::max_tf, "s", p.tf));
   if (p.degree < 4 || p.degree > Problem::max_degree)
     throw InvalidInput("degree", "must be in [4, " + std::to_string(Problem::max_degree) + "] (got " + std::to_string(p.degree) +
                                      "); eight boundary conditions fix four coefficients per axis");
@@ -68,7 +72,7 @@ void validate(const Problem& p) {
     if (std::max(std::abs(o.x), std::abs(o.y)) > Problem::max_magnitude)
       throw InvalidInput(field, "centre exceeds " + max_text + " m in magnitude");
     if (!(o.radius >= Problem::min_magnitude && o.radius <= Problem::max_magnitude))
-      throw InvalidInput(field + ".radius", "must be in [" + min_text + ", " + max_text + "] m (got " + detail::format(o.radius) + ")");
+      throw InvalidInput(field + ".radius", range_reason(Problem::min_magnitude, Problem::max_magnitude, "m", o.radius));
     for (const auto& [state, name] : {std::pair{&p.start, "start"}, std::pair{&p.goal, "goal"}}) {
       const double clearance = std::hypot((*state)(0) - o.x, (*state)(1) - o.y) - o.radius;
       if (clearance < -1e-12 * o.radius)

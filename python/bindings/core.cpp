@@ -455,22 +455,17 @@ NB_MODULE(_core, m) {
       "Solves a list of problems in parallel C++ threads (0: one per core); results in order, each identical "
       "to solve(problem, options=options).");
 
-  m.def(
-      "certify",
-      [](nb::handle problem, nb::handle trajectory) {
-        const Problem& p = to_instance<Problem>(problem, "problem");
-        return certify(p, to_instance<Trajectory>(trajectory, "trajectory"));
-      },
-      "problem"_a.none(), "trajectory"_a.none(),
+  // certify and trajectory_cost take (problem, trajectory), converted in order so the first wrong one is named.
+  const auto of_trajectory = [](auto function) {
+    return [function](nb::handle problem, nb::handle trajectory) {
+      const Problem& p = to_instance<Problem>(problem, "problem");
+      return function(p, to_instance<Trajectory>(trajectory, "trajectory"));
+    };
+  };
+  m.def("certify", of_trajectory(&certify), "problem"_a.none(), "trajectory"_a.none(),
       nb::sig("def certify(problem: Problem, trajectory: Trajectory) -> Certificate"),
       "Exact worst margins of every constraint of the problem over [0, tf] for a trajectory.");
-  m.def(
-      "trajectory_cost",
-      [](nb::handle problem, nb::handle trajectory) {
-        const Problem& p = to_instance<Problem>(problem, "problem");
-        return trajectory_cost(p, to_instance<Trajectory>(trajectory, "trajectory"));
-      },
-      "problem"_a.none(), "trajectory"_a.none(),
+  m.def("trajectory_cost", of_trajectory(&trajectory_cost), "problem"_a.none(), "trajectory"_a.none(),
       nb::sig("def trajectory_cost(problem: Problem, trajectory: Trajectory) -> float"),
       "J (eq. 2) of a trajectory, exact.");
   m.def(
