@@ -38,11 +38,11 @@ from dataclasses import dataclass
 # 2x in the same process). One BLAS thread unless the caller set OPENBLAS_NUM_THREADS; set before numpy.
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
-import numpy as np  # noqa: E402
-import omnitraj  # noqa: E402
+import numpy as np
+import omnitraj
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from peers import CasadiPeer, Outcome, ReducedProblem, SlsqpPeer  # noqa: E402
+from peers import CasadiPeer, Outcome, ReducedProblem, SlsqpPeer
 
 FEASIBILITY_TOLERANCE = 1e-9
 CASADI_SAMPLES = (20, 100, 500)
@@ -451,7 +451,7 @@ def machine_header(repeats, budget, seeds_per_count, identity, load_before, star
     import scipy
 
     return "\n".join([
-        f"# omnitraj vs CasADi + Ipopt and SciPy SLSQP",
+        "# omnitraj vs CasADi + Ipopt and SciPy SLSQP",
         "",
         f"- date: started {started}, finished {datetime.datetime.now().astimezone().isoformat(timespec='seconds')}",
         f"- machine: {platform.platform()}, {platform.processor() or platform.machine()}, "
@@ -468,7 +468,7 @@ def machine_header(repeats, budget, seeds_per_count, identity, load_before, star
         f"(alpha_k = a_k tf^k), zero start, exact quadratic cost, constraints at N uniform samples; "
         f"Ipopt defaults except print_level 0, print_time False, sb yes"
         f"{'' if IPOPT_MAX_WALL_TIME is None else f', max_wall_time {IPOPT_MAX_WALL_TIME:g}'}; SLSQP defaults",
-        f"- x omnitraj = the method's median / omnitraj's median on the same problem (> 1: omnitraj is faster)",
+        "- x omnitraj = the method's median / omnitraj's median on the same problem (> 1: omnitraj is faster)",
         f"- truly feasible: omnitraj.certify relative margin >= -{FEASIBILITY_TOLERANCE:g} for every constraint "
         f"over [0, tf]; penetration = max over obstacles of r - min distance [m] (0 if no obstacle is entered; "
         f"values below ~1e-10 m are within the tolerance)",

@@ -14,8 +14,8 @@ Constraints. Sampled at N uniform times tau_j = j / (N - 1) (both ends included)
 (x - xc_i)^2 + (y - yc_i)^2 >= r_i^2 per obstacle, |v|^2 <= vmax^2, |a|^2 <= amax^2.
 """
 
-from dataclasses import dataclass
 import math
+from dataclasses import dataclass
 
 import casadi
 import numpy as np
