@@ -47,6 +47,7 @@ import numpy as np
 import omnitraj as ot
 import pytest
 import reference as ref
+from conftest import problem_like
 from hypothesis import HealthCheck, Phase, given, seed, settings
 from hypothesis import strategies as st
 
@@ -68,7 +69,7 @@ SHRINK = os.environ.get("OMNITRAJ_SHRINK") == "1"
 # OMNITRAJ_SWEEP=1: record failing cases (in the report) and go on, instead of stopping at the first.
 SWEEP = os.environ.get("OMNITRAJ_SWEEP") == "1"
 MAX_ITERATIONS = int(os.environ.get("OMNITRAJ_MAX_ITERATIONS", "60"))
-# A wall-time bound per solve (Options.max_time, where the library has it), so that one hard case
+# A wall-time bound per solve (Options.max_time), so that one hard case
 # cannot stall the suite; a solve stopped by it has Status.time_limit and is checked as a failure.
 MAX_TIME = float(os.environ.get("OMNITRAJ_MAX_TIME", "3"))
 MAX_STARTS = 4  # starting_points(): pushed, straight, bent left, bent right
@@ -382,17 +383,7 @@ def test_minimum_time_is_certified_and_not_longer_than_a_solving_tf(problem, lim
     speed = max(speed, math.hypot(*np.asarray(problem.start)[2:]), math.hypot(*np.asarray(problem.goal)[2:]))
     vmax = problem.vmax if math.isfinite(problem.vmax) else 2.0 * speed
     amax = problem.amax if math.isfinite(problem.amax) else 20.0 * speed / problem.tf
-    p = ot.Problem(
-        start=problem.start,
-        goal=problem.goal,
-        tf=problem.tf,
-        obstacles=[(o.x, o.y, o.radius) for o in problem.obstacles],
-        vmax=None if limits == "amax" else vmax,
-        amax=None if limits == "vmax" else amax,
-        Q=problem.Q,
-        R=problem.R,
-        degree=problem.degree,
-    )
+    p = problem_like(problem, vmax=None if limits == "amax" else vmax, amax=None if limits == "vmax" else amax)
     opts = options(diagnose=False)
     at_tf = ot.solve(p, options=opts)
     m = ot.minimum_time(p, options=opts, tolerance=1e-2)
