@@ -2,10 +2,14 @@ cmake_minimum_required(VERSION 3.18)
 # The one place the version is defined: pyproject.toml and version.hpp read it from here.
 project(omnitraj VERSION 0.1.0 LANGUAGES CXX)
 
+option(OMNITRAJ_BUILD_SOLVER "Build the solver layer (needs Ipopt); OFF: the light layer alone, Eigen only" ON)
 option(OMNITRAJ_BUILD_TESTS "Build the C++ tests" ${PROJECT_IS_TOP_LEVEL})
 option(OMNITRAJ_BUILD_EXAMPLES "Build the C++ examples" ${PROJECT_IS_TOP_LEVEL})
 option(OMNITRAJ_BUILD_BENCHMARKS "Build the C++ benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(OMNITRAJ_BUILD_PYTHON "Build the Python extension (set by pip install .)" OFF)
+if(OMNITRAJ_BUILD_PYTHON AND NOT OMNITRAJ_BUILD_SOLVER)
+  message(FATAL_ERROR "OMNITRAJ_BUILD_PYTHON needs OMNITRAJ_BUILD_SOLVER")
+endif()
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -13,57 +17,62 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release)
 endif()
+if(MSVC)
+  set(OMNITRAJ_WARNINGS /W4)
+else()
+  set(OMNITRAJ_WARNINGS -Wall -Wextra -Wpedantic)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
-find_package(Threads REQUIRED)
-find_package(LAPACK REQUIRED)
-
 configure_file(cmake/version_config.hpp.in ${PROJECT_BINARY_DIR}/include/omnitraj/version_config.hpp)
 
-# The light layer: polynomials, exact extrema, trajectories, certificates. Eigen only, no Ipopt.
+# The light layer (cpp/*/trajectory): polynomials, exact extrema, trajectories, certificates. Eigen only.
 add_library(omnitraj_trajectory STATIC
-  cpp/src/certificate.cpp
-  cpp/src/chebyshev.cpp
-  cpp/src/constraint.cpp
-  cpp/src/cost.cpp
-  cpp/src/extrema.cpp
-  cpp/src/polynomial.cpp
-  cpp/src/problem.cpp
-  cpp/src/trajectory.cpp)
+  cpp/src/trajectory/certificate.cpp
+  cpp/src/trajectory/chebyshev.cpp
+  cpp/src/trajectory/constraint.cpp
+  cpp/src/trajectory/cost.cpp
+  cpp/src/trajectory/extrema.cpp
+  cpp/src/trajectory/paper.cpp
+  cpp/src/trajectory/polynomial.cpp
+  cpp/src/trajectory/problem.cpp
+  cpp/src/trajectory/trajectory.cpp)
 target_include_directories(omnitraj_trajectory PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/cpp/include>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(omnitraj_trajectory PUBLIC Eigen3::Eigen)
 target_compile_features(omnitraj_trajectory PUBLIC cxx_std_17)
+target_compile_options(omnitraj_trajectory PRIVATE ${OMNITRAJ_WARNINGS})
 set_target_properties(omnitraj_trajectory PROPERTIES EXPORT_NAME trajectory POSITION_INDEPENDENT_CODE ON)
 add_library(omnitraj::trajectory ALIAS omnitraj_trajectory)
+set(OMNITRAJ_TARGETS omnitraj_trajectory)
 
-# The solver layer: the reduced NLP and Ipopt, which appears nowhere else.
-add_library(omnitraj STATIC
-  cpp/src/dense_ma27.cpp
-  cpp/src/diagnosis.cpp
-  cpp/src/global_search.cpp
-  cpp/src/ipopt_adapter.cpp
-  cpp/src/local_solve.cpp
-  cpp/src/paper.cpp
-  cpp/src/reduced_nlp.cpp
-  cpp/src/solver.cpp
-  cpp/src/starting_points.cpp
-  cpp/src/status.cpp)
-target_link_libraries(omnitraj PUBLIC omnitraj_trajectory PRIVATE PkgConfig::IPOPT LAPACK::LAPACK Threads::Threads)
-set_target_properties(omnitraj PROPERTIES POSITION_INDEPENDENT_CODE ON)
-add_library(omnitraj::omnitraj ALIAS omnitraj)
-
-if(MSVC)
-  set(OMNITRAJ_WARNINGS /W4)
-else()
-  set(OMNITRAJ_WARNINGS -Wall -Wextra -Wpedantic)
+# The solver layer (cpp/*/solver): the reduced NLP and Ipopt, which appears nowhere else.
+if(OMNITRAJ_BUILD_SOLVER)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+  find_package(Threads REQUIRED)
+  find_package(LAPACK REQUIRED)
+  add_library(omnitraj STATIC
+    cpp/src/solver/dense_ma27.cpp
+    cpp/src/solver/diagnosis.cpp
+    cpp/src/solver/global_search.cpp
+    cpp/src/solver/hint.cpp
+    cpp/src/solver/ipopt_adapter.cpp
+    cpp/src/solver/local_solve.cpp
+    cpp/src/solver/minimum_time.cpp
+    cpp/src/solver/reduced_nlp.cpp
+    cpp/src/solver/solver.cpp
+    cpp/src/solver/starting_points.cpp
+    cpp/src/solver/status.cpp)
+  target_include_directories(omnitraj PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)
+  target_link_libraries(omnitraj PUBLIC omnitraj_trajectory PRIVATE PkgConfig::IPOPT LAPACK::LAPACK Threads::Threads)
+  target_compile_options(omnitraj PRIVATE ${OMNITRAJ_WARNINGS})
+  set_target_properties(omnitraj PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  add_library(omnitraj::omnitraj ALIAS omnitraj)
+  list(APPEND OMNITRAJ_TARGETS omnitraj)
 endif()
-target_compile_options(omnitraj_trajectory PRIVATE ${OMNITRAJ_WARNINGS})
-target_compile_options(omnitraj PRIVATE ${OMNITRAJ_WARNINGS})
 
 if(OMNITRAJ_BUILD_TESTS)
   enable_testing()
@@ -73,8 +82,7 @@ if(OMNITRAJ_BUILD_EXAMPLES)
   enable_testing()
   add_subdirectory(examples)
 endif()
-
-if(OMNITRAJ_BUILD_BENCHMARKS)
+if(OMNITRAJ_BUILD_BENCHMARKS AND OMNITRAJ_BUILD_SOLVER)
   add_subdirectory(tests/benchmarks)
 endif()
 
@@ -86,8 +94,7 @@ if(OMNITRAJ_BUILD_PYTHON)
   install(TARGETS _core LIBRARY DESTINATION omnitraj)
   # Type stubs for the wheel, generated from the module just built, imported as the top-level
   # module `_core` from its build directory: imported as `omnitraj._core`, Python would find an
-  # installed omnitraj package first and describe that, not this build. The pattern file mends
-  # what stubgen cannot see or write (cmake/stub_patterns.txt).
+  # installed omnitraj package first and describe that, not this build.
   nanobind_add_stub(omnitraj_stub
     MODULE _core
     OUTPUT _core.pyi
@@ -99,9 +106,13 @@ if(OMNITRAJ_BUILD_PYTHON)
 else()
   include(GNUInstallDirs)
   include(CMakePackageConfigHelpers)
-  install(TARGETS omnitraj omnitraj_trajectory EXPORT omnitrajTargets
-    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-  install(DIRECTORY cpp/include/omnitraj DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(TARGETS ${OMNITRAJ_TARGETS} EXPORT omnitrajTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  if(OMNITRAJ_BUILD_SOLVER)
+    install(DIRECTORY cpp/include/omnitraj DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  else()
+    install(DIRECTORY cpp/include/omnitraj DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+      PATTERN solver EXCLUDE PATTERN omnitraj.hpp EXCLUDE)
+  endif()
   install(FILES ${PROJECT_BINARY_DIR}/include/omnitraj/version_config.hpp
     DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/omnitraj)
   install(EXPORT omnitrajTargets NAMESPACE omnitraj:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/omnitraj)

@@ -9,10 +9,8 @@
 
 int main() {
   const omnitraj::PaperScenario scenario = omnitraj::paper_scenario(2);
-  omnitraj::Options from_published;
-  from_published.initial_x = scenario.published_x;
-  from_published.initial_y = scenario.published_y;
-  const omnitraj::Result local = omnitraj::solve(scenario.problem, from_published);
+  const omnitraj::Trajectory published(scenario.published_x, scenario.published_y, scenario.problem.tf);
+  const omnitraj::Result local = omnitraj::solve(scenario.problem, omnitraj::Options{}, published);
 
   omnitraj::Options global;
   global.search = omnitraj::Search::global;

@@ -1,3 +1,7 @@
+# Every example solves a problem, so all of them need the solver layer.
+if(NOT OMNITRAJ_BUILD_SOLVER)
+  return()
+endif()
 foreach(name 01_paper_scenario 02_firmware_loop 03_global_search)
   add_executable(example_${name} ${name}.cpp)
   target_link_libraries(example_${name} PRIVATE omnitraj::omnitraj)

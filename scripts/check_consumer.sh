@@ -2,7 +2,10 @@
 # Checks the installed C++ package: builds and installs omnitraj into a temporary prefix, builds
 # examples/consumer against that prefix alone, and runs its programs. Exits nonzero on any failure.
 #
-#   bash scripts/check_consumer.sh [work-dir]     (default: build/install-check)
+#   bash scripts/check_consumer.sh [work-dir [layers]]   (default: build/install-check both)
+#
+# layers: both (the default build) or light (built with OMNITRAJ_BUILD_SOLVER=OFF: only the light
+# layer is installed, and asking for the solver must fail naming that option).
 #
 # Also checks that the light layer needs no Ipopt: omnitraj::trajectory's program links neither
 # Ipopt nor LAPACK nor Threads, and `find_package(omnitraj COMPONENTS trajectory)` configures where
@@ -11,6 +14,12 @@ set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 work=${1:-build/install-check}
+layers=${2:-both}
+case "$layers" in
+  both) solver=ON ;;
+  light) solver=OFF ;;
+  *) echo "check_consumer: layers must be both or light, not $layers" >&2; exit 2 ;;
+esac
 cd "$root"
 mkdir -p "$work"
 work=$(cd "$work" && pwd)
@@ -21,19 +30,40 @@ fail() { printf 'check_consumer: FAILED: %s\n' "$*" >&2; exit 1; }
 
 step "build and install omnitraj into $prefix"
 cmake -S . -B "$work" -G Ninja -DOMNITRAJ_BUILD_TESTS=OFF -DOMNITRAJ_BUILD_EXAMPLES=OFF \
-  -DOMNITRAJ_BUILD_BENCHMARKS=OFF
+  -DOMNITRAJ_BUILD_BENCHMARKS=OFF -DOMNITRAJ_BUILD_SOLVER=$solver
 cmake --build "$work"
 rm -rf "$prefix"  # nothing left from an earlier install may stand in for a missing file
 cmake --install "$work" --prefix "$prefix"
-for file in include/omnitraj/omnitraj.hpp include/omnitraj/version_config.hpp; do
+for file in include/omnitraj/trajectory.hpp include/omnitraj/version_config.hpp; do
   [ -f "$prefix/$file" ] || fail "not installed: $file"
 done
 config=$(find "$prefix" -name omnitrajConfig.cmake -print -quit)
 [ -n "$config" ] || fail "not installed: omnitrajConfig.cmake"
 libdir=$(dirname "$(dirname "$(dirname "$config")")")
-for file in libomnitraj.a libomnitraj_trajectory.a cmake/omnitraj/omnitrajConfigVersion.cmake; do
+for file in libomnitraj_trajectory.a cmake/omnitraj/omnitrajConfigVersion.cmake; do
   [ -f "$libdir/$file" ] || fail "not installed: $libdir/$file"
 done
+if [ "$layers" = light ]; then
+  [ ! -e "$prefix/include/omnitraj/solver" ] && [ ! -e "$libdir/libomnitraj.a" ] ||
+    fail "a light-layer install holds the solver layer"
+  step "the light layer alone: COMPONENTS trajectory builds, the solver is refused by name"
+  rm -rf "$work/consumer-light" "$work/consumer-full"
+  if cmake -S examples/consumer -B "$work/consumer-full" -G Ninja -DCMAKE_PREFIX_PATH="$prefix" \
+    >"$work/consumer-full.log" 2>&1; then
+    fail "the solver layer was found in a light-layer install"
+  fi
+  grep -q 'OMNITRAJ_BUILD_SOLVER=OFF' "$work/consumer-full.log" || fail "the refusal does not name OMNITRAJ_BUILD_SOLVER"
+  cmake -S examples/consumer -B "$work/consumer-light" -G Ninja -DCMAKE_PREFIX_PATH="$prefix" \
+    -DCONSUMER_TRAJECTORY_ONLY=ON
+  cmake --build "$work/consumer-light"
+  "$work/consumer-light/consumer_trajectory"
+  step "check_consumer (light): OK"
+  exit 0
+fi
+for file in include/omnitraj/omnitraj.hpp; do
+  [ -f "$prefix/$file" ] || fail "not installed: $file"
+done
+[ -f "$libdir/libomnitraj.a" ] || fail "not installed: $libdir/libomnitraj.a"
 
 step "build examples/consumer against the installed package"
 consumer=$work/consumer

@@ -1,9 +1,6 @@
 // Evaluates and certifies a trajectory with the light layer alone (omnitraj::trajectory): what
 // firmware links to follow a trajectory planned elsewhere. No solver header, no Ipopt.
-#include <omnitraj/certificate.hpp>
-#include <omnitraj/problem.hpp>
-#include <omnitraj/trajectory.hpp>
-#include <omnitraj/version.hpp>
+#include <omnitraj/trajectory.hpp>  // the light layer's umbrella header
 
 #include <Eigen/Core>
 

@@ -12,17 +12,14 @@ int main(int argc, char** argv) {
   const int runs = argc > 1 ? std::atoi(argv[1]) : 100;
   for (int number : {1, 2}) {
     const omnitraj::PaperScenario scenario = omnitraj::paper_scenario(number);
+    const omnitraj::Trajectory guess(scenario.published_x, scenario.published_y, scenario.problem.tf);
     for (bool published : {false, true}) {
-      omnitraj::Options options;
-      if (published) {
-        options.initial_x = scenario.published_x;
-        options.initial_y = scenario.published_y;
-      }
       std::vector<double> times;
       omnitraj::Result result;
       for (int i = 0; i < runs; ++i) {
         const auto start = std::chrono::steady_clock::now();
-        result = omnitraj::solve(scenario.problem, options);
+        result = published ? omnitraj::solve(scenario.problem, omnitraj::Options{}, guess)
+                           : omnitraj::solve(scenario.problem);
         times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
       }
       std::nth_element(times.begin(), times.begin() + runs / 2, times.end());

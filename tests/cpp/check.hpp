@@ -1,23 +1,29 @@
 #pragma once
 
-// A minimal test harness: CHECK records a failure with its location and goes on, so one run
-// reports every broken property; main returns report().
+// The C++ tests' harness: CHECK records a failure with its location and goes on, so one run
+// reports every broken property; main returns check::report().
 
+#include <cmath>
 #include <cstdio>
+#include <string>
 
 namespace check {
 
 inline int passed = 0;
 inline int failed = 0;
 
-inline void record(bool ok, const char* expression, const char* file, int line) {
+// A const char* (the expression's text), not a std::string: CHECK must not allocate, as the
+// allocation tests count every heap call around it.
+inline void record(bool ok, const char* what, const char* file, int line) {
   if (ok) {
     ++passed;
   } else {
     ++failed;
-    std::printf("%s:%d: CHECK failed: %s\n", file, line, expression);
+    std::printf("%s:%d: CHECK failed: %s\n", file, line, what);
   }
 }
+
+inline void record(bool ok, const std::string& what, const char* file, int line) { record(ok, what.c_str(), file, line); }
 
 inline int report() {
   std::printf("%d passed, %d failed\n", passed, failed);
@@ -27,6 +33,8 @@ inline int report() {
 }  // namespace check
 
 #define CHECK(expression) ::check::record(static_cast<bool>(expression), #expression, __FILE__, __LINE__)
+// CHECK with a message built at run time (the case's name and numbers) in place of the expression.
+#define CHECK_MESSAGE(expression, message) ::check::record(static_cast<bool>(expression), (message), __FILE__, __LINE__)
 #define CHECK_NEAR(a, b, tolerance)                                                                    \
   do {                                                                                                 \
     const double check_a_ = (a), check_b_ = (b);                                                       \

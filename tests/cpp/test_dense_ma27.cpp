@@ -1,5 +1,7 @@
 // Direct tests of the dense MA27 routines against Eigen references.
-#include "dense_ma27.hpp"
+#include "check.hpp"
+
+#include "solver/dense_ma27.hpp"
 
 #include <Eigen/Dense>
 
@@ -16,17 +18,6 @@ using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
 namespace {
-
-int passed = 0, failed = 0;
-
-void check(bool ok, const std::string& what) {
-  if (ok) {
-    ++passed;
-  } else {
-    ++failed;
-    std::printf("FAIL: %s\n", what.c_str());
-  }
-}
 
 struct Triplets {
   std::vector<int> irn, icn;
@@ -160,11 +151,11 @@ std::string tag(const char* kind, int n) { return std::string(kind) + " n=" + st
 void check_nonsingular(const MatrixXd& m, std::mt19937& rng, const std::string& what) {
   const int n = int(m.rows());
   Solver s(n, scatter(m, rng));
-  check(s.info_ad[0] == 0, what + ": MA27AD INFO(1)=" + std::to_string(s.info_ad[0]));
+  CHECK_MESSAGE(s.info_ad[0] == 0, what + ": MA27AD INFO(1)=" + std::to_string(s.info_ad[0]));
   const int flag = s.factor();
-  check(flag == 0, what + ": MA27BD INFO(1)=" + std::to_string(flag));
+  CHECK_MESSAGE(flag == 0, what + ": MA27BD INFO(1)=" + std::to_string(flag));
   const int neg = negative_eigenvalues(m);
-  check(s.info_bd[14] == neg, what + ": negative eigenvalues " + std::to_string(s.info_bd[14]) +
+  CHECK_MESSAGE(s.info_bd[14] == neg, what + ": negative eigenvalues " + std::to_string(s.info_bd[14]) +
                                   " vs Eigen " + std::to_string(neg));
   std::normal_distribution<double> g;
   double worst = 0.0;
@@ -173,7 +164,7 @@ void check_nonsingular(const MatrixXd& m, std::mt19937& rng, const std::string& 
     for (int i = 0; i < n; ++i) b[i] = g(rng);
     worst = std::max(worst, residual(m, s.solve(b), b));
   }
-  check(worst < 1e-10, what + ": residual " + std::to_string(worst));
+  CHECK_MESSAGE(worst < 1e-10, what + ": residual " + std::to_string(worst));
 }
 
 void test_random_nonsingular() {
@@ -212,7 +203,7 @@ void test_refactorize() {
   const int n = 25;
   const MatrixXd m1 = random_symmetric(n, rng, 0.4);
   Solver s(n, scatter(m1, rng));
-  check(s.factor() == 0, "refactorize: first factorization");
+  CHECK_MESSAGE(s.factor() == 0, "refactorize: first factorization");
   std::normal_distribution<double> g;
   // Same pattern, new values.
   MatrixXd m2 = MatrixXd::Zero(n, n);
@@ -223,12 +214,12 @@ void test_refactorize() {
     m2(i, j) += v2[k];
     if (i != j) m2(j, i) += v2[k];
   }
-  check(s.factor(v2) == 0, "refactorize: second factorization");
-  check(s.info_bd[14] == negative_eigenvalues(m2), "refactorize: inertia");
+  CHECK_MESSAGE(s.factor(v2) == 0, "refactorize: second factorization");
+  CHECK_MESSAGE(s.info_bd[14] == negative_eigenvalues(m2), "refactorize: inertia");
   for (int rhs = 0; rhs < 4; ++rhs) {
     VectorXd b(n);
     for (int i = 0; i < n; ++i) b[i] = g(rng);
-    check(residual(m2, s.solve(b), b) < 1e-10, "refactorize: residual, rhs " + std::to_string(rhs));
+    CHECK_MESSAGE(residual(m2, s.solve(b), b) < 1e-10, "refactorize: residual, rhs " + std::to_string(rhs));
   }
 }
 
@@ -237,8 +228,8 @@ void check_singular(const MatrixXd& m, int rank, std::mt19937& rng, const std::s
   const int n = int(m.rows());
   Solver s(n, scatter(m, rng));
   const int flag = s.factor();
-  check(flag == 3, what + ": INFO(1)=" + std::to_string(flag) + ", expected 3");
-  check(s.info_bd[1] >= rank && s.info_bd[1] < n,
+  CHECK_MESSAGE(flag == 3, what + ": INFO(1)=" + std::to_string(flag) + ", expected 3");
+  CHECK_MESSAGE(s.info_bd[1] >= rank && s.info_bd[1] < n,
         what + ": rank " + std::to_string(s.info_bd[1]) + ", true rank " + std::to_string(rank));
   // The factor stays usable for consistent right-hand sides (ma27_ignore_singularity=yes).
   std::normal_distribution<double> g;
@@ -246,7 +237,7 @@ void check_singular(const MatrixXd& m, int rank, std::mt19937& rng, const std::s
   for (int i = 0; i < n; ++i) y[i] = g(rng);
   const VectorXd b = m * y;
   const VectorXd x = s.solve(b);
-  check(x.allFinite() && residual(m, x, b) < 1e-10,
+  CHECK_MESSAGE(x.allFinite() && residual(m, x, b) < 1e-10,
         what + ": consistent solve residual " + std::to_string(residual(m, x, b)));
 }
 
@@ -286,28 +277,28 @@ void test_workspace_too_small() {
   const int la_min = s.info_ad[4], liw_min = s.info_ad[5];
 
   s.resize(liw_min, la_min - 1);
-  check(s.factor() == -4, "LA too small: INFO(1)=-4");
-  check(s.info_bd[1] >= la_min, "LA too small: INFO(2) asks for enough");
+  CHECK_MESSAGE(s.factor() == -4, "LA too small: INFO(1)=-4");
+  CHECK_MESSAGE(s.info_bd[1] >= la_min, "LA too small: INFO(2) asks for enough");
   s.resize(liw_min, s.info_bd[1]);
-  check(s.factor() == 0, "LA grown to INFO(2): success");
+  CHECK_MESSAGE(s.factor() == 0, "LA grown to INFO(2): success");
 
   s.resize(liw_min - 1, la_min);
-  check(s.factor() == -3, "LIW too small: INFO(1)=-3");
-  check(s.info_bd[1] >= liw_min, "LIW too small: INFO(2) asks for enough");
+  CHECK_MESSAGE(s.factor() == -3, "LIW too small: INFO(1)=-3");
+  CHECK_MESSAGE(s.info_bd[1] >= liw_min, "LIW too small: INFO(2) asks for enough");
   s.resize(s.info_bd[1], la_min);
-  check(s.factor() == 0, "LIW grown to INFO(2): success");
+  CHECK_MESSAGE(s.factor() == 0, "LIW grown to INFO(2): success");
   VectorXd b = VectorXd::LinSpaced(n, -1.0, 2.0);
-  check(residual(m, s.solve(b), b) < 1e-10, "minimal workspace: residual");
+  CHECK_MESSAGE(residual(m, s.solve(b), b) < 1e-10, "minimal workspace: residual");
 
   s.resize(liw_min, s.nz + n);
-  check(s.factor() == -4 && s.info_bd[1] == la_min, "LA = NZ+N: INFO(2) equals MA27AD's INFO(5)");
+  CHECK_MESSAGE(s.factor() == -4 && s.info_bd[1] == la_min, "LA = NZ+N: INFO(2) equals MA27AD's INFO(5)");
 }
 
 void test_analyse_errors() {
   std::mt19937 rng(5);
   Triplets t = scatter(MatrixXd::Identity(3, 3), rng);
   Solver empty(0, t);
-  check(empty.info_ad[0] == -1, "N=0: INFO(1)=-1");
+  CHECK_MESSAGE(empty.info_ad[0] == -1, "N=0: INFO(1)=-1");
 
   // An out-of-range entry is flagged by MA27AD and ignored by MA27BD, as in MA27.
   const MatrixXd m = random_symmetric(6, rng, 1.0);
@@ -316,10 +307,10 @@ void test_analyse_errors() {
   bad.icn.push_back(1);
   bad.val.push_back(1e3);
   Solver s(6, bad);
-  check(s.info_ad[0] == 1 && s.info_ad[1] == 1, "out-of-range index: INFO(1)=1, INFO(2)=1");
-  check(s.factor() == 0, "out-of-range index: factorization ignores it");
+  CHECK_MESSAGE(s.info_ad[0] == 1 && s.info_ad[1] == 1, "out-of-range index: INFO(1)=1, INFO(2)=1");
+  CHECK_MESSAGE(s.factor() == 0, "out-of-range index: factorization ignores it");
   const VectorXd b = VectorXd::Ones(6);
-  check(residual(m, s.solve(b), b) < 1e-10, "out-of-range index: residual");
+  CHECK_MESSAGE(residual(m, s.solve(b), b) < 1e-10, "out-of-range index: residual");
 }
 
 }  // namespace
@@ -332,6 +323,5 @@ int main() {
   test_singular();
   test_workspace_too_small();
   test_analyse_errors();
-  std::printf("%d passed, %d failed\n", passed, failed);
-  return failed == 0 ? 0 : 1;
+  return check::report();
 }

@@ -10,8 +10,9 @@
 
 #include "check.hpp"
 
-#include <omnitraj/chebyshev.hpp>
-#include <omnitraj/extrema.hpp>
+#include <omnitraj/trajectory/chebyshev.hpp>
+#include <omnitraj/trajectory/extrema.hpp>
+#include <omnitraj/trajectory/invalid_input.hpp>
 
 #include <Eigen/Core>
 
@@ -154,7 +155,7 @@ Sampled sampled_minimum(const VectorXd& p) {
 bool throws_invalid_argument(IntervalMinimizer& minimizer, const VectorXd& p) {
   try {
     minimizer.minimize(p);
-  } catch (const std::invalid_argument&) {
+  } catch (const omnitraj::InvalidInput&) {
     return true;
   }
   return false;
@@ -200,7 +201,7 @@ void test_degenerate_degrees() {
   bool threw = false;
   try {
     IntervalMinimizer negative(-1);
-  } catch (const std::invalid_argument&) {
+  } catch (const omnitraj::InvalidInput&) {
     threw = true;
   }
   CHECK(threw);

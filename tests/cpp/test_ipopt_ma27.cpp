@@ -1,5 +1,7 @@
 // Ipopt with MUMPS vs. the dense MA27 stand-in: agreement, thread safety, timings.
-#include "dense_ma27.hpp"
+#include "check.hpp"
+
+#include "solver/dense_ma27.hpp"
 
 #include "HSLLoader.h"
 #include "IpIpoptApplication.hpp"
@@ -20,17 +22,6 @@ using Ipopt::Index;
 using Ipopt::Number;
 
 namespace {
-
-int passed = 0, failed = 0;
-
-void check(bool ok, const std::string& what) {
-  if (ok) {
-    ++passed;
-  } else {
-    ++failed;
-    std::printf("FAIL: %s\n", what.c_str());
-  }
-}
 
 // Stores the solution; the subclasses only describe the problem.
 class Problem : public Ipopt::TNLP {
@@ -324,12 +315,12 @@ int main() {
     const Result rm = mumps.solve(c.make());
     const Result ra = ma27.solve(c.make());
     const std::string name = c.name;
-    check(rm.status == Ipopt::Solve_Succeeded, name + ": mumps " + std::to_string(rm.status));
-    check(ra.status == Ipopt::Solve_Succeeded, name + ": ma27 " + std::to_string(ra.status));
-    check(rm.iterations == ra.iterations, name + ": iterations mumps " +
+    CHECK_MESSAGE(rm.status == Ipopt::Solve_Succeeded, name + ": mumps " + std::to_string(rm.status));
+    CHECK_MESSAGE(ra.status == Ipopt::Solve_Succeeded, name + ": ma27 " + std::to_string(ra.status));
+    CHECK_MESSAGE(rm.iterations == ra.iterations, name + ": iterations mumps " +
                                               std::to_string(rm.iterations) + " vs ma27 " +
                                               std::to_string(ra.iterations));
-    check(max_diff(rm.x, ra.x) < 1e-8, name + ": solutions differ by " +
+    CHECK_MESSAGE(max_diff(rm.x, ra.x) < 1e-8, name + ": solutions differ by " +
                                            std::to_string(max_diff(rm.x, ra.x)));
     reference.push_back(ra);
   }
@@ -337,14 +328,14 @@ int main() {
   // (to "acceptable": the multipliers are not unique).
   for (Runner* runner : {&mumps, &ma27}) {
     const Result r = runner->solve(new Hs071(true));
-    check((r.status == Ipopt::Solve_Succeeded || r.status == Ipopt::Solved_To_Acceptable_Level) &&
+    CHECK_MESSAGE((r.status == Ipopt::Solve_Succeeded || r.status == Ipopt::Solved_To_Acceptable_Level) &&
               max_diff(r.x, reference[0].x) < 1e-5,
           "duplicated constraint: status " + std::to_string(r.status) + ", " +
               std::to_string(r.iterations) + " iterations");
   }
-  check(LSL_isHSLLoaded() == 0, "no HSL library was loaded");
+  CHECK_MESSAGE(LSL_isHSLLoaded() == 0, "no HSL library was loaded");
   // MC19 scaling would still need libhsl (not the default, which is none in this build).
-  check(Runner("ma27", "mc19").solve(cases[0].make()).status == Ipopt::Invalid_Option,
+  CHECK_MESSAGE(Runner("ma27", "mc19").solve(cases[0].make()).status == Ipopt::Invalid_Option,
         "linear_system_scaling=mc19 is rejected without libhsl");
 
   // Concurrent solves, each thread with its own application; results must be bit-identical.
@@ -370,7 +361,7 @@ int main() {
         identical += r.status == reference[c].status && r.iterations == reference[c].iterations &&
                      r.x == reference[c].x;
       }
-      check(identical == solves_per_thread,
+      CHECK_MESSAGE(identical == solves_per_thread,
             std::string(cases[c].name) + ": thread " + std::to_string(t) + " identical results " +
                 std::to_string(identical) + "/" + std::to_string(solves_per_thread));
     }
@@ -386,6 +377,5 @@ int main() {
     std::printf("%-10s %6d %12.3f %12.3f %7.1fx\n", cases[c].name, int(reference[c].iterations), tm,
                 ta, tm / ta);
   }
-  std::printf("%d passed, %d failed\n", passed, failed);
-  return failed == 0 ? 0 : 1;
+  return check::report();
 }

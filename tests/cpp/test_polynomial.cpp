@@ -6,8 +6,8 @@
 
 #include "check.hpp"
 
-#include <omnitraj/chebyshev.hpp>
-#include <omnitraj/polynomial.hpp>
+#include <omnitraj/trajectory/chebyshev.hpp>
+#include <omnitraj/trajectory/polynomial.hpp>
 
 #include <Eigen/Core>
 

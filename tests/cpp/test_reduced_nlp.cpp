@@ -8,13 +8,14 @@
 
 #include "check.hpp"
 
-#include "reduced_nlp.hpp"
+#include "solver/reduced_nlp.hpp"
 
-#include <omnitraj/certificate.hpp>
-#include <omnitraj/constraint.hpp>
-#include <omnitraj/cost.hpp>
-#include <omnitraj/problem.hpp>
-#include <omnitraj/trajectory.hpp>
+#include <omnitraj/trajectory/certificate.hpp>
+#include <omnitraj/trajectory/constraint.hpp>
+#include <omnitraj/trajectory/cost.hpp>
+#include <omnitraj/trajectory/invalid_input.hpp>
+#include <omnitraj/trajectory/problem.hpp>
+#include <omnitraj/trajectory/trajectory.hpp>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
@@ -409,7 +410,7 @@ void test_hessian_accumulates() {
   CHECK((sum - sum.transpose()).norm() <= 1e-14 * sum.norm());
 }
 
-// ---- (d) the unconstrained optimum and free_from_physical ----
+// ---- (d) the unconstrained optimum and from_trajectory ----
 
 // eps sum |a_m| tf^m over both axes [m]: the rounding of the paper's form of a trajectory, the
 // accuracy anything passed through x_coeffs() and y_coeffs() can keep.
@@ -421,7 +422,7 @@ double monomial_rounding(const omnitraj::Trajectory& t) {
 }
 
 void test_optimum_and_round_trip() {
-  double worst_round_trip = 0.0;
+  double worst_round_trip = 0.0, worst_embedding = 0.0;
   for (int degree = 4; degree <= 16; ++degree) {
     double worst_gradient = 0.0, worst_excess = -1.0;
     int increases = 0;
@@ -444,11 +445,12 @@ void test_optimum_and_round_trip() {
         const ReducedNlp lower_nlp(lower, 1);
         const omnitraj::Trajectory lower_t = lower_nlp.trajectory(lower_nlp.unconstrained_optimum());
         const double lower_cost = quadrature_cost(p, lower_t);
-        // The lower optimum's own coefficients, as z of the degree-n problem: the same trajectory.
-        const omnitraj::Trajectory embedded = nlp.trajectory(nlp.free_from_physical(lower_t.x_coeffs(), lower_t.y_coeffs()));
+        // The lower optimum as z of the degree-n problem: the same trajectory, to rounding.
+        const omnitraj::Trajectory embedded = nlp.trajectory(nlp.from_trajectory(lower_t));
         double difference = 0.0;
         for (int i = 0; i <= 20; ++i)
           difference = std::max(difference, (embedded.position(p.tf * i / 20.0) - lower_t.position(p.tf * i / 20.0)).norm());
+        worst_embedding = std::max(worst_embedding, difference / omnitraj::problem_size(p));
         CHECK(difference <= 1e-13 * omnitraj::problem_size(p) + 10.0 * monomial_rounding(lower_t));
         const double excess = quadrature_cost(p, nlp.trajectory(z)) / lower_cost - 1.0;
         worst_excess = std::max(worst_excess, excess);
@@ -460,7 +462,7 @@ void test_optimum_and_round_trip() {
       // the Chebyshev ones, so the round trip is exact to the rounding of those coefficients.
       const VectorXd w = random_vector(nlp.num_free(), omnitraj::problem_size(p));
       const omnitraj::Trajectory t = nlp.trajectory(w);
-      const omnitraj::Trajectory again = nlp.trajectory(nlp.free_from_physical(t.x_coeffs(), t.y_coeffs()));
+      const omnitraj::Trajectory again = nlp.trajectory(nlp.from_trajectory(omnitraj::Trajectory(t.x_coeffs(), t.y_coeffs(), p.tf)));
       double error = 0.0;
       for (int i = 0; i <= 20; ++i) error = std::max(error, (again.position(p.tf * i / 20.0) - t.position(p.tf * i / 20.0)).norm());
       const double bound = 1e-13 * omnitraj::problem_size(p) + 10.0 * monomial_rounding(t);
@@ -473,24 +475,48 @@ void test_optimum_and_round_trip() {
     CHECK(worst_gradient <= 1e-10);
     CHECK(increases == 0);
   }
-  std::printf("(d) free_from_physical round trip: worst error %.3g of its bound\n", worst_round_trip);
+  std::printf("(d) from_trajectory round trip: worst error %.3g of its bound; lower degrees embedded to %.3g of the size\n",
+              worst_round_trip, worst_embedding);
 
-  // Shorter coefficient vectors count the missing ones as zero; a_0..a_3 are ignored (the
-  // boundary conditions fix them).
+  // Shorter coefficient vectors count the missing ones as zero; a_0..a_3 are replaced by what
+  // the boundary conditions fix.
   const Problem p = random_problem(6);
   const ReducedNlp nlp(p, 1);
-  const VectorXd x = (VectorXd(5) << 9.0, 9.0, 9.0, 9.0, 0.5).finished();
+  const VectorXd x = (VectorXd(6) << 9.0, 9.0, 9.0, 9.0, 0.5, 0.0).finished();
   const VectorXd y = (VectorXd(6) << 9.0, 9.0, 9.0, 9.0, -0.25, 0.125).finished();
-  const VectorXd z = nlp.free_from_physical(x, y);
+  const omnitraj::Trajectory guess(x, y, p.tf);
+  const VectorXd z = nlp.from_trajectory(guess);
   CHECK(z.size() == 6);
   const omnitraj::Trajectory t = nlp.trajectory(z);
-  const double tolerance = 10.0 * monomial_rounding(t) / std::pow(p.tf, 4);  // a_m tf^m is what is rounded
-  CHECK_NEAR(t.x_coeffs()(4), 0.5, tolerance);
-  CHECK_NEAR(t.x_coeffs()(5), 0.0, tolerance / p.tf);
-  CHECK_NEAR(t.x_coeffs()(6), 0.0, tolerance / (p.tf * p.tf));
-  CHECK_NEAR(t.y_coeffs()(4), -0.25, tolerance);
-  CHECK_NEAR(t.y_coeffs()(5), 0.125, tolerance / p.tf);
-  CHECK_NEAR(t.y_coeffs()(6), 0.0, tolerance / (p.tf * p.tf));
+  // The expected trajectory, built independently in powers of t: the guess's a_4.. (a_6 = 0) plus
+  // the cubic that meets the boundary states, from a 4 x 4 solve.
+  Eigen::Matrix4d hermite;  // rows: value and slope at 0 and tf of 1, t, t^2, t^3
+  const double tf = p.tf;
+  hermite << 1, 0, 0, 0, 0, 1, 0, 0, 1, tf, tf * tf, tf * tf * tf, 0, 1, 2 * tf, 3 * tf * tf;
+  VectorXd expected[2];
+  double guess_size = 0.0;  // sum |a_m| tf^m over both axes [m]
+  for (int axis = 0; axis < 2; ++axis) {
+    const VectorXd& c = axis == 0 ? x : y;
+    VectorXd high = VectorXd::Zero(7);
+    high.segment(4, 2) = c.segment(4, 2);
+    const omnitraj::Trajectory h(high, VectorXd::Zero(7), tf);
+    const Eigen::Vector4d rhs(p.start(axis) - h.position(0.0)(0), p.start(2 + axis) - h.velocity(0.0)(0),
+                              p.goal(axis) - h.position(tf)(0), p.goal(2 + axis) - h.velocity(tf)(0));
+    expected[axis] = high;
+    expected[axis].head(4) += hermite.lu().solve(rhs);
+    for (int m = 0; m < c.size(); ++m) guess_size += std::abs(c(m)) * std::pow(tf, m);
+  }
+  const omnitraj::Trajectory reference(expected[0], expected[1], tf);
+  // Equal up to the rounding of the guess's own size: its a_0..a_3 (9 m, 9 m/s, ...) enter the
+  // Chebyshev series the NLP computes in and are removed there, which leaves eps times their size.
+  double error = 0.0;
+  for (int i = 0; i <= 20; ++i) {
+    const double at = tf * i / 20.0;
+    error = std::max({error, (t.position(at) - reference.position(at)).norm(),
+                      tf * (t.velocity(at) - reference.velocity(at)).norm()});
+  }
+  std::printf("(d) a guess's a_4.. kept, a_0..a_3 replaced: error %.3g of the guess's size\n", error / guess_size);
+  CHECK(error <= 1e-13 * guess_size);
   CHECK(omnitraj::certify(p, t).boundary_error <= 1e-12);
 }
 
@@ -550,8 +576,8 @@ void test_certificate_edges() {
   bool threw = false;
   try {
     omnitraj::peak_norm(line, -1);
-  } catch (const std::invalid_argument& e) {
-    threw = std::string(e.what()).rfind("k: ", 0) == 0;
+  } catch (const omnitraj::InvalidInput& e) {
+    threw = e.field() == "k";
   }
   CHECK(threw);
 }

@@ -121,10 +121,7 @@ void test_published_starting_points() {
   const double a4[3] = {0.0, -0.03448, -0.03673}, b4[3] = {0.0, 0.01657, 0.02918};
   for (int number = 1; number <= 2; ++number) {
     const PaperScenario s = paper_scenario(number);
-    Options o;
-    o.initial_x = s.published_x;
-    o.initial_y = s.published_y;
-    const Result r = solve(s.problem, o);
+    const Result r = solve(s.problem, Options{}, Trajectory(s.published_x, s.published_y, s.problem.tf));
     print(number == 1 ? "scenario 1 from the published solution" : "scenario 2 from the published solution", r);
     CHECK(r.status == Status::solved);
     CHECK_NEAR(r.cost, J[number], 1e-4);
@@ -295,8 +292,8 @@ void test_infeasible_limit() {
   // Options::diagnose (on by default) names the reason: the distance exceeds vmax tf.
   bool hinted = false;
   for (const Hint& h : r.hints) {
-    std::printf("  hint %s: %s\n", h.code.c_str(), h.message.c_str());
-    hinted |= h.code == "distance_exceeds_vmax_tf";
+    std::printf("  hint %s: %s\n", to_string(h.code).c_str(), h.message.c_str());
+    hinted |= h.code == HintCode::distance_exceeds_vmax_tf;
   }
   CHECK(hinted);
   check_certificate(p, r);
@@ -474,39 +471,47 @@ void test_validation() {
   options_case("tolerance < 0", [](Options& o) { o.tolerance = -1e-8; }, "tolerance");
   options_case("tolerance NaN", [](Options& o) { o.tolerance = nan; }, "tolerance");
   options_case("max_iterations < 0", [](Options& o) { o.max_iterations = -1; }, "max_iterations");
-  options_case("initial_x too long", [](Options& o) {
-    o.initial_x = VectorXd::Zero(6);  // degree 4: at most 5 coefficients
-    o.initial_y = VectorXd::Zero(5);
-  }, "initial_x");
-  options_case("initial_y too long", [](Options& o) {
-    o.initial_x = VectorXd::Zero(5);
-    o.initial_y = VectorXd::Zero(7);
-  }, "initial_y");
-  options_case("initial_x without initial_y", [](Options& o) { o.initial_x = VectorXd::Zero(5); }, "initial_y");
-  options_case("initial_y without initial_x", [](Options& o) { o.initial_y = VectorXd::Zero(5); }, "initial_x");
-  options_case("initial_x NaN", [](Options& o) {
-    o.initial_x = VectorXd::Zero(5);
-    o.initial_y = VectorXd::Zero(5);
-    o.initial_x(4) = nan;
-  }, "initial_x");
-  options_case("initial_x 1e300", [](Options& o) {
-    o.initial_x = VectorXd::Zero(5);
-    o.initial_y = VectorXd::Zero(5);
-    o.initial_x(4) = 1e300;
-  }, "initial_x");
   options_case("verbosity 13", [](Options& o) { o.verbosity = 13; }, "verbosity");
   options_case("minima_per_constraint 0", [](Options& o) { o.minima_per_constraint = 0; }, "minima_per_constraint");
-  options_case("threads < 0", [](Options& o) { o.threads = -1; }, "threads");
+  options_case("search_threads < 0", [](Options& o) { o.search_threads = -1; }, "search_threads");
   options_case("degree_tolerance 0", [](Options& o) { o.degree_tolerance = 0.0; }, "degree_tolerance");
   options_case("degree_tolerance NaN", [](Options& o) { o.degree_tolerance = nan; }, "degree_tolerance");
-  options_case("max_degree below degree", [](Options& o) {
+  options_case("max_auto_degree below degree", [](Options& o) {
     o.auto_degree = true;
-    o.max_degree = 3;
-  }, "max_degree");
-  options_case("max_degree 33", [](Options& o) {
+    o.max_auto_degree = 3;
+  }, "max_auto_degree");
+  options_case("max_auto_degree 33", [](Options& o) {
     o.auto_degree = true;
-    o.max_degree = 33;
-  }, "max_degree");
+    o.max_auto_degree = 33;
+  }, "max_auto_degree");
+
+  // Guesses: coefficients in ascending powers of t, checked against the problem (degree 4).
+  const auto guess_case = [&](const char* what, const VectorXd& x, const VectorXd& y, const std::string& field) {
+    std::string got = "no exception";
+    try {
+      validate_guess(x, y, base);
+    } catch (const InvalidInput& e) {
+      got = e.field();
+    }
+    if (got != field) std::printf("  %s: expected InvalidInput(%s), got %s\n", what, field.c_str(), got.c_str());
+    CHECK(got == field);
+  };
+  VectorXd with_nan = VectorXd::Zero(5), huge = VectorXd::Zero(5);
+  with_nan(4) = nan;
+  huge(4) = 1e300;
+  guess_case("initial_x too long", VectorXd::Zero(6), VectorXd::Zero(5), "initial_x");  // at most degree + 1
+  guess_case("initial_y too long", VectorXd::Zero(5), VectorXd::Zero(7), "initial_y");
+  guess_case("lengths differ", VectorXd::Zero(5), VectorXd::Zero(3), "initial_y");
+  guess_case("initial_x NaN", with_nan, VectorXd::Zero(5), "initial_x");
+  guess_case("initial_y 1e300", VectorXd::Zero(5), huge, "initial_y");
+  guess_case("a valid guess", VectorXd::Zero(3), VectorXd::Zero(3), "no exception");
+  std::string field_of_guess = "no exception";
+  try {
+    solve(base, none, Trajectory(huge, VectorXd::Zero(5), base.tf));
+  } catch (const InvalidInput& e) {
+    field_of_guess = e.field();
+  }
+  CHECK(field_of_guess == "initial_x");
 
   // The edges of the domains are accepted: degree 4 and 32, vmax = amax = +inf, Q = 0 (PSD),
   // max_iterations = 0, and a start exactly on an obstacle's circle.

@@ -88,8 +88,8 @@ void test_raw_threads(const std::vector<Problem>& problems, const std::vector<Re
 void test_global_search_threads() {
   Options one, four;
   one.search = four.search = Search::global;
-  one.threads = 1;
-  four.threads = 4;
+  one.search_threads = 1;
+  four.search_threads = 4;
   for (int number : {1, 2}) {
     const Problem p = paper_scenario(number).problem;
     const Result a = solve(p, one), b = solve(p, four);

@@ -1,0 +1,63 @@
+#pragma once
+
+#include <Eigen/Core>
+
+namespace omnitraj {
+
+/// A planar polynomial trajectory x(t), y(t) of degree n on [0, tf] (paper eqs. 12-17).
+///
+/// Stored both in the paper's form (ascending powers of physical time t) and as Chebyshev series
+/// in normalized time tau = t / tf (chebyshev.hpp), with every derivative, in which it is
+/// evaluated because high degrees stay well conditioned there. Construction is the only function
+/// that allocates; evaluation at a single time never does.
+class Trajectory {
+ public:
+  Trajectory() = default;
+
+  /// The most coefficients per axis accepted: the derivative tables take O(n^2) memory.
+  static constexpr int max_coefficients = 1024;
+
+  /// From coefficients in ascending powers of physical time t [m / s^m] and the duration tf [s].
+  Trajectory(Eigen::VectorXd x_coeffs, Eigen::VectorXd y_coeffs, double tf);
+
+  /// From Chebyshev series in tau = t / tf [m] and the duration tf [s].
+  static Trajectory from_chebyshev(Eigen::VectorXd x_chebyshev, Eigen::VectorXd y_chebyshev, double tf);
+
+  int degree() const { return static_cast<int>(x_.size()) - 1; }
+  /// The duration tf [s].
+  double duration() const { return tf_; }
+  /// Coefficients a_0..a_n of x(t) in ascending powers of t (paper eq. 12).
+  const Eigen::VectorXd& x_coeffs() const { return x_; }
+  /// Coefficients b_0..b_n of y(t) in ascending powers of t (paper eq. 13).
+  const Eigen::VectorXd& y_coeffs() const { return y_; }
+  /// d^k x / dtau^k as a Chebyshev series in tau = t / tf [m], degree - k + 1 values, 0 <= k <= degree.
+  Eigen::Ref<const Eigen::VectorXd> x_chebyshev(int k = 0) const { return x_derivatives_.col(k).head(x_.size() - k); }
+  /// d^k y / dtau^k as a Chebyshev series in tau = t / tf [m], degree - k + 1 values, 0 <= k <= degree.
+  Eigen::Ref<const Eigen::VectorXd> y_chebyshev(int k = 0) const { return y_derivatives_.col(k).head(y_.size() - k); }
+
+  /// (x, y) at time t [s] -> [m] (eqs. 12-13); a polynomial, so also defined outside [0, tf].
+  Eigen::Vector2d position(double t) const { return derivative(t, 0); }
+  /// (vx, vy) at time t [s] -> [m/s] (eqs. 14-15).
+  Eigen::Vector2d velocity(double t) const { return derivative(t, 1); }
+  /// (ax, ay) at time t [s] -> [m/s^2] (eqs. 16-17).
+  Eigen::Vector2d acceleration(double t) const { return derivative(t, 2); }
+  /// The k-th time derivative of (x, y) at time t [s] -> [m/s^k]; zero for k > degree.
+  Eigen::Vector2d derivative(double t, int k) const;
+
+  /// Rows (x, y) at each of the times t [s]; allocates the returned matrix.
+  Eigen::MatrixX2d position(const Eigen::Ref<const Eigen::VectorXd>& t) const { return derivative(t, 0); }
+  Eigen::MatrixX2d velocity(const Eigen::Ref<const Eigen::VectorXd>& t) const { return derivative(t, 1); }
+  Eigen::MatrixX2d acceleration(const Eigen::Ref<const Eigen::VectorXd>& t) const { return derivative(t, 2); }
+  Eigen::MatrixX2d derivative(const Eigen::Ref<const Eigen::VectorXd>& t, int k) const;
+
+ private:
+  Trajectory(Eigen::VectorXd x_coeffs, Eigen::VectorXd y_coeffs, Eigen::VectorXd x_chebyshev,
+             Eigen::VectorXd y_chebyshev, double tf);
+
+  Eigen::VectorXd x_, y_;
+  // Column k: the k-th derivative in tau as a Chebyshev series, k = 0..degree.
+  Eigen::MatrixXd x_derivatives_, y_derivatives_;
+  double tf_ = 0.0;
+};
+
+}  // namespace omnitraj

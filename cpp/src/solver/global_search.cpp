@@ -1,0 +1,135 @@
+#include "global_search.hpp"
+
+#include "parallel.hpp"
+#include "starting_points.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+namespace omnitraj::detail {
+namespace {
+
+// A node fixes the sides of the first sides.size() crossed obstacles; the cost of its solve, the
+// local optimum of its subproblem (only those and the cleared obstacles), bounds its leaves' costs.
+struct Node {
+  std::vector<int> sides;
+  LocalSolve solve;
+};
+
+Eigen::Vector2d left_normal(const Trajectory& path, double t, const Problem& problem) {
+  Eigen::Vector2d v = path.velocity(t);
+  if (v.norm() <= 1e-12 * (1.0 + problem_size(problem) / problem.tf)) v = problem.goal.head<2>() - problem.start.head<2>();
+  if (v.norm() == 0.0) v = Eigen::Vector2d::UnitX();
+  return Eigen::Vector2d(-v(1), v(0)).normalized();
+}
+
+bool same_optimum(const LocalOptimum& a, const LocalOptimum& b) {
+  return a.sides == b.sides && std::abs(a.cost - b.cost) <= 1e-7 * std::max(1.0, std::abs(a.cost));
+}
+
+}  // namespace
+
+std::vector<int> passing_sides(const Problem& problem, const Trajectory& trajectory) {
+  std::vector<int> sides;
+  for (const Closest& c : closest_approaches(trajectory, problem)) {
+    const double t = c.tau * problem.tf;
+    const Eigen::Vector2d v = trajectory.velocity(t);
+    const Eigen::Vector2d to_centre = c.centre - trajectory.position(t);
+    sides.push_back(v(0) * to_centre(1) - v(1) * to_centre(0) > 0.0 ? 1 : -1);
+  }
+  return sides;
+}
+
+LocalSolve global_search(ReducedNlp& nlp, const Options& options, const std::vector<Eigen::VectorXd>& starts,
+                         Deadline deadline) {
+  const Problem& problem = nlp.problem();
+  const Trajectory path = nlp.trajectory(nlp.unconstrained_optimum());
+  const std::vector<Closest> approaches = closest_approaches(path, problem);
+  std::vector<int> crossed, cleared;
+  for (std::size_t i = 0; i < approaches.size(); ++i)
+    (approaches[i].distance < approaches[i].radius ? crossed : cleared).push_back(static_cast<int>(i));
+  std::sort(crossed.begin(), crossed.end(), [&](int a, int b) { return approaches[a].tau < approaches[b].tau; });
+
+  // The default local solve is one more candidate, so the search is never worse than solve().
+  LocalSolve best = solve_local(options, nlp, starts, deadline);
+  std::vector<LocalOptimum> optima;
+  int iterations = best.result.iterations, solves = 1;
+  const auto record = [&](const LocalSolve& s) {
+    if (!s.result.success()) return;
+    LocalOptimum optimum{s.result.cost, s.result.trajectory, passing_sides(problem, s.result.trajectory)};
+    if (std::none_of(optima.begin(), optima.end(), [&](const LocalOptimum& o) { return same_optimum(o, optimum); }))
+      optima.push_back(std::move(optimum));
+  };
+  record(best);
+  double best_cost = best.result.success() ? best.result.cost : std::numeric_limits<double>::infinity();
+
+  // The subproblem of a node: the cleared obstacles and the first j crossed ones, solved from the
+  // cheapest path through a point beside each crossed obstacle, on its assigned side.
+  const auto solve_node = [&](const std::vector<int>& sides) -> std::optional<LocalSolve> {
+    Problem sub = problem;
+    sub.obstacles.clear();
+    for (int i : cleared) sub.obstacles.push_back(problem.obstacles[i]);
+    std::vector<Anchor> anchors;
+    for (std::size_t k = 0; k < sides.size(); ++k) {
+      const Closest& c = approaches[crossed[k]];
+      sub.obstacles.push_back(problem.obstacles[crossed[k]]);
+      const Eigen::Vector2d normal = left_normal(path, c.tau * problem.tf, problem);
+      anchors.emplace_back(c.tau, c.centre - sides[k] * anchor_clearance * c.radius * normal);
+    }
+    ReducedNlp sub_nlp(std::move(sub), options.minima_per_constraint);
+    LocalSolve s = solve_local(options, sub_nlp, {sub_nlp.through_points(anchors)}, deadline);
+    if (!s.result.success()) return std::nullopt;
+    return s;
+  };
+
+  std::vector<Node> frontier;
+  if (!crossed.empty()) {
+    frontier.push_back(Node{{}, LocalSolve{}});
+    frontier.front().solve.result.cost = -std::numeric_limits<double>::infinity();
+  }
+  const std::size_t batch = std::max<std::size_t>(1, (options.search_threads > 0 ? options.search_threads : std::thread::hardware_concurrency() + 1) / 2);
+  while (!frontier.empty() && solves < max_global_solves && std::chrono::steady_clock::now() < deadline) {
+    // Best-first: expand the nodes of lowest bound; drop those no leaf below can improve on.
+    std::sort(frontier.begin(), frontier.end(), [](const Node& a, const Node& b) { return a.solve.result.cost > b.solve.result.cost; });
+    std::vector<std::vector<int>> children;
+    while (!frontier.empty() && children.size() < 2 * batch) {
+      Node node = std::move(frontier.back());
+      frontier.pop_back();
+      if (node.solve.result.cost >= best_cost) continue;
+      for (int side : {1, -1}) {
+        children.push_back(node.sides);
+        children.back().push_back(side);
+      }
+    }
+    std::vector<std::optional<LocalSolve>> solved(children.size());
+    parallel_for(children.size(), options.search_threads, [&](std::size_t i) { solved[i] = solve_node(children[i]); });
+    solves += static_cast<int>(children.size());
+    for (std::size_t i = 0; i < children.size(); ++i) {
+      if (!solved[i]) continue;
+      LocalSolve& s = *solved[i];
+      iterations += s.result.iterations;
+      if (children[i].size() == crossed.size()) {  // a leaf: every obstacle is in its subproblem
+        // The subproblem lists the obstacles in another order: certify against the problem's.
+        s.result.certificate = certify(problem, s.result.trajectory);
+        if (!s.result.certificate.feasible()) s.result.status = Status::uncertified;
+        record(s);
+        if (s.result.success() && s.result.cost < best_cost) {
+          best_cost = s.result.cost;
+          best = std::move(s);
+        }
+      } else if (s.result.cost < best_cost) {
+        frontier.push_back(Node{std::move(children[i]), std::move(s)});
+      }
+    }
+  }
+  std::sort(optima.begin(), optima.end(), [](const LocalOptimum& a, const LocalOptimum& b) { return a.cost < b.cost; });
+  // Stopped by the deadline with nodes left: the best is only the best found so far.
+  if (!frontier.empty() && std::chrono::steady_clock::now() >= deadline) best.result.status = Status::time_limit;
+  best.result.optima = std::move(optima);
+  best.result.iterations = iterations;
+  return best;
+}
+
+}  // namespace omnitraj::detail

@@ -1,0 +1,20 @@
+#include <omnitraj/solver/hint.hpp>
+
+namespace omnitraj {
+
+std::string to_string(HintCode code) {
+  switch (code) {
+    case HintCode::violated_constraint: return "violated_constraint";
+    case HintCode::distance_exceeds_vmax_tf: return "distance_exceeds_vmax_tf";
+    case HintCode::endpoint_speed_exceeds_vmax: return "endpoint_speed_exceeds_vmax";
+    case HintCode::rest_to_rest_exceeds_amax: return "rest_to_rest_exceeds_amax";
+    case HintCode::higher_degree_solves: return "higher_degree_solves";
+    case HintCode::longer_tf_solves: return "longer_tf_solves";
+    case HintCode::iteration_limit: return "iteration_limit";
+    case HintCode::time_limit: return "time_limit";
+    case HintCode::no_plain_reason: return "no_plain_reason";
+  }
+  return "unknown";
+}
+
+}  // namespace omnitraj

@@ -1,0 +1,36 @@
+#pragma once
+
+#include "reduced_nlp.hpp"
+
+#include <omnitraj/solver/options.hpp>
+#include <omnitraj/solver/result.hpp>
+
+#include <Eigen/Core>
+
+#include <chrono>
+#include <vector>
+
+namespace omnitraj::detail {
+
+/// When a call must stop (Options::max_time from its start).
+using Deadline = std::chrono::steady_clock::time_point;
+
+/// The deadline max_time [s] after start; Deadline::max() for no limit.
+Deadline deadline_after(double max_time, Deadline start);
+
+/// A local solve's result with the point it ended at, for warm starts in the same z-space.
+struct LocalSolve {
+  Result result;
+  Eigen::VectorXd z;
+};
+
+/// Ipopt from each start in turn until one solves; the best attempt (better()) is returned, with
+/// the iterations of all of them. No validation, no timing, no hints: the callers add those.
+LocalSolve solve_local(const Options& options, ReducedNlp& nlp, const std::vector<Eigen::VectorXd>& starts,
+                       Deadline deadline);
+
+/// Solved beats unsolved, then the lower cost among solved ones, the larger worst margin (less
+/// violation) among unsolved ones.
+bool better(const Result& a, const Result& b);
+
+}  // namespace omnitraj::detail

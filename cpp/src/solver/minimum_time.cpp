@@ -1,0 +1,79 @@
+#include "minimum_time.hpp"
+
+#include "starting_points.hpp"
+
+#include <omnitraj/trajectory/invalid_input.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace omnitraj {
+namespace detail {
+
+MinimumTime shortest_tf(const Problem& problem, const Options& options, double tf_tolerance, Deadline deadline) {
+  const auto started = std::chrono::steady_clock::now();
+  Options quiet = options;
+  quiet.diagnose = false;
+  MinimumTime out;
+  LocalSolve best;
+  // Each tf is tried from the last success's path (the same path in tau) and then the usual starts.
+  const auto attempt = [&](double tf) {
+    Problem q = problem;
+    q.tf = tf;
+    ReducedNlp nlp(std::move(q), quiet.minima_per_constraint);
+    std::vector<Eigen::VectorXd> starts = starting_points(nlp);
+    if (best.z.size() > 0) starts.insert(starts.begin(), best.z);
+    ++out.solves;
+    return solve_local(quiet, nlp, starts, deadline);
+  };
+  const auto finish = [&](Result result, double tf) {
+    out.tf = tf;
+    out.result = std::move(result);
+    out.result.solve_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    return out;
+  };
+  // No trajectory is shorter than the distance at vmax or, from rest to rest, 2 sqrt(d / amax).
+  const double distance = (problem.goal.head<2>() - problem.start.head<2>()).norm();
+  double low = problem.vmax != no_limit ? distance / problem.vmax : 0.0;
+  if (problem.amax != no_limit && problem.start.tail<2>().isZero() && problem.goal.tail<2>().isZero())
+    low = std::max(low, 2.0 * std::sqrt(distance / problem.amax));
+  double high = std::min(std::max(problem.tf, 2.0 * low), Problem::max_tf);
+  for (;; high *= 2.0) {
+    LocalSolve s = attempt(high);
+    if (s.result.success()) {
+      best = std::move(s);
+      break;
+    }
+    low = high;
+    if (2.0 * high > Problem::max_tf || s.result.status == Status::time_limit)
+      return finish(std::move(s.result), std::numeric_limits<double>::quiet_NaN());
+  }
+  while (high - low > tf_tolerance * high && std::chrono::steady_clock::now() < deadline) {
+    const double middle = low > 0.0 ? 0.5 * (low + high) : 0.5 * high;
+    if (!(middle > low && middle < high)) break;  // the bracket is one rounding step wide
+    LocalSolve s = attempt(middle);
+    if (s.result.success()) {
+      high = middle;
+      best = std::move(s);
+    } else {
+      low = middle;
+    }
+  }
+  return finish(std::move(best.result), high);
+}
+
+}  // namespace detail
+
+MinimumTime minimum_time(const Problem& problem, const Options& options, double tf_tolerance) {
+  const auto started = std::chrono::steady_clock::now();
+  validate(problem);
+  validate(options, problem);
+  if (!(tf_tolerance > 0.0 && tf_tolerance < 1.0)) throw InvalidInput("tf_tolerance", "must be in (0, 1)");
+  if (problem.vmax == no_limit && problem.amax == no_limit)
+    throw InvalidInput("vmax", "minimum_time needs vmax or amax: without limits every tf > 0 may work");
+  return detail::shortest_tf(problem, options, tf_tolerance, detail::deadline_after(options.max_time, started));
+}
+
+}  // namespace omnitraj

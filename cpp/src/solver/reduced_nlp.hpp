@@ -1,0 +1,123 @@
+#pragma once
+
+#include <omnitraj/trajectory/constraint.hpp>
+#include <omnitraj/trajectory/extrema.hpp>
+#include <omnitraj/trajectory/problem.hpp>
+#include <omnitraj/trajectory/trajectory.hpp>
+
+#include <Eigen/Core>
+#include <Eigen/QR>
+
+#include <algorithm>
+#include <utility>
+#include <vector>
+
+namespace omnitraj::detail {
+
+/// A point the path should pass through at a normalized time: (tau, point [m]).
+using Anchor = std::pair<double, Eigen::Vector2d>;
+
+/// The reduced NLP (paper eqs. 18-25). Each axis is p(tau) = h(tau) + tau^2 (1 - tau)^2 q(tau) in
+/// tau = t / tf: h is the cubic that meets the four boundary conditions of the axis, and the
+/// second term meets their homogeneous form for every q of degree n - 4. The variables z are the
+/// Chebyshev coefficients of q for x, then for y [m]: the same affine space as the paper's free
+/// a_4..a_n, b_4..b_n (one invertible linear change of variables), in a basis that stays well
+/// conditioned at high degree. The cost is the exact quadratic 1/2 z'Hz + g'z + c. Constraints are "slots": values of a
+/// constraint polynomial at its lowest local minima (and at the ends where the boundary conditions
+/// leave it free), in distance form: (d - r) / r, (vmax - |v|) / vmax, (amax - |a|) / amax. The constructor allocates everything;
+/// evaluate() and the accessors do not allocate.
+class ReducedNlp {
+ public:
+  ReducedNlp(Problem problem, int minima_per_constraint);
+
+  /// The problem the NLP was formed from.
+  const Problem& problem() const { return problem_; }
+  int num_free() const { return 2 * nf_; }
+  int num_slots() const { return static_cast<int>(slots_.size()); }
+
+  /// Chebyshev series in tau of x and y (n + 1 values each) for z.
+  void coefficients(const Eigen::Ref<const Eigen::VectorXd>& z, Eigen::Ref<Eigen::VectorXd> x,
+                    Eigen::Ref<Eigen::VectorXd> y) const;
+  Trajectory trajectory(const Eigen::Ref<const Eigen::VectorXd>& z) const;
+  /// z of the trajectory nearest a guess (solver.hpp, solve with an initial guess): the guess's
+  /// position over [0, tf] at degree n, less the cubic of its own boundary values, which leaves
+  /// what vanishes with its derivative at both ends, tau^2 (1 - tau)^2 q for one q. Exact for a
+  /// guess that is a polynomial of degree <= n meeting the boundary states, e.g. a lower-degree solution.
+  Eigen::VectorXd from_trajectory(const Trajectory& guess) const;
+  /// The cheapest path through points (tau, (x, y) [m]), softly: the optimum of cost + mu/2 sum
+  /// |p(tau_i) - w_i|^2, so that more points than a low degree can meet give a least-squares compromise.
+  Eigen::VectorXd through_points(const std::vector<Anchor>& points) const;
+  /// z with a bump added that keeps every boundary condition: height [m] at tau = 1/2 on each axis,
+  /// bump_shape(tau) times it elsewhere.
+  Eigen::VectorXd bend(const Eigen::Ref<const Eigen::VectorXd>& z, const Eigen::Vector2d& height) const;
+  /// The bump's shape, 16 tau^2 (1 - tau)^2: 1 at tau = 1/2, 0 with its derivative at both ends.
+  static double bump_shape(double tau) { return 16.0 * tau * tau * (1.0 - tau) * (1.0 - tau); }
+  /// argmin of the cost without constraints: one linear solve.
+  Eigen::VectorXd unconstrained_optimum() const;
+
+  double cost(const Eigen::Ref<const Eigen::VectorXd>& z) const;
+  void cost_gradient(const Eigen::Ref<const Eigen::VectorXd>& z, Eigen::Ref<Eigen::VectorXd> gradient) const;
+  const Eigen::MatrixXd& cost_hessian() const { return H_; }
+  /// The size of the motion [m], translation invariant: the start-goal distance or |v| tf at an
+  /// end, else the largest radius, else 1. The unit of z as Ipopt sees it.
+  double length_scale() const { return length_scale_; }
+  /// 1 / (length_scale^2 H_00): the cost in units in which the curvature of the first basis
+  /// function (the slowest bend of the path) is one, so that Ipopt's absolute tolerances mean the
+  /// same at every scale of space, time and weights, and at every degree.
+  double cost_scale() const { return 1.0 / (length_scale_ * length_scale_ * std::max(H_(0, 0), H_(nf_, nf_))); }
+
+  /// Computes every slot's value, gradient and curvature at z; false where a constraint
+  /// polynomial's extrema cannot be computed (z too large for double precision).
+  bool evaluate(const Eigen::Ref<const Eigen::VectorXd>& z);
+  /// Slot values in distance form (>= 0 is feasible) from the last evaluate().
+  const Eigen::VectorXd& slot_values() const { return values_; }
+  /// Slot gradients, one row per slot, from the last evaluate().
+  const Eigen::MatrixXd& slot_jacobian() const { return jacobian_; }
+  /// Adds sum_s multiplier(s) * Hessian of slot s into hessian (full, symmetric).
+  void add_slot_hessians(const double* multipliers, Eigen::Ref<Eigen::MatrixXd> hessian) const;
+
+ private:
+  struct Slot {
+    int spec = 0;          // index into specs_
+    bool at_end = false;   // a fixed tau (0 or 1) instead of a moving local minimum
+    double end_tau = 0.0;
+    // Filled by evaluate():
+    bool active = false;   // false: padding, the value is a constant 1 with zero gradient
+    double curvature = 0;  // g_tautau at the minimum, scaled; <= 0 drops the moving-minimum term
+    double first = 0;      // dc/dg times scale, for the chain rule from g / scale to the slot c
+    double second = 0;     // d2c/dg2 times scale^2
+  };
+  void fill_slot(int s, double tau, double curvature);
+  // Position at tau as offset + (basis' z_x, basis' z_y): basis holds the nf basis functions at tau.
+  void position_map(double tau, Eigen::Ref<Eigen::VectorXd> basis, Eigen::Vector2d& offset) const;
+
+  Problem problem_;
+  int n_ = 0, nf_ = 0;
+  double tf_ = 1.0;
+  // Index k = 0..3: the k-th derivative in tau, as Chebyshev series of n + 1 values (zero-padded).
+  Eigen::MatrixXd basis_[4];            // (n + 1) x nf: tau^2 (1 - tau)^2 T_j(2 tau - 1)
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> basis_qr_;  // of basis_[0], for from_trajectory
+  Eigen::VectorXd x_offset_[4], y_offset_[4];  // the boundary cubic h of each axis
+  Eigen::MatrixXd H_;
+  Eigen::VectorXd g_;
+  double c_ = 0.0;
+  double length_scale_ = 1.0;
+  mutable Eigen::VectorXd hz_;          // H z, so that cost() does not allocate
+
+  std::vector<ConstraintSpec> specs_;
+  std::vector<Slot> slots_;
+  std::vector<int> first_slot_;         // per spec
+  int minima_per_constraint_ = 1;
+  Eigen::VectorXd values_;
+  Eigen::MatrixXd jacobian_;
+  Eigen::MatrixXd u_;                   // per slot: d p^(k) / dz_axis at the slot's tau (nf)
+  Eigen::MatrixXd grad_g_;              // per slot: d g / dz (2 nf), scaled
+  Eigen::MatrixXd w_;                   // per slot: d g_tau / dz (2 nf), scaled
+  // Work space for evaluate(): x and y and their derivatives at the current z; g, g', g''.
+  Eigen::VectorXd x_[4], y_[4];
+  Eigen::VectorXd poly_, poly_d1_, poly_d2_;
+  std::vector<IntervalMinimizer> minimizers_;  // one per derivative order 0..2
+  std::vector<std::pair<double, double>> minima_;  // (value, tau) candidates of one spec
+};
+
+}  // namespace omnitraj::detail

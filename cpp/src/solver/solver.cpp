@@ -1,0 +1,118 @@
+#include <omnitraj/trajectory/invalid_input.hpp>
+#include <omnitraj/solver/solver.hpp>
+
+#include "diagnosis.hpp"
+#include "global_search.hpp"
+#include "local_solve.hpp"
+#include "parallel.hpp"
+#include "starting_points.hpp"
+#include "trajectory/format.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace omnitraj {
+
+void validate_guess(const Eigen::VectorXd& x_coeffs, const Eigen::VectorXd& y_coeffs, const Problem& p) {
+  for (const auto& [guess, name] : {std::pair{&x_coeffs, "initial_x"}, std::pair{&y_coeffs, "initial_y"}}) {
+    if (guess->size() > p.degree + 1)
+      throw InvalidInput(name, "has " + std::to_string(guess->size()) + " coefficients, more than degree + 1 = " +
+                                   std::to_string(p.degree + 1));
+    if (!guess->allFinite()) throw InvalidInput(name, "must be finite");
+    // In normalized time the coefficients are a_m tf^m [m]. A bound far above any path within
+    // Problem::max_magnitude keeps the squares in the constraint polynomials finite.
+    double power = 1.0;
+    for (Eigen::Index m = 0; m < guess->size(); ++m, power *= p.tf)
+      if (std::abs((*guess)(m)) * power > 1e30)
+        throw InvalidInput(name, "coefficient " + std::to_string(m) + " times tf^" + std::to_string(m) +
+                                     " exceeds 1e30 m: far beyond any path of the problem");
+  }
+  if (x_coeffs.size() != y_coeffs.size())
+    throw InvalidInput("initial_y", "has " + std::to_string(y_coeffs.size()) + " coefficients, initial_x has " +
+                                        std::to_string(x_coeffs.size()) + ": give both the same length");
+}
+
+void validate(const Options& o, const Problem& p) {
+  if (!std::isfinite(o.tolerance) || !(o.tolerance > 0.0))
+    throw InvalidInput("tolerance", "must be finite and > 0 (got " + detail::format(o.tolerance) + ")");
+  if (o.max_iterations < 0) throw InvalidInput("max_iterations", "must be >= 0");
+  if (std::isnan(o.max_time) || !(o.max_time > 0.0))
+    throw InvalidInput("max_time", "must be > 0 [s] (infinity: no limit; got " + detail::format(o.max_time) + ")");
+  if (o.verbosity < 0 || o.verbosity > 12) throw InvalidInput("verbosity", "must be in [0, 12] (Ipopt's print_level)");
+  if (o.minima_per_constraint < 1) throw InvalidInput("minima_per_constraint", "must be >= 1");
+  if (o.search_threads < 0) throw InvalidInput("search_threads", "must be >= 0 (0: one per core)");
+  if (!std::isfinite(o.degree_tolerance) || !(o.degree_tolerance > 0.0))
+    throw InvalidInput("degree_tolerance", "must be finite and > 0");
+  if (o.auto_degree && (o.max_auto_degree < p.degree || o.max_auto_degree > Problem::max_degree))
+    throw InvalidInput("max_auto_degree", "must be in [degree, " + std::to_string(Problem::max_degree) + "] (got " +
+                                              std::to_string(o.max_auto_degree) + ")");
+}
+
+namespace {
+
+// Degree continuation: the solution at degree n is a point of degree n + 1, so each solve starts
+// where the last ended and the cost cannot rise: a higher degree whose solve fails or costs more
+// ends the continuation at the lower one.
+detail::LocalSolve continue_degree(const Problem& problem, const Options& options, detail::LocalSolve current,
+                                   detail::Deadline deadline) {
+  for (int degree = problem.degree + 1; degree <= options.max_auto_degree; ++degree) {
+    Problem higher = problem;
+    higher.degree = degree;
+    detail::ReducedNlp nlp(std::move(higher), options.minima_per_constraint);
+    detail::LocalSolve attempt =
+        detail::solve_local(options, nlp, {nlp.from_trajectory(current.result.trajectory)}, deadline);
+    attempt.result.iterations += current.result.iterations;
+    if (!attempt.result.success() || attempt.result.cost > current.result.cost) break;
+    const double gain = current.result.cost - attempt.result.cost;
+    current = std::move(attempt);
+    if (gain <= options.degree_tolerance * std::max(1.0, std::abs(current.result.cost))) break;
+  }
+  return current;
+}
+
+// solve() from the given starting points, or from the default ones where there are none.
+Result solve_from(const Problem& problem, const Options& options, const Trajectory* guess) {
+  const auto started = std::chrono::steady_clock::now();
+  validate(problem);
+  validate(options, problem);
+  if (guess) validate_guess(guess->x_coeffs(), guess->y_coeffs(), problem);
+  const detail::Deadline deadline = detail::deadline_after(options.max_time, started);
+  detail::ReducedNlp nlp(problem, options.minima_per_constraint);
+  // A user's guess is honoured alone; without one, further starting points are tried only while
+  // none has solved, so the first success (usually the first try) returns at once.
+  const std::vector<Eigen::VectorXd> starts =
+      guess ? std::vector<Eigen::VectorXd>{nlp.from_trajectory(*guess)} : detail::starting_points(nlp);
+  detail::LocalSolve s = options.search == Search::global ? detail::global_search(nlp, options, starts, deadline)
+                                                          : detail::solve_local(options, nlp, starts, deadline);
+  if (options.auto_degree && s.result.success()) s = continue_degree(problem, options, std::move(s), deadline);
+  if (options.diagnose && !s.result.success()) s.result.hints = detail::diagnose(problem, options, s.result, deadline);
+  s.result.solve_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return std::move(s.result);
+}
+
+}  // namespace
+
+Result solve(const Problem& problem, const Options& options) { return solve_from(problem, options, nullptr); }
+
+Result solve(const Problem& problem, const Options& options, const Trajectory& initial_guess) {
+  return solve_from(problem, options, &initial_guess);
+}
+
+std::vector<Result> solve_many(const std::vector<Problem>& problems, const Options& options, int threads) {
+  if (threads < 0) throw InvalidInput("threads", "must be >= 0 (0: one per core)");
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    try {
+      validate(problems[i]);
+      validate(options, problems[i]);
+    } catch (const InvalidInput& e) {
+      throw InvalidInput("problems[" + std::to_string(i) + "]." + e.field(), e.reason());
+    }
+  }
+  std::vector<Result> results(problems.size());
+  detail::parallel_for(problems.size(), threads, [&](std::size_t i) { results[i] = solve(problems[i], options); });
+  return results;
+}
+
+}  // namespace omnitraj

@@ -1,0 +1,89 @@
+#include "starting_points.hpp"
+
+#include <omnitraj/trajectory/certificate.hpp>
+#include <omnitraj/trajectory/constraint.hpp>
+#include <omnitraj/trajectory/extrema.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace omnitraj::detail {
+
+std::vector<Closest> closest_approaches(const Trajectory& path, const Problem& problem) {
+  const int n = path.degree();
+  IntervalMinimizer minimizer(2 * n);
+  Eigen::VectorXd g(2 * n + 1);
+  std::vector<Closest> out;
+  for (const ConstraintSpec& spec : constraint_specs(problem)) {
+    if (spec.kind != ConstraintKind::obstacle) continue;
+    constraint_polynomial(spec, path.x_chebyshev(), path.y_chebyshev(), g);
+    const Extremum closest = minimizer.minimize(g);
+    out.push_back({closest.tau, std::sqrt(std::max(0.0, closest.value + spec.scale)), spec.centre, std::sqrt(spec.scale)});
+  }
+  return out;
+}
+
+std::vector<Eigen::VectorXd> starting_points(const ReducedNlp& nlp) {
+  const Problem& problem = nlp.problem();
+  const Eigen::VectorXd straight = nlp.unconstrained_optimum();
+  std::vector<Eigen::VectorXd> points;
+  const Trajectory path = nlp.trajectory(straight);
+  const std::vector<Closest> approaches = closest_approaches(path, problem);
+
+  // First: the unconstrained path pushed out of every obstacle it enters, each on the side it
+  // already leans to. Anchors on the line from the centre through the closest point accumulate
+  // over a few rounds, as pushing one obstacle's crossing may create another's.
+  std::vector<Anchor> anchors;
+  Eigen::VectorXd pushed = straight;
+  for (int round = 0; round < 4; ++round) {
+    const Trajectory current = nlp.trajectory(pushed);
+    bool added = false;
+    for (const Closest& c : closest_approaches(current, problem)) {
+      if (c.distance >= c.radius) continue;
+      const Eigen::Vector2d at = current.position(c.tau * problem.tf);
+      Eigen::Vector2d direction = at - c.centre;
+      if (direction.norm() < 1e-9 * c.radius) {
+        const Eigen::Vector2d v = current.velocity(c.tau * problem.tf);
+        direction = v.norm() > 0.0 ? Eigen::Vector2d(-v(1), v(0)) : Eigen::Vector2d::UnitY();
+      }
+      anchors.emplace_back(c.tau, c.centre + anchor_clearance * c.radius * direction.normalized());
+      added = true;
+    }
+    if (!added) break;
+    pushed = nlp.through_points(anchors);
+  }
+  if (!anchors.empty()) points.push_back(pushed);
+  points.push_back(straight);
+
+  // Then the unconstrained path bent to either side of the motion as a whole.
+  const Eigen::Vector2d chord = problem.goal.head<2>() - problem.start.head<2>();
+  const Eigen::Vector2d along = chord.norm() > 0.0 ? Eigen::Vector2d(chord.normalized()) : Eigen::Vector2d::UnitX();
+  const Eigen::Vector2d normal(-along(1), along(0));
+  double height[2] = {0.0, 0.0};  // bump needed on the side of +normal and of -normal
+  for (const Closest& c : approaches) {
+    if (c.distance >= c.radius) continue;  // the path already clears it
+    const double offset = (c.centre - path.position(c.tau * problem.tf)).dot(normal);
+    // The bend at the closest approach is the bump's shape there times its height; at least a
+    // tenth of it, so that obstacles near an end do not ask for an unbounded bend.
+    const double shape = std::max(0.1, ReducedNlp::bump_shape(c.tau));
+    height[0] = std::max(height[0], anchor_clearance * (offset + c.radius) / shape);
+    height[1] = std::max(height[1], anchor_clearance * (c.radius - offset) / shape);
+  }
+  for (int side = 0; side < 2; ++side)
+    if (height[side] > 0.0) points.push_back(nlp.bend(straight, (side == 0 ? 1.0 : -1.0) * height[side] * normal));
+  // Least violation first: Ipopt converges in a few iterations from a nearly feasible point, but
+  // from deep inside an obstacle its linearized constraints conflict and it needs many.
+  std::vector<std::pair<double, int>> order;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    double violation = 0.0;
+    for (const ConstraintMargin& c : certify(problem, nlp.trajectory(points[i])).constraints)
+      violation += std::max(0.0, -c.relative_margin());
+    order.emplace_back(violation, static_cast<int>(i));
+  }
+  std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<Eigen::VectorXd> sorted;
+  for (const auto& [violation, i] : order) sorted.push_back(points[i]);
+  return sorted;
+}
+
+}  // namespace omnitraj::detail

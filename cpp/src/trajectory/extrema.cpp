@@ -1,0 +1,145 @@
+#include <omnitraj/trajectory/extrema.hpp>
+#include <omnitraj/trajectory/chebyshev.hpp>
+#include <omnitraj/trajectory/invalid_input.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace omnitraj {
+namespace {
+
+// Parlett-Reinsch balancing by powers of two: exact in floating point, and it reduces the norm of
+// a companion matrix by orders of magnitude, which is what the eigenvalue accuracy depends on.
+void balance(Eigen::Ref<Eigen::MatrixXd> a) {
+  const Eigen::Index n = a.rows();
+  for (bool done = false; !done;) {
+    done = true;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      double c = a.col(i).cwiseAbs().sum() - std::abs(a(i, i));
+      double r = a.row(i).cwiseAbs().sum() - std::abs(a(i, i));
+      if (c == 0.0 || r == 0.0) continue;
+      const double s = c + r;
+      double f = 1.0;
+      while (c < r / 2.0) { f *= 2.0; c *= 4.0; }
+      while (c > r * 2.0) { f /= 2.0; c /= 4.0; }
+      if ((c + r) / f < 0.95 * s) {
+        done = false;
+        a.row(i) /= f;
+        a.col(i) *= f;
+      }
+    }
+  }
+}
+
+// Newton steps on q = p' (q_tau = q') at tau, kept only while they shrink |q|: a polished root is
+// never worse than the eigenvalue it started from, also at multiple roots where Newton is slow.
+double polish(cheb::ConstRef q, cheb::ConstRef q_tau, double tau) {
+  double best = tau, best_residual = std::abs(cheb::evaluate(q, tau));
+  for (int iteration = 0; iteration < 4 && best_residual > 0.0; ++iteration) {
+    const double slope = cheb::evaluate(q_tau, best);
+    if (slope == 0.0) break;
+    const double next = std::clamp(best - cheb::evaluate(q, best) / slope, 0.0, 1.0);
+    const double residual = std::abs(cheb::evaluate(q, next));
+    if (residual >= best_residual) break;
+    best = next;
+    best_residual = residual;
+  }
+  return best;
+}
+
+}  // namespace
+
+IntervalMinimizer::IntervalMinimizer(int max_degree)
+    : max_degree_(max_degree),
+      derivative_(std::max(1, max_degree)),
+      curvature_(std::max(1, max_degree)),
+      colleague_(std::max(1, max_degree - 1), std::max(1, max_degree - 1)),
+      unused_q_(Eigen::MatrixXd::Identity(colleague_.rows(), colleague_.rows())),
+      schur_(colleague_.rows()),
+      critical_(std::max(1, max_degree)) {
+  if (max_degree < 0) throw InvalidInput("max_degree", "must be >= 0");
+}
+
+int IntervalMinimizer::find_critical_points(const Eigen::Ref<const Eigen::VectorXd>& p) {
+  count_ = 0;
+  const Eigen::Index degree = p.size() - 1;
+  if (degree > max_degree_) throw InvalidInput("p", "degree exceeds the workspace");
+  if (!p.allFinite()) return -1;
+  if (degree < 2) return 0;  // constant or linear: extrema only at the end points
+  auto q = derivative_.head(degree);
+  cheb::derivative(p, q);
+  auto q_tau = curvature_.head(std::max<Eigen::Index>(1, degree - 1));
+  cheb::derivative(q, q_tau);
+
+  // |T_k| <= 1, so dropping a top coefficient changes p' by at most its size: coefficients below
+  // rounding level relative to the whole are no roots in the interval, only noise that would put
+  // huge eigenvalues into the colleague matrix.
+  const double size = q.cwiseAbs().sum();
+  if (size == 0.0) return 0;
+  Eigen::Index m = degree - 1;  // degree of p'
+  while (m > 0 && std::abs(q(m)) <= 1e-14 * size) --m;
+  auto add = [&](double s) {
+    if (s < -1.0 - 1e-9 || s > 1.0 + 1e-9) return;
+    critical_(count_++) = polish(q, q_tau, std::clamp(0.5 * (s + 1.0), 0.0, 1.0));
+  };
+  if (m == 0) return 0;
+  if (m == 1) {
+    add(-q(0) / q(1));
+    return count_;
+  }
+  // The colleague matrix A has s A's rows from s T_0 = T_1, s T_k = (T_{k+1} + T_{k-1}) / 2 and,
+  // in its last row, T_m eliminated by p' = 0. A is lower Hessenberg; its transpose (same
+  // eigenvalues) is upper Hessenberg. The block is m x m; the rest of the fixed-size workspace is
+  // a diagonal of values outside the interval, so the solver always sees one size, never reallocating.
+  const Eigen::Index size_n = colleague_.rows();
+  colleague_.setZero();
+  colleague_(1, 0) = 1.0;
+  for (Eigen::Index k = 1; k + 1 < m; ++k) {
+    colleague_(k - 1, k) = 0.5;
+    colleague_(k + 1, k) = 0.5;
+  }
+  colleague_(m - 2, m - 1) += 0.5;
+  for (Eigen::Index j = 0; j < m; ++j) colleague_(j, m - 1) -= q(j) / (2.0 * q(m));
+  for (Eigen::Index j = m; j < size_n; ++j) colleague_(j, j) = 4.0;
+  balance(colleague_.topLeftCorner(m, m));
+  schur_.computeFromHessenberg(colleague_, unused_q_, /*computeU=*/false);
+  if (schur_.info() != Eigen::Success) return -1;
+  const Eigen::MatrixXd& t = schur_.matrixT();
+  for (Eigen::Index j = 0; j < size_n;) {
+    if (j + 1 == size_n || t(j + 1, j) == 0.0) {
+      add(t(j, j));
+      j += 1;
+      continue;
+    }
+    // A 2x2 block: a complex pair, or two real eigenvalues the iteration has not split.
+    // A double root of p' may come out as a pair with an imaginary part near sqrt(eps): keep
+    // the real part of near-real pairs too; an extra candidate can only refine the minimum.
+    const double mean = 0.5 * (t(j, j) + t(j + 1, j + 1));
+    const double half = 0.5 * (t(j, j) - t(j + 1, j + 1));
+    const double discriminant = half * half + t(j, j + 1) * t(j + 1, j);
+    if (discriminant >= 0.0) {
+      add(mean + std::sqrt(discriminant));
+      add(mean - std::sqrt(discriminant));
+    } else if (std::sqrt(-discriminant) <= 1e-4 * (1.0 + std::abs(mean))) {
+      add(mean);
+    }
+    j += 2;
+  }
+  return count_;
+}
+
+Extremum IntervalMinimizer::minimize(const Eigen::Ref<const Eigen::VectorXd>& p) {
+  Extremum best{cheb::evaluate(p, 0.0), 0.0};
+  const double at_one = cheb::evaluate(p, 1.0);
+  if (at_one < best.value) best = {at_one, 1.0};
+  const int n = find_critical_points(p);
+  if (n < 0) return {std::numeric_limits<double>::quiet_NaN(), 0.0};
+  for (int i = 0; i < n; ++i) {
+    const double value = cheb::evaluate(p, critical_(i));
+    if (value < best.value) best = {value, critical_(i)};
+  }
+  return best;
+}
+
+}  // namespace omnitraj

@@ -1,0 +1,84 @@
+#include <omnitraj/trajectory/invalid_input.hpp>
+#include <omnitraj/trajectory/problem.hpp>
+
+#include "format.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace omnitraj {
+namespace {
+
+const std::string max_text = detail::format(Problem::max_magnitude);
+
+// "must be in [low, high] unit (got value)".
+std::string range_reason(double low, double high, const std::string& unit, double value) {
+  return "must be in [" + detail::format(low) + ", " + detail::format(high) + "]" + (unit.empty() ? "" : " " + unit) +
+         " (got " + detail::format(value) + ")";
+}
+
+void require_state(const Eigen::Vector4d& state, const std::string& field) {
+  static const char* const names[] = {"x", "y", "vx", "vy"};
+  for (int i = 0; i < 4; ++i) {
+    if (!std::isfinite(state(i))) throw InvalidInput(field, std::string("must be finite, ") + names[i] + " is " + detail::format(state(i)));
+    if (std::abs(state(i)) > Problem::max_magnitude)
+      throw InvalidInput(field, std::string(names[i]) + " = " + detail::format(state(i)) + " exceeds " + max_text + " in magnitude");
+  }
+}
+
+void require_limit(double limit, const std::string& field) {
+  if (std::isnan(limit)) throw InvalidInput(field, "is NaN; leave it out (or +infinity) for no limit");
+  if (!(limit >= Problem::min_magnitude && limit <= Problem::max_magnitude))
+    throw InvalidInput(field, range_reason(Problem::min_magnitude, Problem::max_magnitude, "", limit) +
+                                  "; leave it out for no limit");
+}
+
+// Symmetry to rounding level, then the smallest eigenvalue against a tolerance relative to the
+// matrix's size: weights computed in floating point are rarely exactly symmetric.
+template <int N>
+void require_symmetric(const Eigen::Matrix<double, N, N>& m, const std::string& field, bool definite) {
+  if (!m.allFinite()) throw InvalidInput(field, "must be finite");
+  const double size = m.cwiseAbs().maxCoeff();
+  if (size > Problem::max_magnitude) throw InvalidInput(field, "entries must be at most " + max_text + " in magnitude");
+  if ((m - m.transpose()).cwiseAbs().maxCoeff() > 1e-12 * size) throw InvalidInput(field, "must be symmetric");
+  const double lowest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>>(m, Eigen::EigenvaluesOnly).eigenvalues()(0);
+  if (definite && !(lowest > 1e-12 * size))
+    throw InvalidInput(field, "must be positive definite (smallest eigenvalue " + detail::format(lowest) + ")");
+  if (!definite && lowest < -1e-12 * size)
+    throw InvalidInput(field, "must be positive semi-definite (smallest eigenvalue " + detail::format(lowest) + ")");
+}
+
+}  // namespace
+
+void validate(const Problem& p) {
+  require_state(p.start, "start");
+  require_state(p.goal, "goal");
+  if (!(p.tf >= Problem::min_tf && p.tf <= Problem::max_tf))
+    throw InvalidInput("tf", range_reason(Problem::min_tf, Problem::max_tf, "s", p.tf));
+  if (p.degree < 4 || p.degree > Problem::max_degree)
+    throw InvalidInput("degree", "must be in [4, " + std::to_string(Problem::max_degree) + "] (got " + std::to_string(p.degree) +
+                                     "); eight boundary conditions fix four coefficients per axis");
+  if (p.vmax != no_limit) require_limit(p.vmax, "vmax");
+  if (p.amax != no_limit) require_limit(p.amax, "amax");
+  require_symmetric<4>(p.Q, "Q", false);
+  require_symmetric<2>(p.R, "R", true);
+  for (std::size_t i = 0; i < p.obstacles.size(); ++i) {
+    const Obstacle& o = p.obstacles[i];
+    const std::string field = "obstacles[" + std::to_string(i) + "]";
+    if (!std::isfinite(o.x) || !std::isfinite(o.y)) throw InvalidInput(field, "centre must be finite");
+    if (std::max(std::abs(o.x), std::abs(o.y)) > Problem::max_magnitude)
+      throw InvalidInput(field, "centre exceeds " + max_text + " m in magnitude");
+    if (!(o.radius >= Problem::min_magnitude && o.radius <= Problem::max_magnitude))
+      throw InvalidInput(field + ".radius", range_reason(Problem::min_magnitude, Problem::max_magnitude, "m", o.radius));
+    for (const auto& [state, name] : {std::pair{&p.start, "start"}, std::pair{&p.goal, "goal"}}) {
+      const double clearance = std::hypot((*state)(0) - o.x, (*state)(1) - o.y) - o.radius;
+      if (clearance < -1e-12 * o.radius)
+        throw InvalidInput(field, std::string(name) + " position lies inside the obstacle (clearance " + detail::format(clearance) + " m)");
+    }
+  }
+}
+
+}  // namespace omnitraj

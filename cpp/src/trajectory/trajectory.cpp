@@ -1,0 +1,74 @@
+#include <omnitraj/trajectory/chebyshev.hpp>
+#include <omnitraj/trajectory/invalid_input.hpp>
+#include <omnitraj/trajectory/trajectory.hpp>
+
+#include <cmath>
+#include <string>
+
+namespace omnitraj {
+namespace {
+
+// c_m * tf^(+-m): between the coefficients in t and those in tau = t / tf.
+Eigen::VectorXd rescale(const Eigen::VectorXd& c, double factor) {
+  Eigen::VectorXd out(c.size());
+  double power = 1.0;
+  for (Eigen::Index m = 0; m < c.size(); ++m, power *= factor) out(m) = c(m) * power;
+  return out;
+}
+
+Eigen::MatrixXd derivative_table(const Eigen::VectorXd& c) {
+  Eigen::MatrixXd table = Eigen::MatrixXd::Zero(c.size(), c.size());
+  table.col(0) = c;
+  for (Eigen::Index k = 1; k < c.size(); ++k)
+    cheb::derivative(table.col(k - 1).head(c.size() - k + 1), table.col(k).head(c.size() - k));
+  return table;
+}
+
+void require(bool ok, const char* field, const char* reason) {
+  if (!ok) throw InvalidInput(field, reason);
+}
+
+const std::string too_many = "at most " + std::to_string(Trajectory::max_coefficients) + " coefficients";
+
+}  // namespace
+
+Trajectory::Trajectory(Eigen::VectorXd x_coeffs, Eigen::VectorXd y_coeffs, double tf)
+    : Trajectory(x_coeffs, y_coeffs, Eigen::VectorXd(), Eigen::VectorXd(), tf) {}
+
+Trajectory Trajectory::from_chebyshev(Eigen::VectorXd x_chebyshev, Eigen::VectorXd y_chebyshev, double tf) {
+  require(std::isfinite(tf) && tf > 0.0, "tf", "must be finite and > 0");
+  require(x_chebyshev.size() <= max_coefficients, "x_chebyshev", too_many.c_str());
+  Eigen::VectorXd x = rescale(cheb::to_monomial(x_chebyshev), 1.0 / tf);
+  Eigen::VectorXd y = rescale(cheb::to_monomial(y_chebyshev), 1.0 / tf);
+  return Trajectory(std::move(x), std::move(y), std::move(x_chebyshev), std::move(y_chebyshev), tf);
+}
+
+Trajectory::Trajectory(Eigen::VectorXd x_coeffs, Eigen::VectorXd y_coeffs, Eigen::VectorXd x_chebyshev,
+                       Eigen::VectorXd y_chebyshev, double tf)
+    : x_(std::move(x_coeffs)), y_(std::move(y_coeffs)), tf_(tf) {
+  require(std::isfinite(tf) && tf > 0.0, "tf", "must be finite and > 0");
+  require(x_.size() > 0 && x_.size() == y_.size(), "y_coeffs", "must have as many coefficients as x_coeffs, at least one");
+  require(x_.size() <= max_coefficients, "x_coeffs", too_many.c_str());
+  require(x_.allFinite() && y_.allFinite(), "x_coeffs, y_coeffs", "must be finite");
+  // Given Chebyshev series are kept as they are: they are what the solver computed with, and a
+  // round trip through the monomial form would round them.
+  if (x_chebyshev.size() == 0) x_chebyshev = cheb::from_monomial(rescale(x_, tf));
+  if (y_chebyshev.size() == 0) y_chebyshev = cheb::from_monomial(rescale(y_, tf));
+  x_derivatives_ = derivative_table(x_chebyshev);
+  y_derivatives_ = derivative_table(y_chebyshev);
+}
+
+Eigen::Vector2d Trajectory::derivative(double t, int k) const {
+  if (k < 0 || k > degree()) return Eigen::Vector2d::Zero();
+  const double tau = t / tf_;
+  const double chain = std::pow(tf_, -k);  // d^k/dt^k = tf^-k d^k/dtau^k
+  return {chain * cheb::evaluate(x_derivatives_.col(k), tau), chain * cheb::evaluate(y_derivatives_.col(k), tau)};
+}
+
+Eigen::MatrixX2d Trajectory::derivative(const Eigen::Ref<const Eigen::VectorXd>& t, int k) const {
+  Eigen::MatrixX2d out(t.size(), 2);
+  for (Eigen::Index i = 0; i < t.size(); ++i) out.row(i) = derivative(t(i), k).transpose();
+  return out;
+}
+
+}  // namespace omnitraj
