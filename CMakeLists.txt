@@ -89,7 +89,8 @@ endif()
 if(OMNITRAJ_BUILD_PYTHON)
   find_package(Python 3.9 COMPONENTS Interpreter Development.Module REQUIRED)
   find_package(nanobind CONFIG REQUIRED)
-  nanobind_add_module(_core NB_STATIC python/bindings/core.cpp)
+  nanobind_add_module(_core NB_STATIC python/bindings/core.cpp python/bindings/functions.cpp
+    python/bindings/options.cpp python/bindings/problem.cpp python/bindings/results.cpp)
   target_link_libraries(_core PRIVATE omnitraj)
   install(TARGETS _core LIBRARY DESTINATION omnitraj)
   # Type stubs for the wheel, generated from the module just built, imported as the top-level

@@ -3,7 +3,7 @@
 PYTHON ?= python3
 BUILD ?= build/cpp
 
-.PHONY: setup cpp python demo test sanitize tsan
+.PHONY: setup cpp python demo test light sanitize tsan
 
 setup:
 	bash scripts/setup.sh
@@ -21,6 +21,16 @@ demo: python
 test: cpp python
 	ctest --test-dir $(BUILD) --output-on-failure
 	$(PYTHON) -m pytest
+
+# The light layer alone, where Ipopt cannot be found (pkg-config pointed at an empty folder): it
+# must configure, build, pass its tests and install with Eigen only.
+light: setup
+	mkdir -p build/no-pkgconfig
+	env PKG_CONFIG_LIBDIR=$(CURDIR)/build/no-pkgconfig PKG_CONFIG_PATH=$(CURDIR)/build/no-pkgconfig \
+	  cmake -S . -B build/light -G Ninja -DCMAKE_BUILD_TYPE=Release -DOMNITRAJ_BUILD_SOLVER=OFF
+	cmake --build build/light
+	env PKG_CONFIG_LIBDIR=$(CURDIR)/build/no-pkgconfig PKG_CONFIG_PATH=$(CURDIR)/build/no-pkgconfig \
+	  ctest --test-dir build/light --output-on-failure
 
 # The C++ tests once more under AddressSanitizer (with LeakSanitizer) and UndefinedBehaviorSanitizer.
 sanitize: setup

@@ -12,7 +12,6 @@
 
 #include <climits>
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace omnitraj::python {
@@ -119,13 +118,31 @@ inline bool to_bool(nb::handle value, const std::string& field) {
   return PyObject_IsTrue(value.ptr()) == 1;
 }
 
-/// A member of the bound enum E, exactly: no conversion from int or str.
+/// A member of the bound enum E, or its name as a str ("dense"); not an int.
 template <class E>
 E to_enum(nb::handle value, const std::string& field) {
+  const nb::object type = nb::borrow(nb::type<E>());
+  const std::string name = nb::cast<std::string>(type.attr("__name__"));
   E result{};
+  if (PyUnicode_Check(value.ptr())) {
+    const nb::object members = type.attr("__members__");
+    // A member named for a Python keyword carries an underscore: Search.global_ for 'global'.
+    const auto contains = [&](nb::handle key) { return PySequence_Contains(members.ptr(), key.ptr()) == 1; };
+    if (const nb::str keyword((nb::cast<std::string>(value) + "_").c_str()); contains(keyword))
+      return nb::cast<E>(members[keyword]);
+    if (!contains(value)) {
+      std::string known;
+      for (nb::handle key : members) {
+        std::string name = nb::cast<std::string>(key);
+        if (name.back() == '_') name.pop_back();
+        known += (known.empty() ? "'" : ", '") + name + "'";
+      }
+      throw InvalidInput(field, "must be one of " + known + " (got '" + nb::cast<std::string>(value) + "')");
+    }
+    return nb::cast<E>(members[value]);
+  }
   if (!nb::try_cast<E>(value, result, false))
-    type_error(field, "expected an omnitraj." + nb::cast<std::string>(nb::type<E>().attr("__name__")) + ", got " +
-                          type_of(value));
+    type_error(field, "expected an omnitraj." + name + " or its name, got " + type_of(value));
   return result;
 }
 
@@ -172,7 +189,45 @@ Eigen::Matrix<double, n, n> to_square(nb::handle value, const std::string& field
   return nb::cast<Eigen::Matrix<double, n, n>>(array);
 }
 
-/// Obstacles from a list of Obstacle or (x, y, radius) [m], mixed as it may be, or an (m, 3) array.
+/// The result of calling a bound type with keyword arguments, its errors prefixed by `field`:
+/// Obstacle(**{"x": 1, "radius": "r"}) for obstacles[2] raises "obstacles[2].radius: ...".
+template <class T>
+T construct_from_dict(nb::handle dict, const std::string& field) {
+  try {
+    return nb::cast<T>(nb::borrow(nb::type<T>())(**nb::borrow<nb::dict>(dict)));
+  } catch (nb::python_error& e) {
+    const bool type = e.matches(PyExc_TypeError);
+    if (!type && !e.matches(PyExc_ValueError)) throw;
+    const std::string message = nb::cast<std::string>(nb::str(e.value()));
+    if (type) type_error(field + "." + message.substr(0, message.find(':')), message.substr(message.find(':') + 2));
+    throw InvalidInput(field + "." + message.substr(0, message.find(':')), message.substr(message.find(':') + 2));
+  }
+}
+
+// An enum whose members print and compare as their names: str(Status.solved) == "solved" and
+// Status.solved == "solved" (a member named for a Python keyword, like Search.global_, without its
+// underscore). Enum's own hash is that of the name, so equality and hashing agree.
+template <class E>
+void named(nb::enum_<E>& e) {
+  const auto name = [](nb::handle member) {
+    std::string text = nb::cast<std::string>(member.attr("name"));
+    if (text.back() == '_') text.pop_back();
+    return text;
+  };
+  e.def("__str__", [name](nb::handle self) { return name(self); });
+  e.def("__eq__", [name](nb::handle self, nb::handle other) {
+    return PyUnicode_Check(other.ptr()) ? name(self) == nb::cast<std::string>(other) : self.is(other);
+  });
+}
+
+/// A weight matrix (to_square), or None for the identity, the paper's weights (eq. 8).
+template <int n>
+Eigen::Matrix<double, n, n> to_weight(nb::handle value, const std::string& field) {
+  return value.is_none() ? Eigen::Matrix<double, n, n>::Identity() : to_square<n>(value, field);
+}
+
+/// Obstacles from a list of Obstacle, (x, y, radius) [m] or {"x": .., "y": .., "radius": ..},
+/// mixed as it may be, or an (m, 3) array.
 inline std::vector<Obstacle> to_obstacles(nb::handle value, const std::string& field) {
   std::vector<Obstacle> obstacles;
   if (PyList_Check(value.ptr()) || PyTuple_Check(value.ptr())) {
@@ -183,7 +238,11 @@ inline std::vector<Obstacle> to_obstacles(nb::handle value, const std::string& f
         obstacles.push_back(nb::cast<Obstacle>(row));
         continue;
       }
-      const Eigen::VectorXd v = to_vector(row, item, "(x, y, radius) as floats or an omnitraj.Obstacle");
+      if (PyDict_Check(row.ptr())) {
+        obstacles.push_back(construct_from_dict<Obstacle>(row, item));
+        continue;
+      }
+      const Eigen::VectorXd v = to_vector(row, item, "(x, y, radius) as floats, a dict or an omnitraj.Obstacle");
       if (v.size() != 3)
         throw InvalidInput(item, "expected (x, y, radius), got " + how_many(v.size()));
       obstacles.push_back({v(0), v(1), v(2)});
@@ -200,57 +259,5 @@ inline std::vector<Obstacle> to_obstacles(nb::handle value, const std::string& f
   for (Eigen::Index i = 0; i < rows.rows(); ++i) obstacles.push_back({rows(i, 0), rows(i, 1), rows(i, 2)});
   return obstacles;
 }
-
-/// The arguments of a call by name; the first `positional` of `names` (fewer than all) may also
-/// come by position.
-/// Too many positional arguments, an unknown keyword or a missing required argument is a
-/// TypeError naming the argument, like a wrong type.
-class Arguments {
- public:
-  Arguments(std::string function, std::vector<const char*> names, std::size_t positional, const nb::args& args,
-            const nb::kwargs& kwargs)
-      : function_(std::move(function)), names_(std::move(names)), values_(names_.size()) {
-    if (args.size() > positional)
-      type_error(names_[positional], "must be given by keyword: " + function_ + "() takes " +
-                                         (positional ? std::to_string(positional) : std::string("no")) +
-                                         " positional arguments, got " + std::to_string(args.size()));
-    for (std::size_t i = 0; i < args.size(); ++i) values_[i] = args[i];
-    for (const auto& [key, value] : kwargs) {
-      const std::string name = nb::cast<std::string>(key);
-      const std::size_t i = index(name);
-      if (i == names_.size())
-        type_error(name, "unexpected keyword argument of " + function_ + "(); it takes " + list());
-      if (values_[i].is_valid()) type_error(name, "given twice, by position and by keyword");
-      values_[i] = value;
-    }
-  }
-
-  /// The argument `name`, or an invalid handle where it is not given.
-  nb::handle get(const char* name) const { return values_[index(name)]; }
-
-  /// The argument `name`, which must be given.
-  nb::handle required(const char* name) const {
-    const nb::handle value = get(name);
-    if (!value.is_valid()) type_error(name, "missing, a required argument of " + function_ + "()");
-    return value;
-  }
-
- private:
-  std::size_t index(const std::string& name) const {
-    std::size_t i = 0;
-    while (i < names_.size() && name != names_[i]) ++i;
-    return i;
-  }
-
-  std::string list() const {
-    std::string out;
-    for (const char* name : names_) out += (out.empty() ? "" : ", ") + std::string(name);
-    return out;
-  }
-
-  std::string function_;
-  std::vector<const char*> names_;
-  std::vector<nb::handle> values_;
-};
 
 }  // namespace omnitraj::python

@@ -1,10 +1,16 @@
 """omnitraj: optimal, collision-free polynomial trajectories for omni-directional robots."""
 
+import copyreg
+import importlib
+
+from . import _core
 from ._core import (
     Certificate,
     ConstraintKind,
     ConstraintMargin,
     Hint,
+    HintCode,
+    InvalidInput,
     LinearSolver,
     LocalOptimum,
     MinimumTime,
@@ -18,6 +24,8 @@ from ._core import (
     Trajectory,
     __version__,
     certify,
+    dense_size_limit,
+    feasibility_tolerance,
     minimum_time,
     paper_scenario,
     peak_norm,
@@ -36,18 +44,34 @@ from .scenario import (
     scenario_to_dict,
 )
 
-# Problem is a nanobind class, which takes new attributes from Python: Problem.from_json(text or
-# dict) and problem.to_json() are the module-level functions of omnitraj.scenario.
-Problem.from_json = staticmethod(problem_from_json)
-Problem.to_json = problem_to_json
-Result.to_dict = result_to_dict
-Result.to_json = result_to_json
+
+
+def _function_named(module, qualname):
+    """The function a pickle names: omnitraj.solve is sent as ("omnitraj._core", "solve")."""
+    value = importlib.import_module(module)
+    for part in qualname.split("."):
+        value = getattr(value, part)
+    return value
+
+
+def _reduce_function(function):
+    # nanobind's functions do not pickle; a process pool or a cluster (client.map(omnitraj.solve,
+    # problems)) must send them, so this package's are sent by name, as Python's own functions are.
+    module = getattr(function, "__module__", "") or ""
+    if module.split(".")[0] != __name__:
+        raise TypeError(f"cannot pickle {function!r}")
+    return _function_named, (module, function.__qualname__)
+
+
+copyreg.pickle(type(_core.solve), _reduce_function)
 
 __all__ = [
     "Certificate",
     "ConstraintKind",
     "ConstraintMargin",
     "Hint",
+    "HintCode",
+    "InvalidInput",
     "LinearSolver",
     "LocalOptimum",
     "MinimumTime",
@@ -61,6 +85,8 @@ __all__ = [
     "Trajectory",
     "__version__",
     "certify",
+    "dense_size_limit",
+    "feasibility_tolerance",
     "load_scenario",
     "minimum_time",
     "paper_scenario",
@@ -68,6 +94,8 @@ __all__ = [
     "problem_from_json",
     "problem_to_dict",
     "problem_to_json",
+    "result_to_dict",
+    "result_to_json",
     "save_scenario",
     "scenario_from_json",
     "scenario_to_dict",

@@ -3,7 +3,7 @@
 import json
 import math
 
-FEASIBILITY_TOLERANCE = 1e-9  # relative margin below which a constraint counts as violated
+from ._core import feasibility_tolerance
 
 
 def result_to_dict(result):
@@ -11,7 +11,7 @@ def result_to_dict(result):
     (eqs. 12-13), the certificate's worst margin and time per constraint, and the hints."""
     certificate = result.certificate
     return {
-        "status": result.status.name,
+        "status": str(result.status),
         "success": bool(result.success),
         "cost": _finite(result.cost),
         "iterations": int(result.iterations),
@@ -25,18 +25,18 @@ def result_to_dict(result):
             "constraints": [
                 {
                     "name": c.name,
-                    "kind": c.kind.name,
+                    "kind": str(c.kind),
                     "index": int(c.index),
                     "margin": _finite(c.margin),
                     "scale": _finite(c.scale),
                     "relative_margin": _finite(c.relative_margin),
                     "time": _finite(c.time),
-                    "ok": bool(c.relative_margin >= -FEASIBILITY_TOLERANCE),
+                    "ok": bool(c.relative_margin >= -feasibility_tolerance),
                 }
                 for c in certificate.constraints
             ],
         },
-        "hints": [{"code": h.code, "message": h.message, "value": _finite(h.value)} for h in result.hints],
+        "hints": [{"code": str(h.code), "message": h.message, "value": _finite(h.value)} for h in result.hints],
     }
 
 

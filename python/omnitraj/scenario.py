@@ -15,44 +15,40 @@ The format (every length in m, speed in m/s, acceleration in m/s^2, time in s)::
       "Q": [[...] x 4] x 4,                  optional, state weight (eq. 2); default I4 (eq. 8)
       "R": [[...] x 2] x 2,                  optional, control weight (eq. 2); default I2 (eq. 8)
       "degree": 4,                           optional, polynomial degree n (eqs. 12-13), default 4
-      "options": {                           optional, omnitraj.Options; each key optional
-        "tolerance": 1e-8, "max_iterations": 500, "verbosity": 0,
-        "minima_per_constraint": 2, "linear_solver": "automatic", "dense" or "mumps"
-      },
+      "options": {"tolerance": 1e-8, ...},   optional, any field of omnitraj.Options; enums by name
+                                             ("linear_solver": "dense", "search": "global")
       "published": {"x": [a_0, ...], "y": [b_0, ...]}
                                              optional, a reference solution in ascending powers
                                              of t (the paper's eqs. 28-29 and 38-39)
     }
 
-Unknown keys are an error. Every error is a ValueError whose message starts with the path of the
-offending field, in the style of the library's own validation: ``obstacles[2].radius: must be a
-number (got "big")``, ``options.tol: unknown key (known: ...)``. Checks of values (tf > 0,
-radius > 0, Q symmetric, ...) are the library's own, made when the Problem is built.
+The problem's and the options' keys are their classes' fields (``Problem._fields``,
+``Options._fields``: name, kind, required, default), so every field of either is read and written
+here without being listed: this module has one reader and one writer per kind of field.
+
+Unknown keys are an error. Every error is an omnitraj.InvalidInput (a ValueError) whose message
+starts with the path of the offending field, in the style of the library's own validation:
+``obstacles[2].radius: must be a number (got "big")``, ``options.tol: unknown key (known: ...)``.
+Checks of values (tf > 0, radius > 0, Q symmetric, ...) are the library's own, made when the
+Problem is built.
 """
 
-# Malformed input is a ValueError whatever is wrong with it, type or value: one channel for misuse,
-# the library's (STYLE.md: "a Python ValueError naming the field").
-# ruff: noqa: TRY004
-
 import json
+import math
 import os
 
 import numpy as np
 
-from ._core import LinearSolver, Options, Problem
+from ._core import InvalidInput, Obstacle, Options, Problem
 
-_PROBLEM_KEYS = ("start", "goal", "tf", "obstacles", "vmax", "amax", "Q", "R", "degree")
 _EXTRA_KEYS = ("name", "description", "published")
-_SCENARIO_KEYS = ("name", "description", *_PROBLEM_KEYS, "options", "published")
-_OBSTACLE_KEYS = ("x", "y", "radius")
-_OPTION_KEYS = ("tolerance", "max_iterations", "verbosity", "minima_per_constraint", "linear_solver")
 
 
 def problem_from_json(data):
     """The Problem of a scenario, from JSON text or a dict already parsed (format: module doc).
 
     Accepts a whole scenario file (options and extras are checked, then dropped). Raises
-    ValueError naming the offending field.
+    InvalidInput naming the offending field.
     """
     return scenario_from_json(data)[0]
 
@@ -62,17 +58,7 @@ def problem_to_dict(problem):
 
     Limits that are not set (inf) become None (JSON null); states always have four entries.
     """
-    return {
-        "start": [float(v) for v in problem.start],
-        "goal": [float(v) for v in problem.goal],
-        "tf": float(problem.tf),
-        "obstacles": [[float(o.x), float(o.y), float(o.radius)] for o in problem.obstacles],
-        "vmax": _limit_to_json(problem.vmax),
-        "amax": _limit_to_json(problem.amax),
-        "Q": np.asarray(problem.Q, dtype=float).tolist(),
-        "R": np.asarray(problem.R, dtype=float).tolist(),
-        "degree": int(problem.degree),
-    }
+    return _write_fields(problem)
 
 
 def problem_to_json(problem, indent=2):
@@ -90,24 +76,10 @@ def scenario_from_json(data):
     if isinstance(data, (str, bytes, bytearray)):
         data = _parse(data)
     if not isinstance(data, dict):
-        raise ValueError(f"scenario: must be a JSON object (got {_describe(data)})")
-    _check_keys(data, "", _SCENARIO_KEYS, required=("goal", "tf"))
-
-    fields = {"goal": _state(data["goal"], "goal"), "tf": _number(data["tf"], "tf")}
-    if "start" in data:
-        fields["start"] = _state(data["start"], "start")
-    if "obstacles" in data:
-        fields["obstacles"] = _obstacles(data["obstacles"])
-    for key in ("vmax", "amax"):
-        if data.get(key) is not None:
-            fields[key] = _number(data[key], key)
-    for key, size in (("Q", 4), ("R", 2)):
-        if key in data:
-            fields[key] = _matrix(data[key], key, size)
-    if "degree" in data:
-        fields["degree"] = _integer(data["degree"], "degree")
-    problem = Problem(**fields)
-
+        raise _invalid("scenario", f"must be a JSON object (got {_describe(data)})")
+    problem_keys = tuple(name for name, *_ in Problem._fields)
+    _check_keys(data, "", ("name", "description", *problem_keys, "options", "published"))
+    problem = _read_fields(Problem, {key: data[key] for key in problem_keys if key in data}, "")
     options = _options(data.get("options", {}))
     extras = {key: _text(data[key], key) for key in ("name", "description") if key in data}
     if "published" in data:
@@ -117,21 +89,15 @@ def scenario_from_json(data):
 
 def scenario_to_dict(problem, options=None, extras=None):
     """A whole scenario as a plain dict: name and description first, then the problem, the options
-    (all five, if given) and the published solution (extras as scenario_from_json returns them)."""
+    (every field, if given) and the published solution (extras as scenario_from_json returns them)."""
     extras = dict(extras or {})
     unknown = sorted(set(extras) - set(_EXTRA_KEYS))
     if unknown:
-        raise ValueError(f"extras.{unknown[0]}: unknown key (known: {', '.join(_EXTRA_KEYS)})")
+        raise _invalid(f"extras.{unknown[0]}", f"unknown key (known: {', '.join(_EXTRA_KEYS)})")
     out = {key: extras[key] for key in ("name", "description") if key in extras}
     out.update(problem_to_dict(problem))
     if options is not None:
-        out["options"] = {
-            "tolerance": float(options.tolerance),
-            "max_iterations": int(options.max_iterations),
-            "verbosity": int(options.verbosity),
-            "minima_per_constraint": int(options.minima_per_constraint),
-            "linear_solver": options.linear_solver.name,
-        }
+        out["options"] = _write_fields(options)
     if "published" in extras:
         x, y = extras["published"]
         out["published"] = {"x": [float(v) for v in x], "y": [float(v) for v in y]}
@@ -141,15 +107,15 @@ def scenario_to_dict(problem, options=None, extras=None):
 def load_scenario(path):
     """(Problem, Options, extras) from a scenario file (format: module doc; extras: scenario_from_json).
 
-    Raises ValueError "PATH: FIELD: reason" for malformed content and OSError if the file cannot
+    Raises InvalidInput "PATH: FIELD: reason" for malformed content and OSError if the file cannot
     be read.
     """
     with open(path, encoding="utf-8") as file:
         text = file.read()
     try:
         return scenario_from_json(text)
-    except ValueError as error:
-        raise ValueError(f"{os.fspath(path)}: {error}") from None
+    except InvalidInput as error:
+        raise _invalid(os.fspath(path), str(error)) from None
 
 
 def save_scenario(path, problem, options=None, extras=None):
@@ -159,24 +125,127 @@ def save_scenario(path, problem, options=None, extras=None):
         file.write(text + "\n")
 
 
+# --- the fields of a class, by kind ------------------------------------------------------------------
+
+
+def _read_fields(cls, data, path):
+    """cls(**fields) from a JSON object, each value checked by its kind's reader, then by the class."""
+    fields = {}
+    for name, kind, required, default in cls._fields:
+        if name in data:
+            fields[name] = _READERS[kind](data[name], _join(path, name), default)
+        elif required:
+            raise _invalid(_join(path, name), "missing (required)")
+    try:
+        return cls(**fields)
+    except (TypeError, ValueError) as error:  # the library's own checks, already "field: reason"
+        raise _invalid(_join(path, str(error).split(":", 1)[0]), str(error).split(": ", 1)[1]) from None
+
+
+def _write_fields(instance):
+    return {name: _WRITERS[kind](getattr(instance, name)) for name, kind, _, _ in type(instance)._fields}
+
+
+def _read_state(value, path, default):
+    return _numbers(value, path, lengths=(2, len(default)))
+
+
+def _read_matrix(value, path, default):
+    size = len(default)
+    if not isinstance(value, list) or len(value) != size:
+        raise _invalid(path, f"expected {size} rows of {size} numbers")
+    return np.array([_numbers(row, f"{path}[{i}]", lengths=(size,)) for i, row in enumerate(value)])
+
+
+def _read_limit(value, path, default):
+    return None if value is None else _number(value, path)
+
+
+def _read_enum(value, path, default):
+    names = {str(member): member for member in type(default)}
+    if value not in names:
+        known = " or ".join(f'"{name}"' for name in names)
+        raise _invalid(path, f"must be {known} (got {_describe(value)})")
+    return names[value]
+
+
+def _read_obstacles(value, path, default):
+    if not isinstance(value, list):
+        raise _invalid(path, f"must be a list (got {_describe(value)})")
+    keys = tuple(name for name, *_ in Obstacle._fields)
+    required = tuple(name for name, _, needed, _ in Obstacle._fields if needed)
+    lengths = tuple(range(len(required), len(keys) + 1))
+    rows = []
+    for i, item in enumerate(value):
+        item_path = f"{path}[{i}]"
+        if isinstance(item, dict):
+            _check_keys(item, item_path, keys)
+            rows.append(_read_fields(Obstacle, item, item_path))
+        elif isinstance(item, list):
+            rows.append(Obstacle(*_numbers(item, item_path, lengths=lengths)))
+        else:
+            raise _invalid(item_path, f"must be [{', '.join(required)}, ...] or an object (got {_describe(item)})")
+    return rows
+
+
+def _write_obstacles(obstacles):
+    """[x, y, radius] where an obstacle's other fields keep their defaults, else an object of the set ones."""
+    rows = []
+    for obstacle in obstacles:
+        fields = _write_fields(obstacle)
+        shown = [name for name, _, needed, default in Obstacle._fields if needed or fields[name] != default]
+        required = [name for name, _, needed, _ in Obstacle._fields if needed]
+        rows.append([fields[name] for name in required] if shown == required else {name: fields[name] for name in shown})
+    return rows
+
+
+_READERS = {
+    "number": lambda value, path, default: _number(value, path),
+    "integer": lambda value, path, default: _integer(value, path),
+    "bool": lambda value, path, default: _bool(value, path),
+    "limit": _read_limit,
+    "state": _read_state,
+    "matrix": _read_matrix,
+    "obstacles": _read_obstacles,
+    "enum": _read_enum,
+}
+
+_WRITERS = {
+    "number": float,
+    "integer": int,
+    "bool": bool,
+    "limit": lambda value: float(value) if math.isfinite(value) else None,
+    "state": lambda value: [float(v) for v in value],
+    "matrix": lambda value: np.asarray(value, dtype=float).tolist(),
+    "obstacles": _write_obstacles,
+    "enum": str,
+}
+
+
 # --- parsing helpers: each checks one value and names it by its path ------------------------------
+
+
+def _invalid(path, reason):
+    error = InvalidInput(f"{path}: {reason}")
+    error.field, error.reason = path, reason
+    return error
 
 
 def _parse(text):
     def reject_constant(name):
-        raise ValueError(f"invalid JSON: {name} is not a JSON number (leave a limit out, or null, for none)")
+        raise _invalid("invalid JSON", f"{name} is not a JSON number (leave a limit out, or null, for none)")
 
     def unique_keys(pairs):
         keys = [key for key, _ in pairs]
         repeated = sorted({key for key in keys if keys.count(key) > 1})
         if repeated:
-            raise ValueError(f'invalid JSON: key "{repeated[0]}" given more than once in one object')
+            raise _invalid("invalid JSON", f'key "{repeated[0]}" given more than once in one object')
         return dict(pairs)
 
     try:
         return json.loads(text, parse_constant=reject_constant, object_pairs_hook=unique_keys)
     except json.JSONDecodeError as error:
-        raise ValueError(f"invalid JSON: {error.msg} (line {error.lineno}, column {error.colno})") from None
+        raise _invalid("invalid JSON", f"{error.msg} (line {error.lineno}, column {error.colno})") from None
 
 
 def _describe(value):
@@ -194,94 +263,58 @@ def _check_keys(obj, path, known, required=()):
     if unknown:
         names = ", ".join(_join(path, key) for key in unknown)
         noun = "unknown key" if len(unknown) == 1 else "unknown keys"
-        raise ValueError(f"{names}: {noun} (known: {', '.join(known)})")
+        raise _invalid(names, f"{noun} (known: {', '.join(known)})")
     for key in required:
         if key not in obj:
-            raise ValueError(f"{_join(path, key)}: missing (required)")
+            raise _invalid(_join(path, key), "missing (required)")
 
 
 def _number(value, path):
     if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ValueError(f"{path}: must be a number (got {_describe(value)})")
+        raise _invalid(path, f"must be a number (got {_describe(value)})")
     return float(value)
 
 
 def _integer(value, path):
     if isinstance(value, bool) or not isinstance(value, int):
-        raise ValueError(f"{path}: must be an integer (got {_describe(value)})")
+        raise _invalid(path, f"must be an integer (got {_describe(value)})")
+    return value
+
+
+def _bool(value, path):
+    if not isinstance(value, bool):
+        raise _invalid(path, f"must be true or false (got {_describe(value)})")
     return value
 
 
 def _text(value, path):
     if not isinstance(value, str):
-        raise ValueError(f"{path}: must be a string (got {_describe(value)})")
+        raise _invalid(path, f"must be a string (got {_describe(value)})")
     return value
 
 
 def _numbers(value, path, lengths=None):
     if not isinstance(value, list):
-        raise ValueError(f"{path}: must be a list of numbers (got {_describe(value)})")
+        raise _invalid(path, f"must be a list of numbers (got {_describe(value)})")
     if lengths is not None and len(value) not in lengths:
-        expected = " or ".join(str(n) for n in lengths)
-        raise ValueError(f"{path}: expected {expected} numbers, got {len(value)}")
+        expected = " or ".join(str(n) for n in sorted(set(lengths)))
+        raise _invalid(path, f"expected {expected} numbers, got {len(value)}")
     return [_number(v, f"{path}[{i}]") for i, v in enumerate(value)]
-
-
-def _state(value, path):
-    return _numbers(value, path, lengths=(2, 4))
-
-
-def _matrix(value, path, size):
-    if not isinstance(value, list) or len(value) != size:
-        raise ValueError(f"{path}: expected {size} rows of {size} numbers")
-    return np.array([_numbers(row, f"{path}[{i}]", lengths=(size,)) for i, row in enumerate(value)])
-
-
-def _obstacles(value):
-    if not isinstance(value, list):
-        raise ValueError(f"obstacles: must be a list (got {_describe(value)})")
-    rows = []
-    for i, item in enumerate(value):
-        path = f"obstacles[{i}]"
-        if isinstance(item, dict):
-            _check_keys(item, path, _OBSTACLE_KEYS, required=_OBSTACLE_KEYS)
-            rows.append([_number(item[key], f"{path}.{key}") for key in _OBSTACLE_KEYS])
-        elif isinstance(item, list):
-            rows.append(_numbers(item, path, lengths=(3,)))
-        else:
-            raise ValueError(f'{path}: must be [x, y, r] or {{"x", "y", "radius"}} (got {_describe(item)})')
-    return rows
 
 
 def _options(value):
     if not isinstance(value, dict):
-        raise ValueError(f"options: must be an object (got {_describe(value)})")
-    _check_keys(value, "options", _OPTION_KEYS)
-    fields = {}
-    if "tolerance" in value:
-        fields["tolerance"] = _number(value["tolerance"], "options.tolerance")
-    for key in ("max_iterations", "verbosity", "minima_per_constraint"):
-        if key in value:
-            fields[key] = _integer(value[key], f"options.{key}")
-    if "linear_solver" in value:
-        name = value["linear_solver"]
-        if name not in LinearSolver.__members__:
-            known = " or ".join(f'"{n}"' for n in LinearSolver.__members__)
-            raise ValueError(f"options.linear_solver: must be {known} (got {_describe(name)})")
-        fields["linear_solver"] = LinearSolver.__members__[name]
-    return Options(**fields)
+        raise _invalid("options", f"must be an object (got {_describe(value)})")
+    _check_keys(value, "options", tuple(name for name, *_ in Options._fields))
+    return _read_fields(Options, value, "options")
 
 
 def _published(value):
     if not isinstance(value, dict):
-        raise ValueError(f'published: must be {{"x": [...], "y": [...]}} (got {_describe(value)})')
+        raise _invalid("published", f'must be {{"x": [...], "y": [...]}} (got {_describe(value)})')
     _check_keys(value, "published", ("x", "y"), required=("x", "y"))
     x, y = (_numbers(value[key], f"published.{key}") for key in ("x", "y"))
     for key, coeffs in (("x", x), ("y", y)):
         if not coeffs:
-            raise ValueError(f"published.{key}: must not be empty")
+            raise _invalid(f"published.{key}", "must not be empty")
     return np.array(x), np.array(y)
-
-
-def _limit_to_json(limit):
-    return float(limit) if np.isfinite(limit) else None

@@ -85,7 +85,7 @@ const ConstraintMargin* find(const Certificate& c, const std::string& name) {
 
 void test_paper_scenarios() {
   // Scenario 1 measured J = 2.06632, scenario 2 J = 2.08425: both the cheaper below-right class
-  // (NOTES.md: about 2.066 and 2.084). A local solver is not promised the global optimum, so the
+  // (docs/paper-notes.md: about 2.066 and 2.084). A local solver is not promised the global optimum, so the
   // bounds accept the published above-left class too (2.08173, 2.22226: its exact local optima,
   // plus 0.01 of slack) but no worse local optimum, and never below the unconstrained optimum.
   const double bound[3] = {0.0, 2.09, 2.23};
@@ -113,7 +113,7 @@ void test_paper_scenarios() {
 }
 
 void test_published_starting_points() {
-  // NOTES.md: from the published coefficients a local solve must stay in the published class and
+  // docs/paper-notes.md: from the published coefficients a local solve must stay in the published class and
   // land on its exact local optimum, (a4, b4) = (-0.03448, 0.01657), J = 2.08173 (scenario 1) and
   // (-0.03673, 0.02918), J = 2.22226 (scenario 2). Those are printed to 4-5 digits, hence 1e-4 on
   // J and 2e-5 on (a4, b4); the published (rounded, slightly infeasible) a4, b4 are within 0.002.
@@ -184,9 +184,9 @@ long double minimum_ld(const Problem& p, const Trajectory& t, const ConstraintMa
 }
 
 void test_global_search() {
-  // NOTES.md: passing below-right is the cheaper class (about 2.066 and 2.084); a global search
+  // docs/paper-notes.md: passing below-right is the cheaper class (about 2.066 and 2.084); a global search
   // must find it. Measured 2.06632 and 2.08425, the local default's values: 1e-4 on J is the
-  // precision NOTES.md gives them to. Its list of optima is sorted, cheapest first, and for
+  // precision docs/paper-notes.md gives them to. Its list of optima is sorted, cheapest first, and for
   // scenario 1 holds the published class too (2.08173), which the bound does not prune there.
   const double cheapest[3] = {0.0, 2.06632, 2.08425};
   for (int number = 1; number <= 2; ++number) {

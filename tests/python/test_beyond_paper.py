@@ -2,12 +2,13 @@
 
 import numpy as np
 import pytest
+from generators import unit_square_problem
 
 import omnitraj
 
-# Cheaper class (passing below-right) at r = 0.1, degree 4, per NOTES.md.
+# Cheaper class (passing below-right) at r = 0.1, degree 4 (docs/paper-notes.md). The published
+# class's local optima are test_paper.py's.
 CHEAPER = {1: 2.0663, 2: 2.0843}
-PUBLISHED_CLASS = {1: 2.08173, 2: 2.22226}
 
 
 @pytest.mark.parametrize("number", [1, 2])
@@ -18,23 +19,6 @@ def test_global_search_finds_the_cheaper_class(number):
     assert result.cost == pytest.approx(CHEAPER[number], abs=1e-4)
     assert result.optima and result.optima[0].cost == pytest.approx(result.cost, rel=1e-12)
     assert all(a.cost <= b.cost for a, b in zip(result.optima, result.optima[1:]))
-
-
-@pytest.mark.parametrize("number", [1, 2])
-def test_local_solve_from_published_stays_in_published_class(number):
-    scenario = omnitraj.paper_scenario(number)
-    result = omnitraj.solve(scenario.problem, initial_guess=(scenario.published_x, scenario.published_y))
-    assert result.success
-    assert result.cost == pytest.approx(PUBLISHED_CLASS[number], abs=1e-4)
-
-
-def random_problem(rng, obstacles, degree=6):
-    found = []
-    while len(found) < obstacles:
-        x, y, r = rng.uniform(0.15, 0.85), rng.uniform(0.15, 0.85), rng.uniform(0.05, 0.12)
-        if np.hypot(x, y) > r + 0.02 and np.hypot(x - 1, y - 1) > r + 0.02:
-            found.append((x, y, r))
-    return omnitraj.Problem(goal=(1, 1), tf=3.0, obstacles=found, vmax=1.0, amax=1.5, degree=degree)
 
 
 def random_start(rng, problem):
@@ -49,7 +33,7 @@ def random_start(rng, problem):
 @pytest.mark.parametrize("seed", range(6))
 def test_global_is_never_worse_than_many_local_solves(seed):
     rng = np.random.default_rng(seed)
-    problem = random_problem(rng, obstacles=4)
+    problem = unit_square_problem(rng, 4, degree=6, radius=(0.05, 0.12), inside=(0.15, 0.85), margin=0.02)
     best_local = min((r.cost for r in (omnitraj.solve(problem, initial_guess=random_start(rng, problem))
                                        for _ in range(12)) if r.success), default=np.inf)
     result = omnitraj.solve(problem, search="global")
@@ -81,7 +65,7 @@ def test_auto_degree_stops_where_the_cost_stops_improving():
 @pytest.mark.parametrize("number", [1, 2])
 def test_minimum_time_is_certified_and_a_little_less_fails(number):
     problem = omnitraj.paper_scenario(number).problem
-    shortest = omnitraj.minimum_time(problem, tolerance=1e-3)
+    shortest = omnitraj.minimum_time(problem, tf_tolerance=1e-3)
     assert shortest.result.success and shortest.result.certificate.feasible()
     assert shortest.result.trajectory.duration == pytest.approx(shortest.tf)
     assert shortest.tf < problem.tf

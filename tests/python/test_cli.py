@@ -173,7 +173,6 @@ def test_missing_matplotlib_exits_2_before_solving(capsys, monkeypatch, tmp_path
     assert code == 2
     assert "pip install 'omnitraj[plot]'" in err
     assert out == ""
-    assert run(capsys, "paper", "--out", str(tmp_path / "figures"))[0] == 2
 
 
 def test_plot_writes_a_png(capsys, tmp_path):
@@ -182,26 +181,3 @@ def test_plot_writes_a_png(capsys, tmp_path):
     code, _, _ = run(capsys, "solve", PAPER_1, "--plot", str(out_path))
     assert code == 0
     assert out_path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-
-
-def test_paper_writes_table_2_and_six_figures(capsys, tmp_path):
-    pytest.importorskip("matplotlib")
-    out_dir = tmp_path / "figures"
-    code, out, err = run(capsys, "paper", "--out", str(out_dir))
-    assert code == 0, err
-    pngs = sorted(p.name for p in out_dir.glob("*.png"))
-    assert pngs == [
-        "fig1_scenario1_states.png",
-        "fig2_scenario1_path.png",
-        "fig3_scenario1_limits.png",
-        "fig4_scenario2_states.png",
-        "fig5_scenario2_path.png",
-        "fig6_scenario2_limits.png",
-    ]
-    assert all((out_dir / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" for name in pngs)
-    assert "Table II" in out
-    # Table II as printed (J_new 7.48 / 7.69, t_run_new 0.12 / 0.10) and J by eq. 8 of the published
-    # coefficients taken as printed (2.0753 / 2.2089, cf. NOTES.md's 2.077 / 2.211 with a0..a3 refit).
-    for value in ("7.48", "7.69", "0.12", "0.10", "2.0753", "2.2089"):
-        assert value in out
-    assert "scenario 1: solving" in err and "scenario 2: solving" in err

@@ -223,7 +223,9 @@ MISUSE = [
     ),
     ("obstacle-ctor-str", lambda: ot.Obstacle("a", 0.0, 1.0), TypeError, "x"),
     ("obstacle-ctor-None", lambda: ot.Obstacle(0.0, 0.0, None), TypeError, "radius"),
-    ("obstacle-set-str", lambda: with_attr(ot.Obstacle(), y="1"), TypeError, "y"),
+    ("obstacle-ctor-keyword-str", lambda: ot.Obstacle(x=0.0, y="1", radius=1.0), TypeError, "y"),
+    ("obstacle-ctor-missing", lambda: ot.Obstacle(0.0, 0.0), TypeError, "radius"),
+    ("obstacle-ctor-twice", lambda: ot.Obstacle(0.0, 0.0, 1.0, x=1.0), TypeError, "x"),
     # ---- Options (checked against the problem when solving) ----
     ("options-tolerance-str", lambda: ot.Options(tolerance="x"), TypeError, "tolerance"),
     ("options-tolerance-zero", lambda: solve_with(tolerance=0.0), ValueError, "tolerance"),
@@ -243,12 +245,12 @@ MISUSE = [
         ValueError,
         "minima_per_constraint",
     ),
-    ("options-linear-solver-str", lambda: ot.Options(linear_solver="dense"), TypeError, "linear_solver"),
+    ("options-linear-solver-unknown", lambda: ot.Options(linear_solver="ma57"), ValueError, "linear_solver"),
     ("options-linear-solver-float", lambda: ot.Options(linear_solver=0.5), TypeError, "linear_solver"),
     ("options-linear-solver-int", lambda: ot.Options(linear_solver=0), TypeError, "linear_solver"),
     ("options-search-str", lambda: ot.Options(search="everywhere"), ValueError, "search"),
     ("options-search-int", lambda: ot.Options(search=1), TypeError, "search"),
-    ("options-threads-negative", lambda: solve_with(threads=-1), ValueError, "threads"),
+    ("options-search-threads-negative", lambda: solve_with(search_threads=-1), ValueError, "search_threads"),
     ("options-auto-degree-str", lambda: ot.Options(auto_degree="yes"), TypeError, "auto_degree"),
     ("options-auto-degree-int", lambda: ot.Options(auto_degree=1), TypeError, "auto_degree"),
     ("options-positional", lambda: ot.Options(1e-8), TypeError, "tolerance"),
@@ -273,60 +275,25 @@ MISUSE = [
         "degree_tolerance",
     ),
     (
-        "options-max-degree-3-auto",
-        lambda: solve_with(auto_degree=True, max_degree=3),
+        "options-max-auto-degree-3",
+        lambda: solve_with(auto_degree=True, max_auto_degree=3),
         ValueError,
-        "max_degree",
+        "max_auto_degree",
     ),
     (
-        "options-max-degree-33-auto",
-        lambda: solve_with(auto_degree=True, max_degree=33),
+        "options-max-auto-degree-33",
+        lambda: solve_with(auto_degree=True, max_auto_degree=33),
         ValueError,
-        "max_degree",
+        "max_auto_degree",
     ),
     (
-        "options-max-degree-1e6-auto",
-        lambda: solve_with(auto_degree=True, max_degree=10**6),
+        "options-max-auto-degree-1e6",
+        lambda: solve_with(auto_degree=True, max_auto_degree=10**6),
         ValueError,
-        "max_degree",
+        "max_auto_degree",
     ),
     ("options-diagnose-str", lambda: ot.Options(diagnose="x"), TypeError, "diagnose"),
     ("options-unknown-keyword", lambda: ot.Options(tol=1e-8), TypeError, "tol"),
-    (
-        "options-initial-x-only",
-        lambda: ot.solve(problem(), options=with_attr(ot.Options(), initial_x=np.zeros(5))),
-        ValueError,
-        "initial_y",
-    ),
-    (
-        "options-initial-y-only",
-        lambda: ot.solve(problem(), options=with_attr(ot.Options(), initial_y=np.zeros(5))),
-        ValueError,
-        "initial_x",
-    ),
-    (
-        "options-initial-x-nan",
-        lambda: ot.solve(
-            problem(), options=with_attr(ot.Options(), initial_x=np.full(5, NAN), initial_y=np.zeros(5))
-        ),
-        ValueError,
-        "initial_x",
-    ),
-    (
-        "options-initial-y-too-long",
-        lambda: ot.solve(
-            problem(), options=with_attr(ot.Options(), initial_x=np.zeros(5), initial_y=np.zeros(9))
-        ),
-        ValueError,
-        "initial_y",
-    ),
-    ("options-initial-x-str", lambda: with_attr(ot.Options(), initial_x="abc"), TypeError, "initial_x"),
-    (
-        "options-initial-x-2d",
-        lambda: with_attr(ot.Options(), initial_x=np.zeros((2, 2))),
-        ValueError,
-        "initial_x",
-    ),
     # ---- solve() ----
     ("solve-problem-str", lambda: ot.solve("problem"), TypeError, "problem"),
     ("solve-problem-None", lambda: ot.solve(None), TypeError, "problem"),
@@ -362,6 +329,20 @@ MISUSE = [
         ValueError,
         "initial_x",
     ),
+    (
+        "solve-guess-y-too-long",
+        lambda: ot.solve(problem(), initial_guess=(np.zeros(5), np.zeros(9))),
+        ValueError,
+        "initial_y",
+    ),
+    (
+        "solve-guess-lengths-differ",
+        lambda: ot.solve(problem(), initial_guess=(np.zeros(5), np.zeros(3))),
+        ValueError,
+        "initial_y",
+    ),
+    ("solve-guess-x-str", lambda: ot.solve(problem(), initial_guess=("abc", np.zeros(5))), TypeError, "initial_x"),
+    ("solve-guess-int", lambda: ot.solve(problem(), initial_guess=5), TypeError, "initial_guess"),
     ("solve-options-str", lambda: ot.solve(problem(), options="fast"), TypeError, "options"),
     ("solve-search-bad", lambda: ot.solve(problem(), search="Global"), ValueError, "search"),
     ("solve-search-int", lambda: ot.solve(problem(), search=1), TypeError, "search"),
@@ -396,29 +377,30 @@ MISUSE = [
     ("minimum-time-no-limits", lambda: ot.minimum_time(problem(vmax=None, amax=None)), ValueError, "vmax"),
     (
         "minimum-time-tolerance-zero",
-        lambda: ot.minimum_time(problem(), tolerance=0.0),
+        lambda: ot.minimum_time(problem(), tf_tolerance=0.0),
         ValueError,
-        "tolerance",
+        "tf_tolerance",
     ),
     (
         "minimum-time-tolerance-one",
-        lambda: ot.minimum_time(problem(), tolerance=1.0),
+        lambda: ot.minimum_time(problem(), tf_tolerance=1.0),
         ValueError,
-        "tolerance",
+        "tf_tolerance",
     ),
     (
         "minimum-time-tolerance-negative",
-        lambda: ot.minimum_time(problem(), tolerance=-0.1),
+        lambda: ot.minimum_time(problem(), tf_tolerance=-0.1),
         ValueError,
-        "tolerance",
+        "tf_tolerance",
     ),
     (
         "minimum-time-tolerance-nan",
-        lambda: ot.minimum_time(problem(), tolerance=NAN),
+        lambda: ot.minimum_time(problem(), tf_tolerance=NAN),
         ValueError,
-        "tolerance",
+        "tf_tolerance",
     ),
-    ("minimum-time-tolerance-str", lambda: ot.minimum_time(problem(), tolerance="x"), TypeError, "tolerance"),
+    ("minimum-time-tolerance-str", lambda: ot.minimum_time(problem(), tf_tolerance="x"), TypeError, "tf_tolerance"),
+    ("minimum-time-unknown-keyword", lambda: ot.minimum_time(problem(), tol=1e-3), TypeError, "tol"),
     (
         "minimum-time-bad-options",
         lambda: ot.minimum_time(problem(), options=ot.Options(verbosity=99)),
@@ -550,19 +532,36 @@ def test_array_likes_are_accepted_everywhere():
     np.testing.assert_array_equal(p.start, [0, 0.5, 0, 0])
     assert p.vmax == p.amax == INF
     p.obstacles = np.zeros((0, 3))
-    assert p.obstacles == []
-    o = ot.Options()
-    o.initial_x, o.initial_y = [0, 1, 0, 0, 0], (0, 0, 0, 0, 0)
-    np.testing.assert_array_equal(o.initial_x, [0, 1, 0, 0, 0])
-    assert ot.solve(p, options=o).success
+    assert p.obstacles == ()
+    assert ot.solve(p, initial_guess=([0, 1, 0, 0, 0], (0, 0, 0, 0, 0))).success
+    # Obstacles as dicts, as scenario files write them; a bad entry is named by its path.
+    p.obstacles = [{"x": 0.3, "y": 0.4, "radius": 0.1}, (5, 5, 0.1)]
+    assert p.obstacles == (ot.Obstacle(0.3, 0.4, 0.1), ot.Obstacle(5, 5, 0.1))
+    with pytest.raises(TypeError, match=r"^obstacles\[0\]\.radius: "):
+        p.obstacles = [{"x": 0.3, "y": 0.4, "radius": "big"}]
+    with pytest.raises(TypeError, match=r"^obstacles\[0\]\.r: "):
+        p.obstacles = [{"x": 0.3, "y": 0.4, "r": 0.1}]
 
 
-def test_getters_are_views_that_edit_in_place():
+def test_getters_are_copies_that_refuse_edits_in_place():
+    # Fields are values: what a getter returns is a copy, and an edit that would only change the
+    # copy raises instead of being lost. A field changes by assignment.
     p = problem()
-    p.start[0] = 0.5
-    p.Q[0, 0] = 2.0
-    p.obstacles[0].radius = 0.2
-    assert p.start[0] == 0.5 and p.Q[0, 0] == 2.0 and p.obstacles[0].radius == 0.2
+    with pytest.raises(ValueError, match="read-only"):
+        p.start[0] = 0.5
+    with pytest.raises(ValueError, match="read-only"):
+        p.Q[0, 0] = 2.0
+    with pytest.raises(AttributeError):
+        p.obstacles.append((2, 2, 0.1))
+    with pytest.raises(AttributeError):
+        p.obstacles[0].radius = 0.2
+    assert p.start[0] == 0.0 and p.Q[0, 0] == 1.0 and p.obstacles == (ot.Obstacle(0.3, 0.4, 0.1),)
+    p.obstacles = [*p.obstacles, (2, 2, 0.1)]
+    p.start = (0.5, 0.0)
+    assert len(p.obstacles) == 2 and p.start[0] == 0.5
+    # Obstacles are frozen values: equal by their fields, hashable.
+    assert ot.Obstacle(1, 2, 3) == ot.Obstacle(x=1.0, y=2.0, radius=3.0) != ot.Obstacle(1, 2, 4)
+    assert len({ot.Obstacle(1, 2, 3), ot.Obstacle(1, 2, 3)}) == 1
 
 
 def test_solve_takes_search_as_str_or_enum_and_a_fixed_degree():
@@ -601,7 +600,7 @@ EXTREME = [
     ("centre-1e9", lambda: ot.solve(problem(obstacles=[(1e9, 0.0, 1.0)]))),
     ("max-iterations-0", lambda: solve_with(max_iterations=0)),
     ("minima-30", lambda: solve_with(minima_per_constraint=30)),
-    ("max-degree-1e6-without-auto", lambda: solve_with(max_degree=10**6)),
+    ("max-auto-degree-1e6-without-auto", lambda: solve_with(max_auto_degree=10**6)),
     ("threads-1e6", lambda: ot.solve_many([problem(), problem()], threads=10**6)[1]),
     ("solve-many-empty", lambda: (ot.solve_many([]) == []) and ot.solve(problem())),
     (
@@ -614,7 +613,7 @@ EXTREME = [
     ("global-search-no-obstacles", lambda: ot.solve(problem(obstacles=[]), search="global")),
     (
         "auto-degree-max-degree-32",
-        lambda: ot.solve(problem(), options=ot.Options(auto_degree=True, max_degree=32)),
+        lambda: ot.solve(problem(), options=ot.Options(auto_degree=True, max_auto_degree=32)),
     ),
 ]
 
@@ -701,14 +700,14 @@ def test_minimum_time_with_tolerance_below_rounding_returns():
         import omnitraj as ot
         p = ot.Problem(goal=(1.0, 1.0), tf=3.0, obstacles=[(0.3, 0.4, 0.1)], vmax=1.0, amax=1.5)
         try:
-            m = ot.minimum_time(p, tolerance=1e-16)
+            m = ot.minimum_time(p, tf_tolerance=1e-16)
             print("TF", m.tf)
         except ValueError as e:
             print("VALUEERROR", e)
     """
     rc, out, seconds = in_subprocess(code, timeout=3)  # tolerance=1e-15 returns in about 1 s
     assert rc == 0, f"no answer in {seconds:.0f} s"
-    assert "TF" in out or "VALUEERROR tolerance" in out, out
+    assert "TF" in out or "VALUEERROR tf_tolerance" in out, out
 
 
 def test_trajectory_with_a_million_coefficients_fails_fast():
@@ -806,3 +805,46 @@ def test_certify_with_a_trajectory_of_another_duration():
         return
     assert c[0].name == "velocity"
     assert c[0].relative_margin == pytest.approx(1.0 - 1.0 / 1.5**2, abs=1e-12)
+
+
+@pytest.mark.parametrize("limit", [None, INF], ids=["none", "inf"])
+def test_no_limit_is_none_or_infinity(limit):
+    p = problem(vmax=limit, amax=limit)
+    assert (p.vmax, p.amax) == (INF, INF)
+    r = ot.solve(p)
+    assert r.success
+    assert [c.name for c in r.certificate] == ["obstacle 0"]
+
+
+def test_invalid_input_is_a_value_error_that_names_its_field():
+    with pytest.raises(ot.InvalidInput) as info:
+        problem(obstacles=[(0.5, 0.5, 0.1), (0.7, 0.7, -1.0)])
+    assert isinstance(info.value, ValueError)
+    assert info.value.field == "obstacles[1].radius"
+    assert str(info.value) == f"{info.value.field}: {info.value.reason}"
+    with pytest.raises(ot.InvalidInput) as info:
+        ot.peak_norm(line(), -1)  # the light layer's functions raise it too
+    assert info.value.field == "k"
+
+
+@pytest.mark.parametrize(
+    "call, old, new",
+    [
+        (lambda: ot.Options(threads=2), "threads", "search_threads"),
+        (lambda: ot.Options(max_degree=20), "max_degree", "max_auto_degree"),
+        (lambda: ot.minimum_time(problem(), tolerance=1e-2), "tolerance", "tf_tolerance"),
+    ],
+    ids=["threads", "max_degree", "minimum_time-tolerance"],
+)
+def test_renamed_keywords_still_work_with_a_deprecation_warning(call, old, new):
+    with pytest.warns(DeprecationWarning, match=rf"{old}=\.\.\.\) is deprecated: use {new}"):
+        value = call()
+    if isinstance(value, ot.Options):
+        assert getattr(value, new) in (2, 20)
+        with pytest.warns(DeprecationWarning, match=f"{old} is deprecated: use {new}"):
+            assert getattr(value, old) == getattr(value, new)
+
+
+def test_renamed_keyword_given_with_its_new_name_is_refused():
+    with pytest.warns(DeprecationWarning), pytest.raises(TypeError, match="^search_threads: given twice"):
+        ot.Options(threads=2, search_threads=3)

@@ -1,4 +1,4 @@
-"""The paper's scenarios 1 and 2 at degree 4 (Table I; eqs. 28-29, 38-39), read as in NOTES.md."""
+"""The paper's scenarios 1 and 2 at degree 4 (Table I; eqs. 28-29, 38-39), read as in docs/paper-notes.md."""
 
 import numpy as np
 import numpy.polynomial.polynomial as P
@@ -6,7 +6,7 @@ import omnitraj as ot
 import pytest
 from conftest import assert_certificate_matches_dense, dense_margins, eq8_cost, passing_sides
 
-# From NOTES.md: the exact local optimum in the published class (a4, b4, J by eq. 8), the bound on
+# From docs/paper-notes.md: the exact local optimum in the published class (a4, b4, J by eq. 8), the bound on
 # J, and the obstacle the published trajectory comes closest to, with that clearance and its J.
 NOTES = {
     1: {
@@ -94,8 +94,8 @@ def test_solve_from_published_guess_stays_in_published_class(scenario, solved):
 
 def test_solve_from_published_guess_lands_near_published_coefficients(scenario, solved):
     # Not closer than 0.002: the published solutions come up to 3.4 mm too close to the obstacles
-    # at r = 0.1 (NOTES.md), so an exact solver cannot reproduce them to the printed digits; it
-    # lands on the exact local optimum of the same class, which NOTES.md gives to five digits.
+    # at r = 0.1 (docs/paper-notes.md), so an exact solver cannot reproduce them to the printed digits; it
+    # lands on the exact local optimum of the same class, which docs/paper-notes.md gives to five digits.
     a4, b4 = solved.x_coeffs[4], solved.y_coeffs[4]
     assert a4 == pytest.approx(scenario.published_x[4], abs=0.002)
     assert b4 == pytest.approx(scenario.published_y[4], abs=0.002)
@@ -121,7 +121,7 @@ def test_printed_coefficients_violate_an_obstacle(scenario):
     assert obstacle.relative_margin < -0.03
     assert certificate.worst().name == obstacle.name
     assert not certificate.feasible()
-    # Taken literally, the printed digits come 0.2 mm closer than NOTES.md's 0.0982 / 0.0966,
+    # Taken literally, the printed digits come 0.2 mm closer than docs/paper-notes.md's 0.0982 / 0.0966,
     # which are those of the published a4, b4 with a0..a3 from the boundary conditions (next test).
     assert min(clearances(certificate, p)) == pytest.approx(PRINTED_CLEARANCE[scenario.number], abs=1e-4)
     assert_certificate_matches_dense(p, scenario.published_x, scenario.published_y, certificate)

@@ -386,7 +386,7 @@ def test_minimum_time_is_certified_and_not_longer_than_a_solving_tf(problem, lim
     p = problem_like(problem, vmax=None if limits == "amax" else vmax, amax=None if limits == "vmax" else amax)
     opts = options(diagnose=False)
     at_tf = ot.solve(p, options=opts)
-    m = ot.minimum_time(p, options=opts, tolerance=1e-2)
+    m = ot.minimum_time(p, options=opts, tf_tolerance=1e-2)
     if str(m.result.status) == "time_limit":
         STATS["minimum_time stopped by max_time"] += 1
         return

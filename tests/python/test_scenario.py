@@ -1,5 +1,5 @@
-"""Scenario files (omnitraj.scenario): the shipped examples, exact JSON round trips, and malformed
-input that raises ValueError naming the field by its path."""
+"""Scenario files (omnitraj.scenario) and results as JSON: the shipped examples, exact round trips,
+and malformed input that raises InvalidInput naming the field by its path."""
 
 import copy
 import json
@@ -8,6 +8,7 @@ import pathlib
 import numpy as np
 import omnitraj as ot
 import pytest
+from generators import any_problem
 
 EXAMPLES = pathlib.Path(__file__).resolve().parents[2] / "examples"
 PROBLEM_FIELDS = ("start", "goal", "tf", "vmax", "amax", "Q", "R", "degree")
@@ -20,40 +21,12 @@ def assert_same_problem(a, b):
     assert [(o.x, o.y, o.radius) for o in a.obstacles] == [(o.x, o.y, o.radius) for o in b.obstacles]
 
 
-def random_problem(rng):
-    """A valid problem with every field drawn at random: 2- or 4-number states, 0-5 obstacles
-    that keep clear of start and goal, limits set or not, symmetric PSD Q, PD R, degree 4-12."""
-
-    def state():
-        return list(rng.uniform(-2, 2, size=rng.choice([2, 4])))
-
-    start, goal = state(), state()
-    count, obstacles = rng.integers(0, 6), []
-    while len(obstacles) < count:
-        x, y, r = rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(0.05, 0.5)
-        if min(np.hypot(x - s[0], y - s[1]) for s in (start, goal)) > r + 0.01:
-            obstacles.append((x, y, r))
-    A, B = rng.normal(size=(4, 4)), rng.normal(size=(2, 2))
-    Q, R = A @ A.T, B @ B.T + np.eye(2)
-    return ot.Problem(
-        start=start,
-        goal=goal,
-        tf=rng.uniform(0.5, 10),
-        obstacles=obstacles,
-        vmax=rng.choice([None, rng.uniform(0.5, 3)]),
-        amax=rng.choice([None, rng.uniform(0.5, 3)]),
-        Q=(Q + Q.T) / 2,
-        R=(R + R.T) / 2,
-        degree=int(rng.integers(4, 13)),
-    )
-
-
 @pytest.mark.parametrize("number", [1, 2])
 def test_paper_files_load_into_the_paper_problem(number):
     problem, options, extras = ot.load_scenario(EXAMPLES / f"paper_scenario_{number}.json")
     scenario = ot.paper_scenario(number)
     assert_same_problem(problem, scenario.problem)
-    # The published coefficients are those of eqs. 28-29 / 38-39 (NOTES.md), as the library has them.
+    # The published coefficients are those of eqs. 28-29 / 38-39 (docs/paper-notes.md), as the library has them.
     np.testing.assert_array_equal(extras["published"][0], scenario.published_x)
     np.testing.assert_array_equal(extras["published"][1], scenario.published_y)
     assert extras["name"] == f"paper scenario {number}"
@@ -75,7 +48,7 @@ def test_every_example_file_loads_and_round_trips(path, tmp_path):
 
 @pytest.mark.parametrize("seed", range(25))
 def test_json_round_trip_is_exact(seed):
-    problem = random_problem(np.random.default_rng(seed))
+    problem = any_problem(np.random.default_rng(seed))
     text = ot.problem_to_json(problem)
     again = ot.problem_from_json(text)
     assert_same_problem(problem, again)
@@ -164,7 +137,7 @@ MALFORMED = [
     (("tf",), 0, "tf: must be in [0.001, 1e+06] s (got 0)"),
     (("obstacles",), {"x": 1}, "obstacles: must be a list (got an object)"),
     (("obstacles", 1), [0.6, 0.5], "obstacles[1]: expected 3 numbers, got 2"),
-    (("obstacles", 1), 0.6, "obstacles[1]: must be [x, y, r]"),
+    (("obstacles", 1), 0.6, "obstacles[1]: must be [x, y, radius, ...] or an object (got 0.6)"),
     (("obstacles", 0, 2), "big", 'obstacles[0][2]: must be a number (got "big")'),
     (("obstacles", 2, "radius"), "big", 'obstacles[2].radius: must be a number (got "big")'),
     (("obstacles", 2, "radius"), DELETE, "obstacles[2].radius: missing (required)"),
@@ -242,3 +215,19 @@ def test_load_scenario_names_the_file_then_the_field(tmp_path):
     assert str(error.value).startswith(f'{path}: obstacles[2].radius: must be a number (got "big")')
     with pytest.raises(FileNotFoundError):
         ot.load_scenario(tmp_path / "missing.json")
+
+
+def test_result_to_dict_and_json():
+    result = ot.solve(ot.paper_scenario(1).problem)
+    data = result.to_dict()
+    assert data["status"] == "solved" and data["success"] is True
+    assert data["x_coeffs"] == list(result.x_coeffs)
+    assert [c["name"] for c in data["certificate"]["constraints"]] == [c.name for c in result.certificate]
+    assert json.loads(result.to_json()) == data
+
+
+def test_failed_result_carries_its_hints():
+    result = ot.solve(ot.Problem(goal=(10, 0), tf=1.0, vmax=0.1))
+    codes = [h["code"] for h in result.to_dict()["hints"]]
+    assert "distance_exceeds_vmax_tf" in codes
+    json.loads(result.to_json())  # NaN and infinities become null, so the text is valid JSON

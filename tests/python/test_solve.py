@@ -17,6 +17,7 @@ from conftest import (
     problem_like,
     relative_constraints,
 )
+from generators import chord_problem
 from numpy.polynomial import Chebyshev, Polynomial
 
 SCENARIOS = pytest.mark.parametrize("number", [1, 2], ids=["scenario1", "scenario2"])
@@ -243,25 +244,7 @@ RANDOM_CASES = range(30)
 
 @functools.cache
 def random_problem(case):
-    """A random problem: start and goal with random velocities, obstacles near the chord that do
-    not contain start or goal, limits that are unset or random (vmax above both boundary speeds)."""
-    rng = np.random.default_rng([SEED, case])
-    # Velocities are zero or random (times 0 or 1).
-    start = np.r_[rng.uniform(-1, 1, 2), rng.uniform(-0.5, 0.5, 2) * rng.integers(0, 2)]
-    goal = np.r_[start[:2] + rng.uniform(0.8, 2.5, 2), rng.uniform(-0.5, 0.5, 2) * rng.integers(0, 2)]
-    tf = rng.uniform(1.5, 5.0)
-    obstacles = []
-    for _ in range(rng.integers(0, 5)):
-        centre = start[:2] + rng.uniform(0.1, 0.9) * (goal[:2] - start[:2]) + rng.normal(0, 0.3, 2)
-        radius = rng.uniform(0.05, 0.3)
-        if min(np.hypot(*(centre - start[:2])), np.hypot(*(centre - goal[:2]))) > radius + 0.05:
-            obstacles.append((*centre, radius))
-    mean_speed = np.hypot(*(goal[:2] - start[:2])) / tf
-    boundary_speed = max(np.hypot(*start[2:]), np.hypot(*goal[2:]))
-    vmax = None if rng.random() < 0.3 else max(mean_speed * rng.uniform(1.3, 3.0), 1.2 * boundary_speed)
-    amax = None if rng.random() < 0.3 else mean_speed / tf * rng.uniform(4.0, 12.0)
-    degree = int(rng.integers(4, 11))
-    return ot.Problem(start=start, goal=goal, tf=tf, obstacles=obstacles, vmax=vmax, amax=amax, degree=degree)
+    return chord_problem(SEED, case)
 
 
 @functools.cache

@@ -4,22 +4,14 @@ import concurrent.futures
 
 import numpy as np
 import pytest
+from generators import unit_square_problem
 
 import omnitraj
 
 
 def random_problems(count, seed=7):
     rng = np.random.default_rng(seed)
-    problems = []
-    for _ in range(count):
-        obstacles = []
-        while len(obstacles) < 6:
-            x, y, r = rng.uniform(0.1, 0.9), rng.uniform(0.1, 0.9), rng.uniform(0.03, 0.1)
-            if np.hypot(x, y) > r + 0.01 and np.hypot(x - 1, y - 1) > r + 0.01:
-                obstacles.append((x, y, r))
-        problems.append(omnitraj.Problem(goal=(1, 1), tf=3.0, obstacles=obstacles, vmax=1.0, amax=1.5,
-                                         degree=int(rng.integers(4, 10))))
-    return problems
+    return [unit_square_problem(rng, 6, degree=(4, 10)) for _ in range(count)]
 
 
 def same(a, b):

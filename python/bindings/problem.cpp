@@ -1,0 +1,48 @@
+// Obstacle and Problem, from their field tables (fields.hpp).
+#include "bindings.hpp"
+#include "fields.hpp"
+
+#include <omnitraj/omnitraj.hpp>
+
+namespace omnitraj::python {
+namespace {
+
+inline constexpr std::array obstacle_fields{
+    field<&Obstacle::x, to_float>("x", Kind::number, "Centre x [m] (eq. 11).", true),
+    field<&Obstacle::y, to_float>("y", Kind::number, "Centre y [m] (eq. 11).", true),
+    field<&Obstacle::radius, to_float>("radius", Kind::number, "Radius [m] (eq. 11).", true),
+};
+
+inline constexpr std::array problem_fields{
+    field<&Problem::start, to_state>("start", Kind::state, "State (x, y, vx, vy) at t = 0 [m, m/s] (eq. 3); (x, y): at rest."),
+    field<&Problem::goal, to_state>("goal", Kind::state, "State (x, y, vx, vy) at t = tf [m, m/s] (eq. 4); (x, y): at rest.",
+                                    true),
+    field<&Problem::tf, to_float>("tf", Kind::number, "Duration tf [s].", true),
+    field<&Problem::obstacles, to_obstacles>("obstacles", Kind::obstacles, "Circles to stay out of at every t (eq. 11)."),
+    field<&Problem::vmax, to_limit>("vmax", Kind::limit, "Speed limit |v| <= vmax [m/s] (eq. 6); None: no limit."),
+    field<&Problem::amax, to_limit>("amax", Kind::limit, "Acceleration limit |a| <= amax [m/s^2] (eq. 7); None: no limit."),
+    field<&Problem::Q, to_weight<4>>("Q", Kind::matrix, "State weight in J, symmetric PSD (eq. 2); None: I4 (eq. 8)."),
+    field<&Problem::R, to_weight<2>>("R", Kind::matrix, "Control weight in J, symmetric PD (eq. 2); None: I2 (eq. 8)."),
+    field<&Problem::degree, to_int>("degree", Kind::integer, "Polynomial degree n of x(t) and y(t) (eqs. 12-13)."),
+};
+
+}  // namespace
+
+void bind_problem(nb::module_& m) {
+  nb::class_<Obstacle> obstacle(m, "Obstacle", "A circular obstacle (paper Assumption 3, eq. 11); a frozen value.");
+  def_fields<Obstacle, obstacle_fields>(obstacle, /*frozen=*/true, /*positional=*/3);
+
+  nb::class_<Problem> problem(m, "Problem", "The optimal control problem of the paper (eqs. 2-7) at a polynomial degree.");
+  def_fields<Problem, problem_fields>(problem, /*frozen=*/false, 0, [](const Problem& p) { validate(p); });
+  problem.def("validate", [](const Problem& p) { validate(p); }, "Raises InvalidInput naming the first invalid field.");
+  // The scenario format lives in omnitraj.scenario, which reads this class's _fields.
+  problem.def(
+      "to_json", [](nb::handle self, int indent) { return nb::module_::import_("omnitraj.scenario").attr("problem_to_json")(self, indent); },
+      nb::arg("indent") = 2, nb::sig("def to_json(self, indent: int = 2) -> str"), "The problem as scenario JSON (omnitraj.scenario).");
+  problem.def_static(
+      "from_json", [](nb::handle data) { return nb::module_::import_("omnitraj.scenario").attr("problem_from_json")(data); },
+      nb::arg("data"), nb::sig("def from_json(data: str | bytes | dict[str, typing.Any]) -> Problem"),
+      "The problem of scenario JSON text or a parsed dict (omnitraj.scenario).");
+}
+
+}  // namespace omnitraj::python

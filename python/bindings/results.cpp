@@ -1,0 +1,234 @@
+// What solves return: Trajectory, the certificate, hints, local optima, Result, and the statuses.
+#include "bindings.hpp"
+#include "calls.hpp"
+#include "fields.hpp"
+
+#include <omnitraj/omnitraj.hpp>
+
+#include <nanobind/eigen/dense.h>
+#include <nanobind/stl/string.h>
+#include <nanobind/stl/tuple.h>
+#include <nanobind/stl/vector.h>
+
+#include <deque>
+#include <sstream>
+#include <tuple>
+
+namespace omnitraj::python {
+namespace {
+
+// The k-th derivative [m/s^k] at a time t [s] (a 2-vector) or at each of an array of times (rows).
+nb::object derivative_at(const Trajectory& trajectory, nb::handle t, int k) {
+  if (PyFloat_Check(t.ptr()) || PyLong_Check(t.ptr())) return nb::cast(trajectory.derivative(to_float(t, "t"), k));
+  const nb::object times = real_array(t, "t", "a float or a 1-D array of floats");
+  if (ndim(times) == 0) return nb::cast(trajectory.derivative(to_float(t, "t"), k));
+  if (ndim(times) != 1) throw InvalidInput("t", "expected a float or a 1-D array, got shape " + shape_of(times));
+  return nb::cast(trajectory.derivative(nb::cast<Eigen::VectorXd>(times), k));
+}
+
+std::string repr(const ConstraintMargin& c) {
+  std::ostringstream out;
+  out << "ConstraintMargin(" << c.name << ", relative_margin=" << c.relative_margin() << ", time=" << c.time << ")";
+  return out.str();
+}
+
+}  // namespace
+
+void bind_results(nb::module_& m) {
+  nb::enum_<Status> status(m, "Status", "The outcome of a solve; only solved promises a certified trajectory.");
+  status.value("solved", Status::solved, "Converged, and the exact certificate shows every constraint holds.")
+      .value("infeasible", Status::infeasible, "No feasible point found: the least-violating trajectory is returned.")
+      .value("max_iterations", Status::max_iterations, "The iteration limit was reached first.")
+      .value("time_limit", Status::time_limit, "The wall-time limit (Options.max_time) was reached first.")
+      .value("uncertified", Status::uncertified, "The optimizer converged, but the exact certificate found a violation.")
+      .value("numerical_error", Status::numerical_error, "The optimizer stopped on a numerical failure.");
+  named(status);
+
+  nb::enum_<ConstraintKind> kind(m, "ConstraintKind", "Which family of the paper a constraint belongs to.");
+  kind.value("obstacle", ConstraintKind::obstacle).value("velocity", ConstraintKind::velocity)
+      .value("acceleration", ConstraintKind::acceleration);
+  named(kind);
+
+  nb::enum_<HintCode> code(m, "HintCode", "What a hint is about: a stable identifier.");
+  for (HintCode c : {HintCode::violated_constraint, HintCode::distance_exceeds_vmax_tf, HintCode::endpoint_speed_exceeds_vmax,
+                     HintCode::rest_to_rest_exceeds_amax, HintCode::higher_degree_solves, HintCode::longer_tf_solves,
+                     HintCode::iteration_limit, HintCode::time_limit, HintCode::no_plain_reason}) {
+    static std::deque<std::string> names;  // nanobind keeps the pointers
+    names.push_back(to_string(c));
+    code.value(names.back().c_str(), c);
+  }
+  named(code);
+
+  nb::class_<Trajectory> trajectory(m, "Trajectory", "x(t), y(t), polynomials of degree n on [0, tf] (eqs. 12-17).");
+  def_init<Trajectory, 3>(
+      trajectory,
+      {{"x_coeffs", "numpy.typing.ArrayLike", {}}, {"y_coeffs", "numpy.typing.ArrayLike", {}}, {"tf", "float", {}}}, 3,
+      [](Trajectory* self, const std::vector<nb::object>& v) {
+        Eigen::VectorXd x = to_vector(v[0], "x_coeffs");  // in order: the first wrong argument is named
+        Eigen::VectorXd y = to_vector(v[1], "y_coeffs");
+        new (self) Trajectory(std::move(x), std::move(y), to_float(v[2], "tf"));
+      });
+  trajectory.def_prop_ro("degree", &Trajectory::degree, "The degree n.")
+      .def_prop_ro("duration", &Trajectory::duration, "tf [s].")
+      .def_prop_ro("x_coeffs", [](const Trajectory& t) { return to_python(t.x_coeffs()); },
+                   "a_0..a_n, ascending powers of t (eq. 12).")
+      .def_prop_ro("y_coeffs", [](const Trajectory& t) { return to_python(t.y_coeffs()); },
+                   "b_0..b_n, ascending powers of t (eq. 13).");
+  // The float overload is the fast path for one time and gives the stubs its 2-vector; the other
+  // takes anything else, one time or many, and names t in its errors.
+  const char* derivatives[][3] = {{"position", "(x, y) [m]", "Rows (x, y) [m]"},
+                                  {"velocity", "(vx, vy) [m/s]", "Rows (vx, vy) [m/s]"},
+                                  {"acceleration", "(ax, ay) [m/s^2]", "Rows (ax, ay) [m/s^2]"}};
+  for (int k = 0; k < 3; ++k) {
+    static std::deque<std::string> texts;  // nanobind keeps the pointers
+    texts.push_back(std::string(derivatives[k][1]) + " at t [s].");
+    const char* one = texts.back().c_str();
+    texts.push_back("def " + std::string(derivatives[k][0]) + "(self, t: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]");
+    const char* many_signature = texts.back().c_str();
+    texts.push_back(std::string(derivatives[k][2]) + " at each t [s] of a 1-D array; (2,) at a single t.");
+    trajectory.def(derivatives[k][0], [k](const Trajectory& t, double time) { return t.derivative(time, k); }, nb::arg("t"), one)
+        .def(derivatives[k][0], [k](const Trajectory& t, nb::handle times) { return derivative_at(t, times, k); },
+             nb::arg("t").none(), nb::sig(many_signature), texts.back().c_str());
+  }
+  trajectory.def(
+      "derivative", [](const Trajectory& t, nb::handle times, nb::handle k) { return derivative_at(t, times, to_int(k, "k")); },
+      nb::arg("t").none(), nb::arg("k").none(),
+      nb::sig("def derivative(self, t: numpy.typing.ArrayLike, k: int) -> numpy.typing.NDArray[numpy.float64]"),
+      "The k-th time derivative of (x, y) [m/s^k] at t [s] (a float or a 1-D array); zero for k > degree.");
+  trajectory.def("__repr__", [](const Trajectory& t) {
+    return "Trajectory(degree=" + std::to_string(t.degree()) + ", tf=" + nb::cast<std::string>(nb::repr(nb::float_(t.duration()))) + ")";
+  });
+  // The state is the Chebyshev series the trajectory computes in: a round trip through the
+  // monomial coefficients would round them.
+  trajectory.def("__getstate__", [](const Trajectory& t) {
+    return nb::make_tuple(Eigen::VectorXd(t.x_chebyshev()), Eigen::VectorXd(t.y_chebyshev()), t.duration());
+  });
+  trajectory.def("__setstate__", [](Trajectory& t, const std::tuple<Eigen::VectorXd, Eigen::VectorXd, double>& state) {
+    new (&t) Trajectory(Trajectory::from_chebyshev(std::get<0>(state), std::get<1>(state), std::get<2>(state)));
+  });
+  trajectory.def("__eq__", [](const Trajectory& a, nb::handle other) {
+    if (!nb::isinstance<Trajectory>(other)) return false;
+    const Trajectory& b = nb::cast<const Trajectory&>(other);
+    return a.duration() == b.duration() && a.x_chebyshev() == b.x_chebyshev() && a.y_chebyshev() == b.y_chebyshev();
+  });
+  trajectory.attr("__hash__") = nb::none();
+  trajectory.def("__copy__", [](const Trajectory& t) { return Trajectory(t); });
+  trajectory.def("__deepcopy__", [](const Trajectory& t, nb::handle) { return Trajectory(t); }, nb::arg("memo"));
+
+  nb::class_<ConstraintMargin> margin(m, "ConstraintMargin", "The exact worst value of one constraint over [0, tf].");
+  ReadOnlyFields(margin)
+      .field("name", &ConstraintMargin::name, "'obstacle i', 'velocity' or 'acceleration'.")
+      .field("kind", &ConstraintMargin::kind, "The constraint's family.")
+      .field("index", &ConstraintMargin::index, "The obstacle's index; -1 for a limit.")
+      .field("margin", &ConstraintMargin::margin,
+             "min over t of d^2 - r^2 [m^2] (eq. 11), vmax^2 - |v|^2 [m^2/s^2] (eq. 6) or amax^2 - |a|^2 [m^2/s^4] (eq. 7).")
+      .field("scale", &ConstraintMargin::scale, "r^2, vmax^2 or amax^2: the margin's unit of judgement.")
+      .field("time", &ConstraintMargin::time, "Where the minimum is taken [s].")
+      .pickle();
+  margin.def_prop_ro("relative_margin", &ConstraintMargin::relative_margin, "margin / scale: >= 0 where the constraint holds.")
+      .def("__repr__", &repr);
+
+  m.attr("feasibility_tolerance") = feasibility_tolerance;
+  nb::class_<Certificate> certificate(m, "Certificate", "Exact worst margins of every constraint and the boundary residual.");
+  ReadOnlyFields(certificate)
+      .field("constraints", &Certificate::constraints, "Per constraint, its exact worst margin and where.")
+      .field("boundary_error", &Certificate::boundary_error,
+             "Largest residual of the eight boundary conditions (eqs. 3-4), relative to the problem's size.")
+      .pickle();
+  certificate
+      .def(
+          "feasible", [](const Certificate& c, nb::handle tolerance) { return c.feasible(to_float(tolerance, "tolerance")); },
+          nb::arg("tolerance").none() = feasibility_tolerance,
+          nb::sig("def feasible(self, tolerance: float = feasibility_tolerance) -> bool"),
+          "True when every relative margin is >= -tolerance and the boundary error is <= tolerance.")
+      .def("worst", &Certificate::worst, nb::rv_policy::reference_internal,
+           "The constraint with the smallest relative margin (a NaN one first), or None.")
+      .def("__len__", [](const Certificate& c) { return c.constraints.size(); })
+      .def(
+          "__getitem__",
+          [](const Certificate& c, nb::handle index) {
+            const auto size = static_cast<int>(c.constraints.size());
+            int i = to_int(index, "index");
+            if (i < 0) i += size;  // from the end, as lists count
+            if (i < 0 || i >= size) throw nb::index_error("index: out of range");
+            return c.constraints[static_cast<std::size_t>(i)];
+          },
+          nb::arg("index").none(), nb::sig("def __getitem__(self, index: int, /) -> ConstraintMargin"))
+      .def("__repr__", [](const Certificate& c) {
+        std::string out = "Certificate(boundary_error=" + nb::cast<std::string>(nb::repr(nb::float_(c.boundary_error)));
+        for (const auto& item : c.constraints) out += ", " + repr(item);
+        return out + ")";
+      });
+
+  nb::class_<Hint> hint(m, "Hint", "A plain reason why a problem failed, found only where it can be shown.");
+  ReadOnlyFields(hint)
+      .field("code", &Hint::code, "What the hint is about.")
+      .field("message", &Hint::message, "The reason in words, with its numbers.")
+      .field("value", &Hint::value, "The number it is about (a margin, the smallest tf [s], a degree); NaN where none.")
+      .pickle();
+  hint.def("__repr__", [](const Hint& h) { return "Hint(" + to_string(h.code) + ": " + h.message + ")"; });
+
+  nb::class_<LocalOptimum> optimum(m, "LocalOptimum", "One distinct certified local optimum met by the global search.");
+  ReadOnlyFields(optimum)
+      .field("cost", &LocalOptimum::cost, "J (eq. 2).")
+      .field("trajectory", &LocalOptimum::trajectory, "The trajectory.")
+      .field("sides", &LocalOptimum::sides, "Per obstacle: +1 left of the motion at the closest approach, -1 right.")
+      .pickle();
+  optimum.def("__repr__", [](const LocalOptimum& o) {
+    std::ostringstream out;
+    out << "LocalOptimum(cost=" << o.cost << ", sides=[";
+    for (std::size_t i = 0; i < o.sides.size(); ++i) out << (i ? ", " : "") << o.sides[i];
+    out << "])";
+    return out.str();
+  });
+
+  nb::class_<Result> result(m, "Result", "What a solve returns: always a trajectory (the best point reached) and its certificate.");
+  ReadOnlyFields(result)
+      .field("status", &Result::status, "How the solve ended; only solved promises a feasible trajectory.")
+      .field("trajectory", &Result::trajectory, "The trajectory; x_coeffs and y_coeffs are the paper's a_m, b_m.")
+      .field("cost", &Result::cost, "J (eq. 2) of the trajectory, exact.")
+      .field("certificate", &Result::certificate, "Exact worst margins of every constraint over [0, tf].")
+      .field("iterations", &Result::iterations, "Ipopt's iterations, summed over every local solve of the call.")
+      .field("solve_time", &Result::solve_time, "Wall time of the call [s], set-up and certificate included.")
+      .field("message", &Result::message, "Ipopt's own word on how it stopped.")
+      .field("hints", &Result::hints, "Why the problem failed, where that can be shown; empty on success.")
+      .field("optima", &Result::optima, "Global search: every distinct local optimum found, cheapest first.")
+      .pickle();
+  result.def_prop_ro("success", &Result::success, "True only for Status.solved, which implies a feasible certificate.")
+      .def_prop_ro("x_coeffs", [](const Result& r) { return to_python(r.trajectory.x_coeffs()); }, "a_0..a_n (eq. 12).")
+      .def_prop_ro("y_coeffs", [](const Result& r) { return to_python(r.trajectory.y_coeffs()); }, "b_0..b_n (eq. 13).")
+      .def("to_dict", [](nb::handle self) { return nb::module_::import_("omnitraj.result_json").attr("result_to_dict")(self); },
+           nb::sig("def to_dict(self) -> dict[str, typing.Any]"), "The result as plain data (omnitraj.result_json).")
+      .def(
+          "to_json",
+          [](nb::handle self, int indent) {
+            return nb::module_::import_("omnitraj.result_json").attr("result_to_json")(self, indent);
+          },
+          nb::arg("indent") = 2, nb::sig("def to_json(self, indent: int = 2) -> str"), "to_dict() as JSON text.")
+      .def("__repr__", [](const Result& r) {
+        std::ostringstream out;
+        out << "Result(status=" << to_string(r.status) << ", cost=" << r.cost << ", iterations=" << r.iterations
+            << ", solve_time=" << r.solve_time << ")";
+        return out.str();
+      });
+
+  nb::class_<MinimumTime> minimum(m, "MinimumTime", "The shortest duration found for a problem, with its certified trajectory.");
+  ReadOnlyFields(minimum)
+      .field("tf", &MinimumTime::tf, "The smallest tf [s] found (within the tolerance); NaN if none.")
+      .field("result", &MinimumTime::result, "The solve at that tf (or, without success, the last one tried).")
+      .field("solves", &MinimumTime::solves, "How many tf were tried.")
+      .pickle();
+  minimum.def("__repr__", [](const MinimumTime& t) {
+    return "MinimumTime(tf=" + nb::cast<std::string>(nb::repr(nb::float_(t.tf))) + ", solves=" + std::to_string(t.solves) + ")";
+  });
+
+  nb::class_<PaperScenario> scenario(m, "PaperScenario", "One of the paper's two scenarios (Table I) with its published solution.");
+  ReadOnlyFields(scenario)
+      .field("number", &PaperScenario::number, "1 or 2.")
+      .field("problem", &PaperScenario::problem, "Table I, with r = 0.1, vmax = 1, amax = 1.5 (not printed in the paper).")
+      .field("published_x", &PaperScenario::published_x, "Published a_0..a_4 (eq. 28 or 38).")
+      .field("published_y", &PaperScenario::published_y, "Published b_0..b_4 (eq. 29 or 39).")
+      .pickle();
+}
+
+}  // namespace omnitraj::python

@@ -1,0 +1,69 @@
+"""The seeded random problems the tests share. Each takes a numpy Generator (or builds one from its
+seed), so a case is reproduced from its seed alone."""
+
+import numpy as np
+import omnitraj as ot
+
+
+def unit_square_problem(rng, obstacles, degree, radius=(0.03, 0.1), inside=(0.1, 0.9), margin=0.01):
+    """From (0, 0) to (1, 1) at rest in tf = 3 s, vmax = 1, amax = 1.5 (the paper's setting) with
+    `obstacles` circles, centres uniform in `inside`^2, radii uniform in `radius`, each at least
+    `margin` clear of both ends. degree: an int, or (low, high) to draw one after the obstacles."""
+    found = []
+    while len(found) < obstacles:
+        x, y, r = rng.uniform(*inside), rng.uniform(*inside), rng.uniform(*radius)
+        if np.hypot(x, y) > r + margin and np.hypot(x - 1, y - 1) > r + margin:
+            found.append((x, y, r))
+    if not isinstance(degree, int):
+        degree = int(rng.integers(*degree))
+    return ot.Problem(goal=(1, 1), tf=3.0, obstacles=found, vmax=1.0, amax=1.5, degree=degree)
+
+
+def chord_problem(seed, case):
+    """Start and goal with random velocities, obstacles near the chord that do not contain start or
+    goal, limits that are unset or random (vmax above both boundary speeds), degree 4..10."""
+    rng = np.random.default_rng([seed, case])
+    # Velocities are zero or random (times 0 or 1).
+    start = np.r_[rng.uniform(-1, 1, 2), rng.uniform(-0.5, 0.5, 2) * rng.integers(0, 2)]
+    goal = np.r_[start[:2] + rng.uniform(0.8, 2.5, 2), rng.uniform(-0.5, 0.5, 2) * rng.integers(0, 2)]
+    tf = rng.uniform(1.5, 5.0)
+    obstacles = []
+    for _ in range(rng.integers(0, 5)):
+        centre = start[:2] + rng.uniform(0.1, 0.9) * (goal[:2] - start[:2]) + rng.normal(0, 0.3, 2)
+        radius = rng.uniform(0.05, 0.3)
+        if min(np.hypot(*(centre - start[:2])), np.hypot(*(centre - goal[:2]))) > radius + 0.05:
+            obstacles.append((*centre, radius))
+    mean_speed = np.hypot(*(goal[:2] - start[:2])) / tf
+    boundary_speed = max(np.hypot(*start[2:]), np.hypot(*goal[2:]))
+    vmax = None if rng.random() < 0.3 else max(mean_speed * rng.uniform(1.3, 3.0), 1.2 * boundary_speed)
+    amax = None if rng.random() < 0.3 else mean_speed / tf * rng.uniform(4.0, 12.0)
+    degree = int(rng.integers(4, 11))
+    return ot.Problem(start=start, goal=goal, tf=tf, obstacles=obstacles, vmax=vmax, amax=amax, degree=degree)
+
+
+def any_problem(rng):
+    """A valid problem with every field drawn at random: 2- or 4-number states, 0-5 obstacles
+    that keep clear of start and goal, limits set or not, symmetric PSD Q, PD R, degree 4-12."""
+
+    def state():
+        return list(rng.uniform(-2, 2, size=rng.choice([2, 4])))
+
+    start, goal = state(), state()
+    count, obstacles = rng.integers(0, 6), []
+    while len(obstacles) < count:
+        x, y, r = rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(0.05, 0.5)
+        if min(np.hypot(x - s[0], y - s[1]) for s in (start, goal)) > r + 0.01:
+            obstacles.append((x, y, r))
+    A, B = rng.normal(size=(4, 4)), rng.normal(size=(2, 2))
+    Q, R = A @ A.T, B @ B.T + np.eye(2)
+    return ot.Problem(
+        start=start,
+        goal=goal,
+        tf=rng.uniform(0.5, 10),
+        obstacles=obstacles,
+        vmax=rng.choice([None, rng.uniform(0.5, 3)]),
+        amax=rng.choice([None, rng.uniform(0.5, 3)]),
+        Q=(Q + Q.T) / 2,
+        R=(R + R.T) / 2,
+        degree=int(rng.integers(4, 13)),
+    )
