@@ -12,7 +12,6 @@ import math
 import os
 
 import numpy as np
-
 import omnitraj
 
 # Table II of the paper as printed: J_old, J_new, t_run_old [s], t_run_new [s].
@@ -100,7 +99,6 @@ def figures(number, row, out):
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-
     from omnitraj import plot
 
     problem, ours, published = row["problem"], row["ours"].trajectory, row["published"]

@@ -5,7 +5,6 @@ every tick (t = i / 1000 s, simulated), with the peaks the loop tracked against 
 """
 
 import numpy as np
-
 import omnitraj
 
 RATE = 1000.0  # control rate [Hz]

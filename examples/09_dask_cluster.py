@@ -13,9 +13,8 @@ import argparse
 import time
 
 import numpy as np
-from dask.distributed import Client, LocalCluster
-
 import omnitraj
+from dask.distributed import Client, LocalCluster
 
 
 def batch(count, seed=2026):

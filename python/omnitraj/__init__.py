@@ -45,7 +45,6 @@ from .scenario import (
 )
 
 
-
 def _function_named(module, qualname):
     """The function a pickle names: omnitraj.solve is sent as ("omnitraj._core", "solve")."""
     value = importlib.import_module(module)

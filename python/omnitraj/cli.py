@@ -8,7 +8,6 @@ stderr names the file and the field). Results go to stdout, progress to stderr.
 
 import argparse
 import json
-import math
 import os
 import sys
 

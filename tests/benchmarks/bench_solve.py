@@ -47,8 +47,8 @@ def main():
     cpp = cpp_rows(args.cpp, args.runs) if os.path.exists(args.cpp) else {}
     print(f"omnitraj {omnitraj.__version__}, {platform.processor() or platform.machine()}, "
           f"{os.cpu_count()} cores, median of {args.runs} solves")
-    print(f"| scenario | start | status | J | iterations | Python [ms] | C++ [ms] |")
-    print(f"|---|---|---|---|---|---|---|")
+    print("| scenario | start | status | J | iterations | Python [ms] | C++ [ms] |")
+    print("|---|---|---|---|---|---|---|")
     for key, (median, iterations, status, cost) in py.items():
         cpp_ms = f"{cpp[key][0]:.2f}" if key in cpp else "-"
         print(f"| {key[0]} | {key[1]} | {status} | {cost:.5f} | {iterations} | {median:.2f} | {cpp_ms} |")

@@ -1,10 +1,9 @@
 """Global search across obstacle sides, degree continuation, minimum time and infeasibility hints."""
 
 import numpy as np
+import omnitraj
 import pytest
 from generators import unit_square_problem
-
-import omnitraj
 
 # Cheaper class (passing below-right) at r = 0.1, degree 4 (docs/paper-notes.md). The published
 # class's local optima are test_paper.py's.

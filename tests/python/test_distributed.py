@@ -32,8 +32,8 @@ def test_dask_cluster_returns_what_solve_many_returns():
     distributed = pytest.importorskip("distributed")
     batch = problems()
     expected = ot.solve_many(batch)
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
-        with distributed.Client(cluster) as client:
-            got = client.gather(client.map(ot.solve, batch, pure=False))
+    cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None)
+    with cluster, distributed.Client(cluster) as client:
+        got = client.gather(client.map(ot.solve, batch, pure=False))
     assert len(got) == len(batch) and all(same(a, b) for a, b in zip(expected, got))
     assert sum(r.success for r in got) >= 6

@@ -10,7 +10,7 @@ EXAMPLES = sorted((pathlib.Path(__file__).resolve().parents[2] / "examples").glo
 
 
 def run(example, *args):
-    completed = subprocess.run([sys.executable, str(example), *args], capture_output=True, text=True, timeout=300)
+    completed = subprocess.run([sys.executable, str(example), *args], capture_output=True, text=True, timeout=300, check=False)
     assert completed.returncode == 0, completed.stdout + completed.stderr
     return completed.stdout
 

@@ -3,10 +3,9 @@
 import concurrent.futures
 
 import numpy as np
+import omnitraj
 import pytest
 from generators import unit_square_problem
-
-import omnitraj
 
 
 def random_problems(count, seed=7):

@@ -126,6 +126,19 @@ struct PivotCheck {
   }
 };
 
+// Clears INFO and checks N >= 1 and NZ >= 0, flagging MA27's errors -1 and -2 as MA27AD and MA27BD do.
+bool sizes_valid(int n, int nz, int* info) {
+  std::fill(info, info + 20, 0);
+  if (n < 1) {
+    info[0] = -1;
+    info[1] = n;
+  } else if (nz < 0) {
+    info[0] = -2;
+    info[1] = nz;
+  }
+  return info[0] == 0;
+}
+
 }  // namespace
 
 void ma27id(int* icntl, double* cntl) {
@@ -141,18 +154,8 @@ void ma27id(int* icntl, double* cntl) {
 // IFLAG (a caller-supplied pivot order) is ignored: the dense factorization pivots itself.
 void ma27ad(int* n_in, int* nz_in, const int* irn, const int* icn, int*, int*, int* ikeep, int*,
             int* nsteps, int*, int*, double*, int* info, double* ops) {
-  std::fill(info, info + 20, 0);
   const int n = *n_in, nz = *nz_in;
-  if (n < 1) {
-    info[0] = -1;
-    info[1] = n;
-    return;
-  }
-  if (nz < 0) {
-    info[0] = -2;
-    info[1] = nz;
-    return;
-  }
+  if (!sizes_valid(n, nz, info)) return;
   double lwork_opt = 0.0, dummy_a = 0.0;
   int query = -1, dummy_ipiv = 0, lapack_info = 0;
   dsytrf_("L", &n, &dummy_a, &n, &dummy_ipiv, &lwork_opt, &query, &lapack_info, 1);
@@ -182,18 +185,8 @@ void ma27ad(int* n_in, int* nz_in, const int* irn, const int* icn, int*, int*, i
 
 void ma27bd(int* n_in, int* nz_in, const int* irn, const int* icn, double* a, int* la, int* iw,
             int* liw, int* ikeep, int*, int* maxfrt, int*, int*, double*, int* info) {
-  std::fill(info, info + 20, 0);
   const int n = *n_in, nz = *nz_in;
-  if (n < 1) {
-    info[0] = -1;
-    info[1] = n;
-    return;
-  }
-  if (nz < 0) {
-    info[0] = -2;
-    info[1] = nz;
-    return;
-  }
+  if (!sizes_valid(n, nz, info)) return;
   if (*liw < n + kIwHeader) {
     info[0] = -3;
     info[1] = n + kIwHeader;
