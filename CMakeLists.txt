@@ -62,6 +62,7 @@ if(OMNITRAJ_BUILD_SOLVER)
     cpp/src/solver/ipopt_adapter.cpp
     cpp/src/solver/local_solve.cpp
     cpp/src/solver/minimum_time.cpp
+    cpp/src/solver/proofs.cpp
     cpp/src/solver/reduced_nlp.cpp
     cpp/src/solver/solver.cpp
     cpp/src/solver/starting_points.cpp

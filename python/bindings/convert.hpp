@@ -11,6 +11,7 @@
 #include <nanobind/stl/vector.h>
 
 #include <climits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -218,6 +219,14 @@ void named(nb::enum_<E>& e) {
   e.def("__eq__", [name](nb::handle self, nb::handle other) {
     return PyUnicode_Check(other.ptr()) ? name(self) == nb::cast<std::string>(other) : self.is(other);
   });
+}
+
+/// (x, y) as floats, or None for none (a boundary acceleration that is left free).
+inline std::optional<Eigen::Vector2d> to_vector2_or_none(nb::handle value, const std::string& field) {
+  if (value.is_none()) return std::nullopt;
+  const Eigen::VectorXd values = to_vector(value, field, "(x, y) as floats or None");
+  if (values.size() != 2) throw InvalidInput(field, "expected (x, y), got " + how_many(values.size()));
+  return Eigen::Vector2d(values);
 }
 
 /// A weight matrix (to_square), or None for the identity, the paper's weights (eq. 8).

@@ -16,6 +16,7 @@
 #include <deque>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -26,7 +27,7 @@ namespace nb = nanobind;
 
 /// How a field's value looks to Python and in a scenario file: it gives the field's Python type
 /// (type_of_kind) and omnitraj.scenario has a reader and a writer per kind.
-enum class Kind { number, integer, boolean, limit, state, matrix, obstacles, enumeration };
+enum class Kind { number, integer, boolean, limit, state, vector2_or_none, matrix, obstacles, enumeration };
 
 /// One field of class C: its name, kind and one-line doc; get returns a copy as Python sees it
 /// (arrays read-only, lists as tuples), set converts a Python value and names the field in its errors.
@@ -48,6 +49,10 @@ template <class T>
 struct is_vector : std::false_type {};
 template <class T, class A>
 struct is_vector<std::vector<T, A>> : std::true_type {};
+template <class T>
+struct is_optional : std::false_type {};
+template <class T>
+struct is_optional<std::optional<T>> : std::true_type {};
 
 /// A copy as Python sees it: numbers and enums as themselves, Eigen matrices as read-only numpy
 /// arrays (an edit in place would change a copy, so it raises), vectors as tuples.
@@ -57,6 +62,8 @@ nb::object to_python(const T& value) {
     nb::object array = nb::cast(value, nb::rv_policy::copy);
     array.attr("flags").attr("writeable") = false;
     return array;
+  } else if constexpr (is_optional<T>::value) {
+    return value ? to_python(*value) : nb::none();
   } else if constexpr (is_vector<T>::value) {
     nb::list items;
     for (const auto& item : value) items.append(nb::cast(item, nb::rv_policy::copy));
@@ -104,6 +111,7 @@ inline std::string type_of_kind(Kind kind, nb::handle default_value) {
     case Kind::boolean: return "bool";
     case Kind::limit: return "float | None";
     case Kind::state: return "numpy.typing.ArrayLike";
+    case Kind::vector2_or_none:
     case Kind::matrix: return "numpy.typing.ArrayLike | None";
     case Kind::obstacles:
       return "collections.abc.Sequence[Obstacle | numpy.typing.ArrayLike | dict[str, float]] | numpy.typing.ArrayLike";
@@ -128,6 +136,7 @@ inline std::string returned_type_of_kind(Kind kind, nb::handle default_value) {
     case Kind::boolean: return "bool";
     case Kind::state:
     case Kind::matrix: return "numpy.typing.NDArray[numpy.float64]";
+    case Kind::vector2_or_none: return "numpy.typing.NDArray[numpy.float64] | None";
     case Kind::obstacles: return "tuple[Obstacle, ...]";
     case Kind::enumeration: return nb::cast<std::string>(default_value.type().attr("__name__"));
   }
@@ -141,6 +150,7 @@ inline const char* kind_name(Kind kind) {
     case Kind::boolean: return "bool";
     case Kind::limit: return "limit";
     case Kind::state: return "state";
+    case Kind::vector2_or_none: return "vector2_or_none";
     case Kind::matrix: return "matrix";
     case Kind::obstacles: return "obstacles";
     case Kind::enumeration: return "enum";

@@ -24,6 +24,7 @@ inline constexpr std::array options_fields{
                                                "Relative improvement of J below which auto_degree stops, > 0."),
     field<&Options::max_auto_degree, to_int>("max_auto_degree", Kind::integer, "The highest degree auto_degree tries."),
     field<&Options::diagnose, to_bool>("diagnose", Kind::boolean, "On failure, probe for plain reasons (Result.hints)."),
+    field<&Options::diagnosis_time, to_float>("diagnosis_time", Kind::number, "Wall-time budget of those probes [s], > 0."),
 };
 
 }  // namespace

@@ -24,6 +24,11 @@ inline constexpr std::array problem_fields{
     field<&Problem::Q, to_weight<4>>("Q", Kind::matrix, "State weight in J, symmetric PSD (eq. 2); None: I4 (eq. 8)."),
     field<&Problem::R, to_weight<2>>("R", Kind::matrix, "Control weight in J, symmetric PD (eq. 2); None: I2 (eq. 8)."),
     field<&Problem::degree, to_int>("degree", Kind::integer, "Polynomial degree n of x(t) and y(t) (eqs. 12-13)."),
+    field<&Problem::robot_radius, to_float>("robot_radius", Kind::number, "The robot's radius [m]: obstacles grow by it."),
+    field<&Problem::start_acceleration, to_vector2_or_none>("start_acceleration", Kind::vector2_or_none,
+                                                            "Acceleration at t = 0 [m/s^2]; None: free."),
+    field<&Problem::goal_acceleration, to_vector2_or_none>("goal_acceleration", Kind::vector2_or_none,
+                                                           "Acceleration at t = tf [m/s^2]; None: free."),
 };
 
 }  // namespace
@@ -34,7 +39,8 @@ void bind_problem(nb::module_& m) {
 
   nb::class_<Problem> problem(m, "Problem", "The optimal control problem of the paper (eqs. 2-7) at a polynomial degree.");
   def_fields<Problem, problem_fields>(problem, /*frozen=*/false, 0, [](const Problem& p) { validate(p); });
-  problem.def("validate", [](const Problem& p) { validate(p); }, "Raises InvalidInput naming the first invalid field.");
+  problem.def("validate", [](const Problem& p) { validate(p); }, "Raises InvalidInput naming the first invalid field.")
+      .def_prop_ro("min_degree", &Problem::min_degree, "The lowest degree the boundary conditions allow: 4, +1 per boundary acceleration.");
   // The scenario format lives in omnitraj.scenario, which reads this class's _fields.
   problem.def(
       "to_json", [](nb::handle self, int indent) { return nb::module_::import_("omnitraj.scenario").attr("problem_to_json")(self, indent); },

@@ -37,7 +37,9 @@ std::string repr(const ConstraintMargin& c) {
 void bind_results(nb::module_& m) {
   nb::enum_<Status> status(m, "Status", "The outcome of a solve; only solved promises a certified trajectory.");
   status.value("solved", Status::solved, "Converged, and the exact certificate shows every constraint holds.")
-      .value("infeasible", Status::infeasible, "No feasible point found: the least-violating trajectory is returned.")
+      .value("infeasible", Status::infeasible, "Proven: a hint carries the proof; the least-violating trajectory is returned.")
+      .value("no_solution_found", Status::no_solution_found,
+             "Ipopt stopped at a point of local infeasibility; nothing proves the problem infeasible.")
       .value("max_iterations", Status::max_iterations, "The iteration limit was reached first.")
       .value("time_limit", Status::time_limit, "The wall-time limit (Options.max_time) was reached first.")
       .value("uncertified", Status::uncertified, "The optimizer converged, but the exact certificate found a violation.")
@@ -49,15 +51,14 @@ void bind_results(nb::module_& m) {
       .value("acceleration", ConstraintKind::acceleration);
   named(kind);
 
-  nb::enum_<HintCode> code(m, "HintCode", "What a hint is about: a stable identifier.");
-  for (HintCode c : {HintCode::violated_constraint, HintCode::distance_exceeds_vmax_tf, HintCode::endpoint_speed_exceeds_vmax,
-                     HintCode::rest_to_rest_exceeds_amax, HintCode::higher_degree_solves, HintCode::longer_tf_solves,
-                     HintCode::iteration_limit, HintCode::time_limit, HintCode::no_plain_reason}) {
-    static std::deque<std::string> names;  // nanobind keeps the pointers
-    names.push_back(to_string(c));
-    code.value(names.back().c_str(), c);
+  nb::enum_<HintCode> code(m, "HintCode", "What a hint is about: a stable identifier; the proofs of infeasibility among them.");
+  for (int c = 0; c <= static_cast<int>(HintCode::no_plain_reason); ++c) {  // no_plain_reason is the last
+    static std::deque<std::string> names;                                     // nanobind keeps the pointers
+    names.push_back(to_string(static_cast<HintCode>(c)));
+    code.value(names.back().c_str(), static_cast<HintCode>(c));
   }
   named(code);
+  code.def_prop_ro("is_proof", [](HintCode c) { return is_proof(c); }, "True for the codes that prove the problem infeasible.");
 
   nb::class_<Trajectory> trajectory(m, "Trajectory", "x(t), y(t), polynomials of degree n on [0, tf] (eqs. 12-17).");
   def_init<Trajectory, 3>(

@@ -15,6 +15,9 @@ The format (every length in m, speed in m/s, acceleration in m/s^2, time in s)::
       "Q": [[...] x 4] x 4,                  optional, state weight (eq. 2); default I4 (eq. 8)
       "R": [[...] x 2] x 2,                  optional, control weight (eq. 2); default I2 (eq. 8)
       "degree": 4,                           optional, polynomial degree n (eqs. 12-13), default 4
+      "robot_radius": 0.2,                   optional, the robot's radius: obstacles grow by it; default 0
+      "start_acceleration": [ax, ay] or null,
+      "goal_acceleration": [ax, ay] or null, optional, boundary accelerations; null or absent: free
       "options": {"tolerance": 1e-8, ...},   optional, any field of omnitraj.Options; enums by name
                                              ("linear_solver": "dense", "search": "global")
       "published": {"x": [a_0, ...], "y": [b_0, ...]}
@@ -150,6 +153,10 @@ def _read_state(value, path, default):
     return _numbers(value, path, lengths=(2, len(default)))
 
 
+def _read_vector2_or_none(value, path, default):
+    return None if value is None else _numbers(value, path, lengths=(2,))
+
+
 def _read_matrix(value, path, default):
     size = len(default)
     if not isinstance(value, list) or len(value) != size:
@@ -205,6 +212,7 @@ _READERS = {
     "bool": lambda value, path, default: _bool(value, path),
     "limit": _read_limit,
     "state": _read_state,
+    "vector2_or_none": _read_vector2_or_none,
     "matrix": _read_matrix,
     "obstacles": _read_obstacles,
     "enum": _read_enum,
@@ -216,6 +224,7 @@ _WRITERS = {
     "bool": bool,
     "limit": lambda value: float(value) if math.isfinite(value) else None,
     "state": lambda value: [float(v) for v in value],
+    "vector2_or_none": lambda value: None if value is None else [float(v) for v in value],
     "matrix": lambda value: np.asarray(value, dtype=float).tolist(),
     "obstacles": _write_obstacles,
     "enum": str,

@@ -126,8 +126,9 @@ void gauss_legendre(int n, VectorXd& nodes, VectorXd& weights) {
   }
 }
 
-// J = 1/2 integral_0^tf (X'QX + U'RU) dt by 64-point Gauss-Legendre: the integrand is a polynomial
-// of degree 2n <= 32 in t, well below the rule's exact degree 127, so only rounding remains.
+// J = 1/2 integral_0^tf ((X - X_ref)'Q(X - X_ref) + U'RU) dt, X_ref = (start position, 0, 0), by
+// 64-point Gauss-Legendre: the integrand is a polynomial of degree 2n <= 32 in t, well below the
+// rule's exact degree 127, so only rounding remains.
 double quadrature_cost(const Problem& p, const omnitraj::Trajectory& t) {
   static VectorXd nodes, weights;
   if (nodes.size() == 0) gauss_legendre(64, nodes, weights);
@@ -135,7 +136,7 @@ double quadrature_cost(const Problem& p, const omnitraj::Trajectory& t) {
   for (int i = 0; i < nodes.size(); ++i) {
     const double time = 0.5 * p.tf * (nodes(i) + 1.0);
     Eigen::Vector4d X;
-    X << t.position(time), t.velocity(time);
+    X << t.position(time) - p.start.head<2>(), t.velocity(time);
     const Eigen::Vector2d U = t.acceleration(time);
     sum += weights(i) * (X.dot(p.Q * X) + U.dot(p.R * U));
   }

@@ -447,8 +447,6 @@ void test_validation() {
   problem_case("R singular", [](Problem& p) { p.R(1, 1) = 0.0; }, "R");
   problem_case("R indefinite", [](Problem& p) { p.R << 1.0, 2.0, 2.0, 1.0; }, "R");
   problem_case("R non-symmetric", [](Problem& p) { p.R(0, 1) = 0.3; }, "R");
-  problem_case("start inside an obstacle", [](Problem& p) { p.start.head<2>() << 0.3, 0.35; }, "obstacles[0]");
-  problem_case("goal inside an obstacle", [](Problem& p) { p.goal.head<2>() << 0.65, 0.75; }, "obstacles[2]");
   problem_case("start x NaN", [](Problem& p) { p.start(0) = nan; }, "start");
   problem_case("start vy NaN", [](Problem& p) { p.start(3) = nan; }, "start");
   problem_case("goal vx inf", [](Problem& p) { p.goal(2) = inf; }, "goal");
@@ -571,6 +569,68 @@ void test_validation() {
   CHECK(field == "number");
 }
 
+// ---- infeasibility proven from the data, before any solve ----
+
+// Each case is infeasible for every degree, and says why: Status::infeasible, no Ipopt iteration,
+// a proof hint of the expected code (and value), the least-violating trajectory with its certificate.
+void test_infeasibility_proofs() {
+  const Problem base = paper_scenario(1).problem;  // r = 0.1, vmax = 1, amax = 1.5, tf = 3
+  struct Case {
+    const char* what;
+    std::function<void(Problem&)> change;
+    HintCode code;
+    double value;  // NaN: not checked
+  };
+  const std::vector<Case> cases = {
+      {"start inside obstacle 0", [](Problem& p) { p.start.head<2>() << 0.3, 0.35; }, HintCode::start_inside_obstacle, 0.0},
+      {"goal inside obstacle 2", [](Problem& p) { p.goal.head<2>() << 0.65, 0.75; }, HintCode::goal_inside_obstacle, 2.0},
+      {"start inside obstacle 0 grown by the robot",
+       [](Problem& p) {
+         p.start.head<2>() << 0.3, 0.25;  // 0.15 from the centre: outside r = 0.1, inside r + 0.1
+         p.robot_radius = 0.1;
+       },
+       HintCode::start_inside_obstacle, 0.0},
+      {"start speed 1.2 > vmax", [](Problem& p) { p.start(2) = 1.2; }, HintCode::endpoint_speed_exceeds_vmax, 1.2},
+      {"distance sqrt 2 > vmax tf", [](Problem& p) { p.tf = 1.2; }, HintCode::distance_exceeds_vmax_tf, std::sqrt(2.0)},
+      {"rest to rest beyond amax",
+       [](Problem& p) {
+         p.vmax = no_limit;
+         p.tf = 1.5;  // needs 2 sqrt(sqrt 2 / 1.5) = 1.94 s
+       },
+       HintCode::rest_to_rest_exceeds_amax, 2.0 * std::sqrt(std::sqrt(2.0) / 1.5)},
+      {"moving start: vmax and amax together fall short",
+       [](Problem& p) {
+         p.start.tail<2>() << -0.5, -0.5;  // moving away from the goal
+         p.tf = 2.5;
+       },
+       HintCode::motion_exceeds_limits, nan},
+      {"start acceleration above amax",
+       [](Problem& p) {
+         p.degree = 5;
+         p.start_acceleration = Eigen::Vector2d(2.0, 0.0);
+       },
+       HintCode::endpoint_acceleration_exceeds_amax, 2.0},
+  };
+  for (const Case& c : cases) {
+    Problem p = base;
+    c.change(p);
+    const Result r = solve(p);
+    const Hint* proof = nullptr;
+    for (const Hint& h : r.hints)
+      if (h.code == c.code) proof = &h;
+    std::printf("  %s: %s, %d iterations, %.2f ms: %s\n", c.what, to_string(r.status).c_str(), r.iterations, 1e3 * r.solve_time,
+                proof ? proof->message.c_str() : "no proof");
+    CHECK_MESSAGE(r.status == Status::infeasible && r.iterations == 0 && proof != nullptr, c.what);
+    if (proof && !std::isnan(c.value)) CHECK_NEAR(proof->value, c.value, 1e-12 * (1.0 + c.value));
+    CHECK(r.certificate.constraints.size() == p.obstacles.size() + (p.vmax != no_limit) + (p.amax != no_limit));
+  }
+  // Not the other way round: a problem just inside the limits is not called infeasible.
+  Problem close = base;
+  close.amax = no_limit;
+  close.tf = std::sqrt(2.0) / base.vmax * 1.001;  // the distance at 99.9% of vmax tf: not proven
+  CHECK(solve(close).status != Status::infeasible);
+}
+
 }  // namespace
 
 int main() {
@@ -582,6 +642,7 @@ int main() {
   test_infeasible_limit();
   test_translation_invariance();
   test_validation();
+  test_infeasibility_proofs();
   test_scenario_one_higher_degrees();
   return check::report();
 }

@@ -18,17 +18,7 @@ def derivative(coeffs, t, k=0):
 
 def problem_like(problem, **changes):
     """A new Problem with the fields of `problem`, some of them replaced."""
-    fields = {
-        "start": problem.start,
-        "goal": problem.goal,
-        "tf": problem.tf,
-        "obstacles": [(o.x, o.y, o.radius) for o in problem.obstacles],
-        "vmax": problem.vmax,
-        "amax": problem.amax,
-        "Q": problem.Q,
-        "R": problem.R,
-        "degree": problem.degree,
-    }
+    fields = {name: getattr(problem, name) for name, *_ in ot.Problem._fields}
     fields.update(changes)
     return ot.Problem(**fields)
 
@@ -41,7 +31,7 @@ def relative_constraints(problem, x, y):
     """
     funcs = {}
     for i, o in enumerate(problem.obstacles):
-        r2 = o.radius**2
+        r2 = (o.radius + problem.robot_radius) ** 2
         funcs[f"obstacle {i}"] = lambda t, o=o, r2=r2: (
             ((derivative(x, t) - o.x) ** 2 + (derivative(y, t) - o.y) ** 2 - r2) / r2
         )

@@ -61,7 +61,8 @@ class Spec:
 
 def constraint_specs(problem) -> list[Spec]:
     """The problem's constraints in the certificate's order and names."""
-    specs = [Spec(f"obstacle {i}", 0, (o.x, o.y), o.radius**2, +1) for i, o in enumerate(problem.obstacles)]
+    grown = problem.robot_radius  # every obstacle counts as its radius plus the robot's
+    specs = [Spec(f"obstacle {i}", 0, (o.x, o.y), (o.radius + grown) ** 2, +1) for i, o in enumerate(problem.obstacles)]
     if math.isfinite(problem.vmax):
         specs.append(Spec("velocity", 1, (0.0, 0.0), problem.vmax**2, -1))
     if math.isfinite(problem.amax):
@@ -225,14 +226,17 @@ def _mp_monomial_to_chebyshev01(c):
 
 
 def problem_size(problem) -> float:
-    """As the library documents it: the largest of |positions|, |velocities| * tf, the start-goal distance."""
+    """As the library documents it: the largest of |positions|, |velocities| * tf, |accelerations|
+    * tf^2 where given, and the start-goal distance."""
     s, g = np.asarray(problem.start, dtype=float), np.asarray(problem.goal, dtype=float)
+    accelerations = [a for a in (problem.start_acceleration, problem.goal_acceleration) if a is not None]
     return max(
         np.hypot(*s[:2]),
         np.hypot(*g[:2]),
         np.hypot(*s[2:]) * problem.tf,
         np.hypot(*g[2:]) * problem.tf,
         np.hypot(*(g[:2] - s[:2])),
+        *(np.hypot(*a) * problem.tf**2 for a in accelerations),
         1e-300,
     )
 
@@ -264,19 +268,21 @@ def check_constraints(problem, x_coeffs, y_coeffs, tolerance=1e-9, samples=4001)
 
 
 def check_boundary(problem, x_coeffs, y_coeffs, tolerance=1e-9) -> list[Check]:
-    """The eight boundary conditions, residuals (velocity residuals times tf) relative to the problem size."""
+    """The boundary conditions (states, and accelerations where given), residuals times tf^k for
+    the k-th derivative, relative to the problem size."""
     ref = Reference(x_coeffs, y_coeffs, problem.tf)
     size = problem_size(problem)
     out = []
-    for tau, state, label in ((0.0, problem.start, "start"), (1.0, problem.goal, "goal")):
-        for j, (axis, k) in enumerate(((0, 0), (1, 0), (0, 1), (1, 1))):
+    ends = ((0.0, problem.start, problem.start_acceleration, "start"), (1.0, problem.goal, problem.goal_acceleration, "goal"))
+    for tau, state, acceleration, label in ends:
+        targets = [(0, 0, state[0], "x"), (1, 0, state[1], "y"), (0, 1, state[2], "vx"), (1, 1, state[3], "vy")]
+        if acceleration is not None:
+            targets += [(0, 2, acceleration[0], "ax"), (1, 2, acceleration[1], "ay")]
+        for axis, k, target, name in targets:
             got = ref.derivative_mp(axis, tau, k)
-            residual = float(abs(got - _mpf(state[j]))) * (problem.tf if k else 1.0) / size
-            allowance = (
-                ALLOWANCE_FACTOR * EPS * ref.magnitude(axis, tau, k) * (problem.tf if k else 1.0) / size
-            )
-            name = f"{label} {['x', 'y', 'vx', 'vy'][j]}"
-            out.append(Check(name, -residual, allowance, tau * problem.tf, residual <= tolerance + allowance))
+            residual = float(abs(got - _mpf(target))) * problem.tf**k / size
+            allowance = ALLOWANCE_FACTOR * EPS * ref.magnitude(axis, tau, k) * problem.tf**k / size
+            out.append(Check(f"{label} {name}", -residual, allowance, tau * problem.tf, residual <= tolerance + allowance))
     return out
 
 
@@ -287,15 +293,8 @@ def assert_solution_valid(problem, x_coeffs, y_coeffs, tolerance=1e-9):
 
 
 def describe_problem(problem) -> str:
-    """A reproducer: the Python expression that builds the problem."""
-    obstacles = [(o.x, o.y, o.radius) for o in problem.obstacles]
-    lim = lambda v: None if not math.isfinite(v) else repr(float(v))
-    return (
-        f"omnitraj.Problem(start={tuple(map(float, problem.start))!r}, goal={tuple(map(float, problem.goal))!r}, "
-        f"tf={problem.tf!r}, obstacles={obstacles!r}, vmax={lim(problem.vmax)}, amax={lim(problem.amax)}, "
-        f"Q=np.array({np.asarray(problem.Q).tolist()!r}), R=np.array({np.asarray(problem.R).tolist()!r}), "
-        f"degree={problem.degree})"
-    )
+    """A reproducer: the Python expression that builds the problem (repr(Problem) evaluates back)."""
+    return "omnitraj." + repr(problem).replace("Obstacle(", "omnitraj.Obstacle(")
 
 
 # ------------------------------------------------------------------------------------------------------

@@ -115,13 +115,6 @@ MISUSE = [
         ValueError,
         "obstacles[0].radius",
     ),
-    ("obstacle-contains-start", lambda: problem(obstacles=[(0.05, 0.0, 0.1)]), ValueError, "obstacles[0]"),
-    (
-        "obstacle-contains-goal",
-        lambda: problem(obstacles=[(2, 2, 0.1), (1.0, 1.05, 0.1)]),
-        ValueError,
-        "obstacles[1]",
-    ),
     ("obstacle-str-entry", lambda: problem(obstacles=[("a", 0.5, 0.1)]), TypeError, "obstacles[0]"),
     # ---- vmax, amax ----
     ("vmax-str", lambda: problem(vmax="1"), TypeError, "vmax"),
@@ -206,12 +199,6 @@ MISUSE = [
     (
         "set-obstacle-row-len2",
         lambda: with_attr(problem(), obstacles=[(0.5, 0.5)]),
-        ValueError,
-        "obstacles[0]",
-    ),
-    (
-        "set-obstacle-inside-start",
-        lambda: ot.solve(with_attr(problem(), obstacles=[ot.Obstacle(0, 0, 0.1)])),
         ValueError,
         "obstacles[0]",
     ),
@@ -848,3 +835,22 @@ def test_renamed_keywords_still_work_with_a_deprecation_warning(call, old, new):
 def test_renamed_keyword_given_with_its_new_name_is_refused():
     with pytest.warns(DeprecationWarning), pytest.raises(TypeError, match="^search_threads: given twice"):
         ot.Options(threads=2, search_threads=3)
+
+
+@pytest.mark.parametrize(
+    "make, code, index",
+    [
+        (lambda: problem(obstacles=[(0.05, 0.0, 0.1)]), "start_inside_obstacle", 0),
+        (lambda: problem(obstacles=[(2, 2, 0.1), (1.0, 1.05, 0.1)]), "goal_inside_obstacle", 1),
+        (lambda: with_attr(problem(), obstacles=[ot.Obstacle(0, 0, 0.1)]), "start_inside_obstacle", 0),
+        (lambda: problem(obstacles=[(0.25, 0.0, 0.1)], robot_radius=0.2), "start_inside_obstacle", 0),
+    ],
+    ids=["start", "goal", "set-after-construction", "grown-by-the-robot"],
+)
+def test_an_end_inside_an_obstacle_is_an_outcome_not_misuse(make, code, index):
+    # In a control loop an obstacle that moves onto the robot must not throw: the problem is valid
+    # input, proven infeasible at once, the hint naming the obstacle.
+    r = ot.solve(make())
+    assert r.status == "infeasible" and r.iterations == 0
+    (proof,) = [h for h in r.hints if h.code == code]
+    assert proof.code.is_proof and proof.value == index and f"obstacle {index}" in proof.message

@@ -3,8 +3,8 @@ is a true solution by an independent high-precision check (reference.py).
 
 Problems: start and goal anywhere (at the origin, near it, up to 1e3 m away), at rest or moving;
 start-goal distances 1e-3..1e3 m; tf 1e-2..1e3 s; 0..32 obstacles of radius 1e-3..10 m on the path,
-overlapping each other, touching the start or the goal (radius = the distance), or far away, never
-containing an end (that is a ValueError, tested in test_hostile.py); vmax, amax unset (None) or at
+overlapping each other, touching the start or the goal (radius = the distance), covering one (an
+outcome: proven infeasible), or far away; vmax, amax unset (None) or at
 a random multiple of the problem's natural speed and acceleration (active, inactive, or too tight);
 degree 4..24; Q a random PSD matrix (full, low rank, zero or identity), R a random PD matrix.
 
@@ -20,7 +20,7 @@ For every case:
 * failure: a certificate with an entry per constraint, and (Options.diagnose, the default) at
   least one well-formed hint: a "violated_constraint" hint for every violated constraint, the
   limit that stopped a max_iterations or time_limit status, and "no_plain_reason" (counted) where
-  nothing else can be shown.
+  nothing else can be shown; the status is "infeasible" exactly where a hint is a proof.
 
 Environment: OMNITRAJ_CASES (default 20) examples of the main test (a quarter and an eighth of
 that for the other two); OMNITRAJ_SEED (default: derandomized) seeds hypothesis;
@@ -73,17 +73,7 @@ MAX_ITERATIONS = int(os.environ.get("OMNITRAJ_MAX_ITERATIONS", "60"))
 # cannot stall the suite; a solve stopped by it has Status.time_limit and is checked as a failure.
 MAX_TIME = float(os.environ.get("OMNITRAJ_MAX_TIME", "3"))
 MAX_STARTS = 4  # starting_points(): pushed, straight, bent left, bent right
-HINT_CODES = {
-    "violated_constraint",
-    "distance_exceeds_vmax_tf",
-    "endpoint_speed_exceeds_vmax",
-    "rest_to_rest_exceeds_amax",
-    "higher_degree_solves",
-    "longer_tf_solves",
-    "iteration_limit",
-    "time_limit",
-    "no_plain_reason",
-}
+HINT_CODES = set(ot.HintCode.__members__)
 STATUS_HINTS = {"max_iterations": "iteration_limit", "time_limit": "time_limit"}
 STATS = collections.Counter()
 FAILURES: list[str] = []  # false "solved": reproducers
@@ -181,7 +171,7 @@ def problems(draw, max_obstacles=32, max_degree=24):
     obstacles = []
     count = draw(st.one_of(st.integers(0, 4), st.integers(0, max_obstacles)))
     for _ in range(count):
-        kind = draw(st.sampled_from(["path", "path", "big", "overlap", "touch_start", "touch_goal", "far"]))
+        kind = draw(st.sampled_from(["path", "path", "big", "overlap", "touch_start", "touch_goal", "far", "cover_end"]))
         radius = draw(log_uniform(1e-3, 10.0))
         if kind in ("path", "big"):
             centre = start + draw(unit) * chord + draw(st.floats(-0.5, 0.5)) * distance * normal
@@ -191,6 +181,12 @@ def problems(draw, max_obstacles=32, max_degree=24):
             x, y, r = obstacles[draw(st.integers(0, len(obstacles) - 1))]
             a = draw(angle)
             centre = np.array([x, y]) + r * draw(unit) * np.array([math.cos(a), math.sin(a)])
+        elif kind == "cover_end":  # an end inside: an outcome (proven infeasible), not misuse
+            end = start if draw(st.booleans()) else goal
+            a = draw(angle)
+            centre = end + 0.5 * radius * np.array([math.cos(a), math.sin(a)])
+            obstacles.append((float(centre[0]), float(centre[1]), float(radius)))
+            continue
         elif kind in ("touch_start", "touch_goal"):
             end = start if kind == "touch_start" else goal
             a = draw(angle)
@@ -288,8 +284,10 @@ def check_result(problem, r, options):
                 reference.value, rel=1e-10, abs=1e-9 + reference.allowance
             ), (c, str(reference))
         return status
-    # Failure: a certificate of the trajectory returned, and hints where they can be shown.
+    # Failure: a certificate of the trajectory returned, and hints where they can be shown;
+    # "infeasible" exactly where the problem's data prove it, a proof among the hints.
     assert status != "solved"
+    assert (status == "infeasible") == any(h.code.is_proof for h in r.hints), list(r.hints)
     if status == "uncertified":
         assert not r.certificate.feasible()
     if options.diagnose:
@@ -372,7 +370,8 @@ def test_random_problem_without_diagnosis_has_no_hints(problem):
     opts = options(diagnose=False)
     r = ot.solve(problem, options=opts)
     check_result(problem, r, opts)
-    assert not r.hints
+    # Only a proof of infeasibility (with what it shows violated) comes without the diagnosis.
+    assert not r.hints or r.status == ot.Status.infeasible
 
 
 @hypothesis_settings(max(4, CASES // 8))

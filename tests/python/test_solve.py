@@ -206,13 +206,33 @@ def test_trajectory_evaluation_matches_numpy(method, k):
         value = evaluate(t)
         assert isinstance(value, np.ndarray) and value.dtype == np.float64 and value.shape == (2,)
         np.testing.assert_allclose(value, [derivative(X, t, k), derivative(Y, t, k)], rtol=1e-13, atol=1e-15)
-    times = np.linspace(-0.5, TF + 0.5, 101)  # polynomials: defined outside [0, tf] too
+    times = np.linspace(0.0, TF, 101)
     values = evaluate(times)
     assert isinstance(values, np.ndarray) and values.dtype == np.float64 and values.shape == (101, 2)
     np.testing.assert_allclose(
         values, np.column_stack([derivative(X, times, k), derivative(Y, times, k)]), rtol=1e-13, atol=1e-15
     )
     assert evaluate(np.array([], dtype=float)).shape == (0, 2)
+    np.testing.assert_array_equal(trajectory.derivative(times, k), values)
+
+
+@pytest.mark.parametrize("k", [0, 1, 2, 3])
+def test_trajectory_continues_its_end_states_outside_its_duration(k):
+    # Before 0 the start state, after tf the end state, each moving on at its velocity with zero
+    # acceleration (not the polynomial's extrapolation, which runs away: x(20) is 76770 m below).
+    trajectory = ot.Trajectory(X, Y, TF)
+    for end, times in ((0.0, np.array([-3.0, -0.5, -1e-9])), (TF, np.array([TF + 1e-9, TF + 0.5, 20.0]))):
+        p, v = np.array([derivative(X, end), derivative(Y, end)]), np.array([derivative(X, end, 1), derivative(Y, end, 1)])
+        expected = {0: p + np.outer(times - end, v), 1: np.tile(v, (3, 1))}.get(k, np.zeros((3, 2)))
+        np.testing.assert_allclose(trajectory.derivative(times, k), expected, rtol=1e-12, atol=1e-12)
+    # Continuous in position and velocity at both ends.
+    for end, outside in ((0.0, -1e-12), (TF, TF + 1e-12)):
+        for order in (0, 1):
+            np.testing.assert_allclose(trajectory.derivative(outside, order), trajectory.derivative(end, order), atol=1e-9)
+    # A plan that ends at rest stays at its goal.
+    r = ot.solve(ot.paper_scenario(1).problem)
+    np.testing.assert_allclose(r.trajectory.position(20.0), [1.0, 1.0], atol=1e-12)
+    np.testing.assert_allclose(r.trajectory.velocity(20.0), [0.0, 0.0], atol=1e-12)
 
 
 def test_trajectory_properties():
@@ -261,9 +281,9 @@ def test_random_problem_outcome_is_truthful(case):
         assert_boundary_conditions(problem, r.x_coeffs, r.y_coeffs)
     else:
         assert r.status != ot.Status.solved and r.message
-        clear = r.status in (ot.Status.infeasible, ot.Status.max_iterations, ot.Status.numerical_error)
+        clear = r.status in (ot.Status.infeasible, ot.Status.no_solution_found, ot.Status.max_iterations, ot.Status.numerical_error)
         assert len(r.certificate) >= 1 or clear, describe(r)
-        if r.status in (ot.Status.uncertified, ot.Status.infeasible):
+        if r.status in (ot.Status.uncertified, ot.Status.infeasible, ot.Status.no_solution_found):
             assert not r.certificate.feasible(), describe(r)
 
 

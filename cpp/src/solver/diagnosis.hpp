@@ -2,18 +2,24 @@
 
 #include "local_solve.hpp"
 
+#include <omnitraj/solver/hint.hpp>
 #include <omnitraj/solver/options.hpp>
-#include <omnitraj/trajectory/problem.hpp>
 #include <omnitraj/solver/result.hpp>
+#include <omnitraj/trajectory/certificate.hpp>
+#include <omnitraj/trajectory/problem.hpp>
 
 #include <vector>
 
 namespace omnitraj::detail {
 
-/// Plain reasons why a solve failed: every violated constraint; what the problem's data prove
-/// impossible (the distance against vmax * tf, the end speeds against vmax, a rest-to-rest move
-/// against amax * tf^2 / 4); and what a probe solve shows would help (a higher degree, a longer
-/// tf with the smallest one found). Call it for failed results only.
+/// One violated_constraint hint per constraint the certificate shows violated, in physical units:
+/// how deep an obstacle is entered, by how much the speed or acceleration exceeds its limit, and when.
+std::vector<Hint> violation_hints(const Certificate& certificate);
+
+/// Plain reasons why a solve failed, for failed results: the limit that stopped it, every violated
+/// constraint, and what probe solves show would help (a higher degree, a longer tf with the
+/// smallest one found), within Options::diagnosis_time (HintCode::diagnosis_time_limit where the
+/// probes did not conclude in it). The proofs of infeasibility are checked before any solve (proofs.hpp).
 std::vector<Hint> diagnose(const Problem& problem, const Options& options, const Result& result, Deadline deadline);
 
 }  // namespace omnitraj::detail

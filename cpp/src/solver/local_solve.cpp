@@ -18,15 +18,15 @@ Status status_of(Ipopt::ApplicationReturnStatus ipopt, const Certificate& certif
     case Ipopt::Solve_Succeeded:
     case Ipopt::Solved_To_Acceptable_Level:
       return feasible ? Status::solved : Status::uncertified;
-    case Ipopt::Infeasible_Problem_Detected:
-      return Status::infeasible;
+    case Ipopt::Infeasible_Problem_Detected:  // local infeasibility proves nothing
+      return Status::no_solution_found;
     case Ipopt::Maximum_Iterations_Exceeded:
       return Status::max_iterations;
     case Ipopt::User_Requested_Stop:  // only the adapter's deadline asks for it
       return Status::time_limit;
     case Ipopt::Restoration_Failed:
       // The restoration phase stops where it cannot reduce the violation any further.
-      return feasible ? Status::numerical_error : Status::infeasible;
+      return feasible ? Status::numerical_error : Status::no_solution_found;
     default:
       return Status::numerical_error;
   }

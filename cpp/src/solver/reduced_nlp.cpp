@@ -5,24 +5,49 @@
 
 #include <Eigen/Cholesky>
 
+#include <Eigen/LU>
+
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 namespace omnitraj::detail {
 namespace {
 
-// The cubic h with h(0) = p0, h'(0) = d0, h(1) = p1, h'(1) = d1 in tau, as a Chebyshev series of
-// n + 1 values. In powers of tau: p0 + d0 tau + (3a - b) tau^2 + (b - 2a) tau^3 with
-// a = p1 - p0 - d0 and b = d1 - d0.
-Eigen::VectorXd boundary_cubic(double p0, double d0, double p1, double d1, int n) {
-  const double a = p1 - p0 - d0;
-  const double b = d1 - d0;
-  Eigen::VectorXd monomial(4);
-  monomial << p0, d0, 3.0 * a - b, b - 2.0 * a;
+// The Hermite interpolant h of degree a + b - 1 whose derivatives 0..a-1 at tau = 0 are at0 and
+// 0..b-1 at tau = 1 are at1, as a Chebyshev series of n + 1 values: a small solve in powers of tau
+// (at most 6 x 6), where d^d/dtau^d tau^m is m! / (m - d)! tau^(m - d).
+Eigen::VectorXd hermite(const Eigen::VectorXd& at0, const Eigen::VectorXd& at1, int n) {
+  const Eigen::Index count = at0.size() + at1.size();
+  Eigen::MatrixXd system = Eigen::MatrixXd::Zero(count, count);
+  Eigen::VectorXd rhs(count);
+  Eigen::Index row = 0;
+  for (int side = 0; side < 2; ++side) {
+    const Eigen::VectorXd& values = side == 0 ? at0 : at1;
+    for (Eigen::Index d = 0; d < values.size(); ++d, ++row) {
+      for (Eigen::Index m = d; m < count; ++m) {
+        if (side == 0 && m != d) continue;  // tau^(m - d) vanishes at 0
+        double falling = 1.0;
+        for (Eigen::Index j = 0; j < d; ++j) falling *= static_cast<double>(m - j);
+        system(row, m) = falling;
+      }
+      rhs(row) = values(d);
+    }
+  }
   Eigen::VectorXd c = Eigen::VectorXd::Zero(n + 1);
-  c.head(4) = cheb::from_monomial(monomial);
+  c.head(count) = cheb::from_monomial(system.fullPivLu().solve(rhs));
   return c;
+}
+
+// A boundary's values in normalized time: position, velocity * tf and, if given, acceleration * tf^2.
+Eigen::VectorXd boundary_values(const Eigen::Vector4d& state, const std::optional<Eigen::Vector2d>& acceleration,
+                                int axis, double tf) {
+  Eigen::VectorXd values(acceleration ? 3 : 2);
+  values(0) = state(axis);
+  values(1) = state(2 + axis) * tf;
+  if (acceleration) values(2) = (*acceleration)(axis) * tf * tf;
+  return values;
 }
 
 // Columns of successive derivatives, zero-padded to the same length.
@@ -36,20 +61,25 @@ void differentiate(const Eigen::Ref<const Eigen::VectorXd>& c, Eigen::Ref<Eigen:
 ReducedNlp::ReducedNlp(Problem problem, int minima_per_constraint)
     : problem_(std::move(problem)),
       n_(problem_.degree),
-      nf_(problem_.degree - 3),
+      order0_(problem_.start_acceleration ? 3 : 2),
+      order1_(problem_.goal_acceleration ? 3 : 2),
+      nf_(problem_.degree + 1 - order0_ - order1_),
       tf_(problem_.tf),
       // A constraint polynomial of degree 2n has at most n local minima: more slots stay padding.
       minima_per_constraint_(std::min(minima_per_constraint, problem_.degree)) {
-  Eigen::VectorXd bubble_monomial(5);  // tau^2 (1 - tau)^2
-  bubble_monomial << 0.0, 0.0, 1.0, -2.0, 1.0;
+  // tau^a (1 - tau)^b in powers of tau, by the binomial theorem.
+  Eigen::VectorXd bubble_monomial = Eigen::VectorXd::Zero(order0_ + order1_ + 1);
+  for (int k = 0, binomial = 1; k <= order1_; binomial = binomial * (order1_ - k) / (k + 1), ++k)
+    bubble_monomial(order0_ + k) = (k % 2 ? -1.0 : 1.0) * binomial;
   const Eigen::VectorXd bubble = cheb::from_monomial(bubble_monomial);
   basis_[0] = Eigen::MatrixXd::Zero(n_ + 1, nf_);
   for (int j = 0; j < nf_; ++j)
-    cheb::multiply_add(bubble, Eigen::VectorXd::Unit(j + 1, j), 1.0, basis_[0].col(j).head(j + 5));
-  const Eigen::Vector4d& s = problem_.start;
-  const Eigen::Vector4d& f = problem_.goal;
-  x_offset_[0] = boundary_cubic(s(0), s(2) * tf_, f(0), f(2) * tf_, n_);
-  y_offset_[0] = boundary_cubic(s(1), s(3) * tf_, f(1), f(3) * tf_, n_);
+    cheb::multiply_add(bubble, Eigen::VectorXd::Unit(j + 1, j), 1.0, basis_[0].col(j).head(j + bubble.size()));
+  const Problem& p = problem_;
+  x_offset_[0] = hermite(boundary_values(p.start, p.start_acceleration, 0, tf_),
+                         boundary_values(p.goal, p.goal_acceleration, 0, tf_), n_);
+  y_offset_[0] = hermite(boundary_values(p.start, p.start_acceleration, 1, tf_),
+                         boundary_values(p.goal, p.goal_acceleration, 1, tf_), n_);
   basis_qr_.compute(basis_[0]);
   for (int k = 1; k < 4; ++k) {
     basis_[k].resize(n_ + 1, nf_);
@@ -64,15 +94,19 @@ ReducedNlp::ReducedNlp(Problem problem, int minima_per_constraint)
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * (n_ + 1), 2 * nf_);
   A.topLeftCorner(n_ + 1, nf_) = basis_[0];
   A.bottomRightCorner(n_ + 1, nf_) = basis_[0];
+  // The cost measures the position from the start (cost.hpp): c0 is the offset less the start.
   Eigen::VectorXd c0(2 * (n_ + 1));
   c0 << x_offset_[0], y_offset_[0];
+  c0(0) -= p.start(0);
+  c0(n_ + 1) -= p.start(1);
   H_ = A.transpose() * P * A;
   H_ = (0.5 * (H_ + H_.transpose())).eval();  // eval: H_ is read and written in one expression
   g_ = A.transpose() * (P * c0);
   c_ = 0.5 * c0.dot(P * c0);
   hz_.resize(2 * nf_);
 
-  const double motion = std::max({(f.head<2>() - s.head<2>()).norm(), s.tail<2>().norm() * tf_, f.tail<2>().norm() * tf_});
+  const double motion = std::max({(p.goal.head<2>() - p.start.head<2>()).norm(), p.start.tail<2>().norm() * tf_,
+                                  p.goal.tail<2>().norm() * tf_});
   double largest_radius = 0.0;
   for (const Obstacle& o : problem_.obstacles) largest_radius = std::max(largest_radius, o.radius);
   length_scale_ = motion > 0.0 ? motion : largest_radius > 0.0 ? largest_radius : 1.0;
@@ -81,10 +115,11 @@ ReducedNlp::ReducedNlp(Problem problem, int minima_per_constraint)
   for (std::size_t j = 0; j < specs_.size(); ++j) {
     first_slot_.push_back(static_cast<int>(slots_.size()));
     for (int k = 0; k < minima_per_constraint_; ++k) slots_.push_back({static_cast<int>(j), false, 0.0});
-    // Position and velocity at the ends are fixed by the boundary conditions; acceleration is not.
+    // Position and velocity at the ends are fixed by the boundary conditions; an acceleration is
+    // free unless given.
     if (specs_[j].order >= 2) {
-      slots_.push_back({static_cast<int>(j), true, 0.0});
-      slots_.push_back({static_cast<int>(j), true, 1.0});
+      if (!p.start_acceleration) slots_.push_back({static_cast<int>(j), true, 0.0});
+      if (!p.goal_acceleration) slots_.push_back({static_cast<int>(j), true, 1.0});
     }
   }
   const Eigen::Index count = static_cast<Eigen::Index>(slots_.size());
@@ -125,12 +160,18 @@ Eigen::VectorXd ReducedNlp::from_trajectory(const Trajectory& guess) const {
     x(j) = p(0);
     y(j) = p(1);
   }
-  Eigen::VectorXd z(2 * nf_), slope(n_);
+  Eigen::VectorXd z(2 * nf_);
   const auto fit = [&](const Eigen::VectorXd& f, Eigen::Ref<Eigen::VectorXd> out) {
-    cheb::derivative(f, slope);
-    const Eigen::VectorXd h = boundary_cubic(cheb::evaluate(f, 0.0), cheb::evaluate(slope, 0.0),
-                                             cheb::evaluate(f, 1.0), cheb::evaluate(slope, 1.0), n_);
-    out = basis_qr_.solve(f - h);
+    // f's own boundary values, as many as the boundary conditions fix at each end.
+    Eigen::VectorXd at0(order0_), at1(order1_), d = f;
+    for (int k = 0; k < std::max(order0_, order1_); ++k) {
+      if (k < order0_) at0(k) = cheb::evaluate(d, 0.0);
+      if (k < order1_) at1(k) = cheb::evaluate(d, 1.0);
+      Eigen::VectorXd next(std::max<Eigen::Index>(1, d.size() - 1));
+      cheb::derivative(d, next);
+      d = next;
+    }
+    out = basis_qr_.solve(f - hermite(at0, at1, n_));
   };
   fit(cheb::interpolate(x), z.head(nf_));
   fit(cheb::interpolate(y), z.tail(nf_));
@@ -154,11 +195,18 @@ Eigen::VectorXd ReducedNlp::through_points(const std::vector<Anchor>& points) co
   return system.ldlt().solve(rhs);
 }
 
+// The first basis function is tau^a (1 - tau)^b T_0, with its peak at tau = a / (a + b).
+double ReducedNlp::bubble(double tau) const { return std::pow(tau, order0_) * std::pow(1.0 - tau, order1_); }
+
+double ReducedNlp::bump_shape(double tau) const {
+  return bubble(tau) / bubble(static_cast<double>(order0_) / (order0_ + order1_));
+}
+
 Eigen::VectorXd ReducedNlp::bend(const Eigen::Ref<const Eigen::VectorXd>& z, const Eigen::Vector2d& height) const {
-  // The first basis function is tau^2 (1 - tau)^2 T_0 = bump_shape / 16.
+  const double peak = bubble(static_cast<double>(order0_) / (order0_ + order1_));
   Eigen::VectorXd bent = z;
-  bent(0) += 16.0 * height(0);
-  bent(nf_) += 16.0 * height(1);
+  bent(0) += height(0) / peak;
+  bent(nf_) += height(1) / peak;
   return bent;
 }
 
@@ -235,10 +283,8 @@ bool ReducedNlp::evaluate(const Eigen::Ref<const Eigen::VectorXd>& z) {
       values_(s) = 1.0;
       jacobian_.row(s).setZero();
     }
-    for (int e = 0; k >= 2 && e < 2; ++e) {
-      const int s = first_slot_[j] + minima_per_constraint_ + e;
-      fill_slot(s, slots_[s].end_tau, 0.0);
-    }
+    const int end = j + 1 < specs_.size() ? first_slot_[j + 1] : num_slots();
+    for (int s = first_slot_[j] + minima_per_constraint_; s < end; ++s) fill_slot(s, slots_[s].end_tau, 0.0);
   }
   return values_.allFinite() && jacobian_.allFinite();
 }

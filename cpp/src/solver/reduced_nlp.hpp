@@ -17,9 +17,10 @@ namespace omnitraj::detail {
 /// A point the path should pass through at a normalized time: (tau, point [m]).
 using Anchor = std::pair<double, Eigen::Vector2d>;
 
-/// The reduced NLP (paper eqs. 18-25). Each axis is p(tau) = h(tau) + tau^2 (1 - tau)^2 q(tau) in
-/// tau = t / tf: h is the cubic that meets the four boundary conditions of the axis, and the
-/// second term meets their homogeneous form for every q of degree n - 4. The variables z are the
+/// The reduced NLP (paper eqs. 18-25). Each axis is p(tau) = h(tau) + tau^a (1 - tau)^b q(tau) in
+/// tau = t / tf, with a = 2 (3 where the start acceleration is given) and b likewise at the goal:
+/// h is the Hermite polynomial of degree a + b - 1 that meets the boundary conditions of the axis,
+/// and the second term meets their homogeneous form for every q of degree n - a - b. The variables z are the
 /// Chebyshev coefficients of q for x, then for y [m]: the same affine space as the paper's free
 /// a_4..a_n, b_4..b_n (one invertible linear change of variables), in a basis that stays well
 /// conditioned at high degree. The cost is the exact quadratic 1/2 z'Hz + g'z + c. Constraints are "slots": values of a
@@ -40,18 +41,20 @@ class ReducedNlp {
                     Eigen::Ref<Eigen::VectorXd> y) const;
   Trajectory trajectory(const Eigen::Ref<const Eigen::VectorXd>& z) const;
   /// z of the trajectory nearest a guess (solver.hpp, solve with an initial guess): the guess's
-  /// position over [0, tf] at degree n, less the cubic of its own boundary values, which leaves
-  /// what vanishes with its derivative at both ends, tau^2 (1 - tau)^2 q for one q. Exact for a
-  /// guess that is a polynomial of degree <= n meeting the boundary states, e.g. a lower-degree solution.
+  /// position over [0, tf] at degree n, less the Hermite polynomial of its own boundary values,
+  /// which leaves what vanishes as the boundary conditions' homogeneous form does, tau^a (1 - tau)^b q
+  /// for one q. Exact for a guess that is a polynomial of degree <= n meeting the boundary states,
+  /// e.g. a lower-degree solution.
   Eigen::VectorXd from_trajectory(const Trajectory& guess) const;
   /// The cheapest path through points (tau, (x, y) [m]), softly: the optimum of cost + mu/2 sum
   /// |p(tau_i) - w_i|^2, so that more points than a low degree can meet give a least-squares compromise.
   Eigen::VectorXd through_points(const std::vector<Anchor>& points) const;
-  /// z with a bump added that keeps every boundary condition: height [m] at tau = 1/2 on each axis,
+  /// z with a bump added that keeps every boundary condition: height [m] at its peak on each axis,
   /// bump_shape(tau) times it elsewhere.
   Eigen::VectorXd bend(const Eigen::Ref<const Eigen::VectorXd>& z, const Eigen::Vector2d& height) const;
-  /// The bump's shape, 16 tau^2 (1 - tau)^2: 1 at tau = 1/2, 0 with its derivative at both ends.
-  static double bump_shape(double tau) { return 16.0 * tau * tau * (1.0 - tau) * (1.0 - tau); }
+  /// The bump's shape, tau^a (1 - tau)^b scaled to 1 at its peak (16 tau^2 (1 - tau)^2 without
+  /// boundary accelerations): 0 at both ends with the derivatives the boundary conditions fix.
+  double bump_shape(double tau) const;
   /// argmin of the cost without constraints: one linear solve.
   Eigen::VectorXd unconstrained_optimum() const;
 
@@ -91,13 +94,17 @@ class ReducedNlp {
   // Position at tau as offset + (basis' z_x, basis' z_y): basis holds the nf basis functions at tau.
   void position_map(double tau, Eigen::Ref<Eigen::VectorXd> basis, Eigen::Vector2d& offset) const;
 
+  double bubble(double tau) const;
+
   Problem problem_;
-  int n_ = 0, nf_ = 0;
+  int n_ = 0;
+  int order0_ = 2, order1_ = 2;         // a and b: the conditions fixed at tau = 0 and tau = 1
+  int nf_ = 0;
   double tf_ = 1.0;
   // Index k = 0..3: the k-th derivative in tau, as Chebyshev series of n + 1 values (zero-padded).
-  Eigen::MatrixXd basis_[4];            // (n + 1) x nf: tau^2 (1 - tau)^2 T_j(2 tau - 1)
+  Eigen::MatrixXd basis_[4];            // (n + 1) x nf: tau^a (1 - tau)^b T_j(2 tau - 1)
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> basis_qr_;  // of basis_[0], for from_trajectory
-  Eigen::VectorXd x_offset_[4], y_offset_[4];  // the boundary cubic h of each axis
+  Eigen::VectorXd x_offset_[4], y_offset_[4];  // the boundary polynomial h of each axis
   Eigen::MatrixXd H_;
   Eigen::VectorXd g_;
   double c_ = 0.0;

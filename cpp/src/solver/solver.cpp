@@ -5,6 +5,7 @@
 #include "global_search.hpp"
 #include "local_solve.hpp"
 #include "parallel.hpp"
+#include "proofs.hpp"
 #include "starting_points.hpp"
 #include "trajectory/format.hpp"
 
@@ -45,6 +46,8 @@ void validate(const Options& o, const Problem& p) {
   if (o.search_threads < 0) throw InvalidInput("search_threads", "must be >= 0 (0: one per core)");
   if (!std::isfinite(o.degree_tolerance) || !(o.degree_tolerance > 0.0))
     throw InvalidInput("degree_tolerance", "must be finite and > 0");
+  if (!(o.diagnosis_time > 0.0))
+    throw InvalidInput("diagnosis_time", "must be > 0 [s] (got " + detail::format(o.diagnosis_time) + ")");
   if (o.auto_degree && (o.max_auto_degree < p.degree || o.max_auto_degree > Problem::max_degree))
     throw InvalidInput("max_auto_degree", "must be in [degree, " + std::to_string(Problem::max_degree) + "] (got " +
                                               std::to_string(o.max_auto_degree) + ")");
@@ -52,15 +55,19 @@ void validate(const Options& o, const Problem& p) {
 
 namespace {
 
+Problem at_degree(const Problem& problem, int degree) {
+  Problem p = problem;
+  p.degree = degree;
+  return p;
+}
+
 // Degree continuation: the solution at degree n is a point of degree n + 1, so each solve starts
 // where the last ended and the cost cannot rise: a higher degree whose solve fails or costs more
 // ends the continuation at the lower one.
 detail::LocalSolve continue_degree(const Problem& problem, const Options& options, detail::LocalSolve current,
                                    detail::Deadline deadline) {
-  for (int degree = problem.degree + 1; degree <= options.max_auto_degree; ++degree) {
-    Problem higher = problem;
-    higher.degree = degree;
-    detail::ReducedNlp nlp(std::move(higher), options.minima_per_constraint);
+  for (int degree = current.result.trajectory.degree() + 1; degree <= options.max_auto_degree; ++degree) {
+    detail::ReducedNlp nlp(at_degree(problem, degree), options.minima_per_constraint);
     detail::LocalSolve attempt =
         detail::solve_local(options, nlp, {nlp.from_trajectory(current.result.trajectory)}, deadline);
     attempt.result.iterations += current.result.iterations;
@@ -72,6 +79,48 @@ detail::LocalSolve continue_degree(const Problem& problem, const Options& option
   return current;
 }
 
+// Options::auto_degree: from a failed first degree, climb one at a time (each from the default
+// starting points and the last attempt's path) until one solves; then continue upward while the
+// cost improves; last, a cold solve at the degree reached, which may find a cheaper way past the
+// obstacles than the continuation followed from the lower degree.
+detail::LocalSolve auto_degree(const Problem& problem, const Options& options, detail::LocalSolve first,
+                               detail::Deadline deadline) {
+  detail::LocalSolve s = std::move(first);
+  for (int degree = problem.degree + 1; !s.result.success() && degree <= options.max_auto_degree; ++degree) {
+    if (std::chrono::steady_clock::now() >= deadline) return s;
+    detail::ReducedNlp nlp(at_degree(problem, degree), options.minima_per_constraint);
+    std::vector<Eigen::VectorXd> starts = detail::starting_points(nlp);
+    starts.push_back(nlp.from_trajectory(s.result.trajectory));
+    detail::LocalSolve attempt = detail::solve_local(options, nlp, starts, deadline);
+    attempt.result.iterations += s.result.iterations;
+    s = std::move(attempt);
+  }
+  if (!s.result.success()) return s;
+  s = continue_degree(problem, options, std::move(s), deadline);
+  detail::ReducedNlp nlp(at_degree(problem, s.result.trajectory.degree()), options.minima_per_constraint);
+  detail::LocalSolve cold = detail::solve_local(options, nlp, detail::starting_points(nlp), deadline);
+  cold.result.iterations += s.result.iterations;
+  if (cold.result.success() && cold.result.cost < s.result.cost) return cold;
+  s.result.iterations = cold.result.iterations;
+  return s;
+}
+
+// What a solve proven infeasible by the problem's data returns at once, without Ipopt: the least
+// violating default starting point, its certificate, the proofs and the violations.
+detail::LocalSolve proven_infeasible(detail::ReducedNlp& nlp, std::vector<Hint> proofs, const Trajectory* guess) {
+  detail::LocalSolve s;
+  s.z = guess ? nlp.from_trajectory(*guess) : detail::starting_points(nlp).front();
+  Result& r = s.result;
+  r.status = Status::infeasible;
+  r.trajectory = nlp.trajectory(s.z);
+  r.cost = nlp.cost(s.z);
+  r.certificate = certify(nlp.problem(), r.trajectory);
+  r.message = "infeasible by the problem's data alone; no solve was needed";
+  r.hints = std::move(proofs);
+  for (Hint& h : detail::violation_hints(r.certificate)) r.hints.push_back(std::move(h));
+  return s;
+}
+
 // solve() from the given starting points, or from the default ones where there are none.
 Result solve_from(const Problem& problem, const Options& options, const Trajectory* guess) {
   const auto started = std::chrono::steady_clock::now();
@@ -80,14 +129,19 @@ Result solve_from(const Problem& problem, const Options& options, const Trajecto
   if (guess) validate_guess(guess->x_coeffs(), guess->y_coeffs(), problem);
   const detail::Deadline deadline = detail::deadline_after(options.max_time, started);
   detail::ReducedNlp nlp(problem, options.minima_per_constraint);
-  // A user's guess is honoured alone; without one, further starting points are tried only while
-  // none has solved, so the first success (usually the first try) returns at once.
-  const std::vector<Eigen::VectorXd> starts =
-      guess ? std::vector<Eigen::VectorXd>{nlp.from_trajectory(*guess)} : detail::starting_points(nlp);
-  detail::LocalSolve s = options.search == Search::global ? detail::global_search(nlp, options, starts, deadline)
-                                                          : detail::solve_local(options, nlp, starts, deadline);
-  if (options.auto_degree && s.result.success()) s = continue_degree(problem, options, std::move(s), deadline);
-  if (options.diagnose && !s.result.success()) s.result.hints = detail::diagnose(problem, options, s.result, deadline);
+  detail::LocalSolve s;
+  if (std::vector<Hint> proofs = detail::infeasibility_proofs(problem); !proofs.empty()) {
+    s = proven_infeasible(nlp, std::move(proofs), guess);
+  } else {
+    // A user's guess is honoured alone; without one, further starting points are tried only while
+    // none has solved, so the first success (usually the first try) returns at once.
+    const std::vector<Eigen::VectorXd> starts =
+        guess ? std::vector<Eigen::VectorXd>{nlp.from_trajectory(*guess)} : detail::starting_points(nlp);
+    s = options.search == Search::global ? detail::global_search(nlp, options, starts, deadline)
+                                         : detail::solve_local(options, nlp, starts, deadline);
+    if (options.auto_degree) s = auto_degree(problem, options, std::move(s), deadline);
+    if (options.diagnose && !s.result.success()) s.result.hints = detail::diagnose(problem, options, s.result, deadline);
+  }
   s.result.solve_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return std::move(s.result);
 }

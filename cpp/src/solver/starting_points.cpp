@@ -65,7 +65,7 @@ std::vector<Eigen::VectorXd> starting_points(const ReducedNlp& nlp) {
     const double offset = (c.centre - path.position(c.tau * problem.tf)).dot(normal);
     // The bend at the closest approach is the bump's shape there times its height; at least a
     // tenth of it, so that obstacles near an end do not ask for an unbounded bend.
-    const double shape = std::max(0.1, ReducedNlp::bump_shape(c.tau));
+    const double shape = std::max(0.1, nlp.bump_shape(c.tau));
     height[0] = std::max(height[0], anchor_clearance * (offset + c.radius) / shape);
     height[1] = std::max(height[1], anchor_clearance * (c.radius - offset) / shape);
   }

@@ -27,19 +27,26 @@ const ConstraintMargin* Certificate::worst() const {
 }
 
 double problem_size(const Problem& p) {
-  const double size = std::max({p.start.head<2>().norm(), p.goal.head<2>().norm(), p.start.tail<2>().norm() * p.tf,
-                                p.goal.tail<2>().norm() * p.tf, (p.goal.head<2>() - p.start.head<2>()).norm()});
+  double size = std::max({p.start.head<2>().norm(), p.goal.head<2>().norm(), p.start.tail<2>().norm() * p.tf,
+                          p.goal.tail<2>().norm() * p.tf, (p.goal.head<2>() - p.start.head<2>()).norm()});
+  for (const auto& a : {p.start_acceleration, p.goal_acceleration})
+    if (a) size = std::max(size, a->norm() * p.tf * p.tf);
   return std::max(size, 1e-300);
 }
 
 namespace {
 
+// The boundary conditions' residuals in the length units of normalized time: positions, tf times
+// velocities and, where given, tf^2 times accelerations.
 double boundary_error(const Problem& p, const Trajectory& t) {
   const double tf = t.duration();
-  Eigen::Matrix<double, 8, 1> residual;
-  residual << t.position(0.0) - p.start.head<2>(), tf * (t.velocity(0.0) - p.start.tail<2>()),
-      t.position(tf) - p.goal.head<2>(), tf * (t.velocity(tf) - p.goal.tail<2>());
-  return residual.cwiseAbs().maxCoeff() / problem_size(p);
+  double error = std::max({(t.position(0.0) - p.start.head<2>()).cwiseAbs().maxCoeff(),
+                           tf * (t.velocity(0.0) - p.start.tail<2>()).cwiseAbs().maxCoeff(),
+                           (t.position(tf) - p.goal.head<2>()).cwiseAbs().maxCoeff(),
+                           tf * (t.velocity(tf) - p.goal.tail<2>()).cwiseAbs().maxCoeff()});
+  if (p.start_acceleration) error = std::max(error, tf * tf * (t.acceleration(0.0) - *p.start_acceleration).cwiseAbs().maxCoeff());
+  if (p.goal_acceleration) error = std::max(error, tf * tf * (t.acceleration(tf) - *p.goal_acceleration).cwiseAbs().maxCoeff());
+  return error / problem_size(p);
 }
 
 }  // namespace

@@ -19,7 +19,8 @@ std::vector<ConstraintSpec> constraint_specs(const Problem& p) {
   std::vector<ConstraintSpec> specs;
   for (std::size_t i = 0; i < p.obstacles.size(); ++i) {
     const Obstacle& o = p.obstacles[i];
-    const double r2 = o.radius * o.radius;
+    const double r = o.radius + p.robot_radius;
+    const double r2 = r * r;
     specs.push_back({ConstraintKind::obstacle, static_cast<int>(i), 0, 1.0, {o.x, o.y}, -r2, r2});
   }
   if (p.vmax != no_limit) {

@@ -38,8 +38,12 @@ Eigen::MatrixXd cost_matrix(int degree, double tf, const Eigen::Matrix4d& Q, con
 
 double trajectory_cost(const Problem& problem, const Trajectory& trajectory) {
   const Eigen::MatrixXd P = cost_matrix(trajectory.degree(), trajectory.duration(), problem.Q, problem.R);
-  Eigen::VectorXd c(2 * (trajectory.degree() + 1));
+  const int m = trajectory.degree() + 1;
+  Eigen::VectorXd c(2 * m);
   c << trajectory.x_chebyshev(), trajectory.y_chebyshev();
+  // X - X_ref: the position is measured from the start; T_0 = 1 carries the constant.
+  c(0) -= problem.start(0);
+  c(m) -= problem.start(1);
   return 0.5 * c.dot(P * c);
 }
 

@@ -61,6 +61,21 @@ void validate(const Problem& p) {
   if (p.degree < 4 || p.degree > Problem::max_degree)
     throw InvalidInput("degree", "must be in [4, " + std::to_string(Problem::max_degree) + "] (got " + std::to_string(p.degree) +
                                      "); eight boundary conditions fix four coefficients per axis");
+  for (const auto& [acceleration, name] :
+       {std::pair{&p.start_acceleration, "start_acceleration"}, std::pair{&p.goal_acceleration, "goal_acceleration"}}) {
+    if (!*acceleration) continue;
+    if (!(*acceleration)->allFinite()) throw InvalidInput(name, "must be finite");
+    if ((*acceleration)->cwiseAbs().maxCoeff() > Problem::max_magnitude)
+      throw InvalidInput(name, "exceeds " + max_text + " m/s^2 in magnitude");
+  }
+  if (p.degree < p.min_degree())
+    throw InvalidInput("degree", "must be at least " + std::to_string(p.min_degree()) + " with " +
+                                     (p.start_acceleration && p.goal_acceleration ? "both boundary accelerations"
+                                      : p.start_acceleration                       ? "start_acceleration"
+                                                                                   : "goal_acceleration") +
+                                     " given: each takes one more coefficient per axis (got " + std::to_string(p.degree) + ")");
+  if (!(p.robot_radius >= 0.0 && p.robot_radius <= Problem::max_magnitude))
+    throw InvalidInput("robot_radius", range_reason(0.0, Problem::max_magnitude, "m", p.robot_radius));
   if (p.vmax != no_limit) require_limit(p.vmax, "vmax");
   if (p.amax != no_limit) require_limit(p.amax, "amax");
   require_symmetric<4>(p.Q, "Q", false);
@@ -73,11 +88,6 @@ void validate(const Problem& p) {
       throw InvalidInput(field, "centre exceeds " + max_text + " m in magnitude");
     if (!(o.radius >= Problem::min_magnitude && o.radius <= Problem::max_magnitude))
       throw InvalidInput(field + ".radius", range_reason(Problem::min_magnitude, Problem::max_magnitude, "m", o.radius));
-    for (const auto& [state, name] : {std::pair{&p.start, "start"}, std::pair{&p.goal, "goal"}}) {
-      const double clearance = std::hypot((*state)(0) - o.x, (*state)(1) - o.y) - o.radius;
-      if (clearance < -1e-12 * o.radius)
-        throw InvalidInput(field, std::string(name) + " position lies inside the obstacle (clearance " + detail::format(clearance) + " m)");
-    }
   }
 }
 

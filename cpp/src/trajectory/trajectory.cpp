@@ -60,6 +60,12 @@ Trajectory::Trajectory(Eigen::VectorXd x_coeffs, Eigen::VectorXd y_coeffs, Eigen
 
 Eigen::Vector2d Trajectory::derivative(double t, int k) const {
   if (k < 0 || k > degree()) return Eigen::Vector2d::Zero();
+  if (t < 0.0 || t > tf_) {  // the end state continued at its velocity
+    const double end = t < 0.0 ? 0.0 : tf_;
+    if (k >= 2) return Eigen::Vector2d::Zero();
+    const Eigen::Vector2d velocity = derivative(end, 1);
+    return k == 1 ? velocity : Eigen::Vector2d(derivative(end, 0) + (t - end) * velocity);
+  }
   const double tau = t / tf_;
   const double chain = std::pow(tf_, -k);  // d^k/dt^k = tf^-k d^k/dtau^k
   return {chain * cheb::evaluate(x_derivatives_.col(k), tau), chain * cheb::evaluate(y_derivatives_.col(k), tau)};

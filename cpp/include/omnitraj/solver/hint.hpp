@@ -5,17 +5,27 @@
 namespace omnitraj {
 
 /// What a hint is about: a stable identifier, as Status is for the outcome.
+/// The codes marked "proof" each prove that no trajectory of any degree exists at the problem's tf;
+/// only they make a Status::infeasible.
 enum class HintCode {
-  violated_constraint,          ///< a constraint the returned trajectory violates, with where and by how much
-  distance_exceeds_vmax_tf,     ///< the start-goal distance exceeds vmax * tf: no trajectory exists
-  endpoint_speed_exceeds_vmax,  ///< a boundary speed exceeds vmax: no trajectory exists
-  rest_to_rest_exceeds_amax,    ///< a rest-to-rest move needs more than amax in tf: no trajectory exists
-  higher_degree_solves,         ///< a probe at a higher degree solves (value: the degree)
-  longer_tf_solves,             ///< a probe with a longer tf solves (value: the smallest tf found [s])
-  iteration_limit,              ///< Options::max_iterations stopped a local solve
-  time_limit,                   ///< Options::max_time stopped the call
-  no_plain_reason,              ///< none of the above can be shown
+  violated_constraint,                 ///< a constraint the returned trajectory violates: where and by how much
+  distance_exceeds_vmax_tf,            ///< proof: the start-goal distance exceeds vmax * tf (value: the least tf [s])
+  endpoint_speed_exceeds_vmax,         ///< proof: a boundary speed exceeds vmax (value: the speed [m/s])
+  endpoint_acceleration_exceeds_amax,  ///< proof: a given boundary acceleration exceeds amax (value: it [m/s^2])
+  rest_to_rest_exceeds_amax,           ///< proof: a rest-to-rest move needs more than amax in tf (value: the least tf [s])
+  motion_exceeds_limits,               ///< proof: along some direction vmax and amax cannot bring the start state to the goal's in tf
+  start_inside_obstacle,               ///< proof: the start lies inside an obstacle (value: its index)
+  goal_inside_obstacle,                ///< proof: the goal lies inside an obstacle (value: its index)
+  higher_degree_solves,                ///< a probe at a higher degree solves (value: the degree)
+  longer_tf_solves,                    ///< a probe with a longer tf solves (value: the smallest tf found [s])
+  iteration_limit,                     ///< Options::max_iterations stopped a local solve
+  time_limit,                          ///< Options::max_time stopped the call
+  diagnosis_time_limit,                ///< Options::diagnosis_time stopped the probes before they concluded
+  no_plain_reason,                     ///< none of the above can be shown (the last code)
 };
+
+/// True for the codes that prove infeasibility.
+bool is_proof(HintCode code);
 
 /// The code's name, as listed above ("violated_constraint", ...).
 std::string to_string(HintCode code);

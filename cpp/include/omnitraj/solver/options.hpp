@@ -50,6 +50,9 @@ struct Options {
   int max_auto_degree = 16;
   /// On failure, probe for plain reasons (Result::hints), at the price of a few more solves.
   bool diagnose = true;
+  /// Wall-time budget of those probes [s], > 0 (within max_time): a probe that does not fit ends
+  /// with what it found and a HintCode::diagnosis_time_limit hint.
+  double diagnosis_time = 0.1;
 };
 
 }  // namespace omnitraj

@@ -31,7 +31,8 @@ struct ConstraintMargin {
 /// margin over [0, tf] and the boundary conditions' residual.
 struct Certificate {
   std::vector<ConstraintMargin> constraints;
-  /// Largest residual of the eight boundary conditions (eqs. 3-4), relative to the problem's size.
+  /// Largest residual of the boundary conditions (eqs. 3-4, and the boundary accelerations where
+  /// given), relative to the problem's size.
   double boundary_error = 0.0;
 
   /// True when every relative margin is >= -tolerance and the boundary error is <= tolerance.
@@ -44,8 +45,9 @@ struct Certificate {
 /// polynomial, from the real roots of its derivative (IntervalMinimizer).
 Certificate certify(const Problem& problem, const Trajectory& trajectory);
 
-/// The size the boundary error is relative to: the largest of the positions, velocity * tf and
-/// the start-goal distance [m], at least 1e-300 so that a motionless problem still divides.
+/// The size the boundary error is relative to: the largest of the positions, velocity * tf,
+/// acceleration * tf^2 and the start-goal distance [m], at least 1e-300 so that a motionless
+/// problem still divides.
 double problem_size(const Problem& problem);
 
 /// max over t in [0, tf] of |d^k/dt^k (x, y)| [m/s^k], exact: k = 1 gives the peak speed; k >= 0

@@ -14,7 +14,7 @@ enum class ConstraintKind { obstacle, velocity, acceleration };
 
 /// One constraint g(tau) >= 0 for all tau in [0, 1], each of the paper's three families in one form:
 ///   g(tau) = weight * |p^(k)(tau) - centre|^2 + offset,  p = (x, y) in normalized time tau,
-/// an obstacle (k = 0, weight 1, offset -r^2; eq. 11), the speed limit (k = 1, weight -tf^-2,
+/// an obstacle (k = 0, weight 1, offset -r^2 with r the obstacle's radius plus the robot's; eq. 11), the speed limit (k = 1, weight -tf^-2,
 /// offset vmax^2; eq. 6) or the acceleration limit (k = 2, weight -tf^-4, offset amax^2; eq. 7).
 struct ConstraintSpec {
   ConstraintKind kind = ConstraintKind::obstacle;

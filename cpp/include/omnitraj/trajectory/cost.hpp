@@ -12,7 +12,8 @@ namespace omnitraj {
 /// Exact: every product of two polynomials is integrated in closed form, cross terms of Q included.
 Eigen::MatrixXd cost_matrix(int degree, double tf, const Eigen::Matrix4d& Q, const Eigen::Matrix2d& R);
 
-/// J = 1/2 integral_0^tf (X'QX + U'RU) dt of a trajectory (eq. 2; eq. 8 with the default weights).
+/// J = 1/2 integral_0^tf ((X - X_ref)'Q(X - X_ref) + U'RU) dt of a trajectory, X_ref = (start
+/// position, 0, 0) (eq. 2; eq. 8 with the default weights and the paper's start at the origin).
 double trajectory_cost(const Problem& problem, const Trajectory& trajectory);
 
 }  // namespace omnitraj

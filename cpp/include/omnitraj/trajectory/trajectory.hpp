@@ -35,13 +35,16 @@ class Trajectory {
   /// d^k y / dtau^k as a Chebyshev series in tau = t / tf [m], degree - k + 1 values, 0 <= k <= degree.
   Eigen::Ref<const Eigen::VectorXd> y_chebyshev(int k = 0) const { return y_derivatives_.col(k).head(y_.size() - k); }
 
-  /// (x, y) at time t [s] -> [m] (eqs. 12-13); a polynomial, so also defined outside [0, tf].
+  /// (x, y) at time t [s] -> [m] (eqs. 12-13). Outside [0, tf] a trajectory continues from its end
+  /// state at its end velocity with zero acceleration: before 0 the start state, after tf the
+  /// final one (at rest for a plan that ends at rest), never the polynomial's own extrapolation.
   Eigen::Vector2d position(double t) const { return derivative(t, 0); }
   /// (vx, vy) at time t [s] -> [m/s] (eqs. 14-15).
   Eigen::Vector2d velocity(double t) const { return derivative(t, 1); }
   /// (ax, ay) at time t [s] -> [m/s^2] (eqs. 16-17).
   Eigen::Vector2d acceleration(double t) const { return derivative(t, 2); }
-  /// The k-th time derivative of (x, y) at time t [s] -> [m/s^k]; zero for k > degree.
+  /// The k-th time derivative of (x, y) at time t [s] -> [m/s^k]; zero for k > degree, and for
+  /// k >= 2 outside [0, tf] (see position).
   Eigen::Vector2d derivative(double t, int k) const;
 
   /// Rows (x, y) at each of the times t [s]; allocates the returned matrix.

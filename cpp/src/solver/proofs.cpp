@@ -1,0 +1,121 @@
+#include "proofs.hpp"
+
+#include "trajectory/format.hpp"
+
+#include <omnitraj/trajectory/certificate.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <tuple>
+
+namespace omnitraj::detail {
+namespace {
+
+constexpr double infinity = std::numeric_limits<double>::infinity();
+constexpr double pi = 3.14159265358979323846;
+
+std::string vector_text(const Eigen::Vector2d& v) { return "(" + format(v(0)) + ", " + format(v(1)) + ")"; }
+
+}  // namespace
+
+double largest_displacement(double u0, double u1, double T, double V, double A) {
+  if (std::abs(u1 - u0) > A * T || std::max(u0, u1) > V) return -infinity;
+  if (A == infinity) return V == infinity ? infinity : V * T;  // the velocity may jump to V and back
+  // The two ramps u0 + A t and u1 + A (T - t) cross at t*; above V the profile cruises at V.
+  const double crossing = 0.5 * (u1 - u0 + A * T) / A;
+  if (u0 + A * crossing <= V)
+    return u0 * crossing + 0.5 * A * crossing * crossing + u1 * (T - crossing) + 0.5 * A * (T - crossing) * (T - crossing);
+  const double reach = (V - u0) / A, leave = T - (V - u1) / A;
+  return 0.5 * (u0 + V) * reach + V * (leave - reach) + 0.5 * (V + u1) * (T - leave);
+}
+
+std::vector<Hint> infeasibility_proofs(const Problem& p) {
+  std::vector<Hint> proofs;
+  const double vmax = p.vmax, amax = p.amax, tf = p.tf;
+  for (const auto& [state, name] : {std::pair{&p.start, "start"}, std::pair{&p.goal, "goal"}}) {
+    const double speed = state->tail<2>().norm();
+    if (speed > vmax)
+      proofs.push_back({HintCode::endpoint_speed_exceeds_vmax,
+                        std::string("the ") + name + " speed " + format(speed) + " m/s exceeds vmax = " + format(vmax) + " m/s",
+                        speed});
+  }
+  for (const auto& [acceleration, name] :
+       {std::pair{&p.start_acceleration, "start"}, std::pair{&p.goal_acceleration, "goal"}}) {
+    if (*acceleration && (*acceleration)->norm() > amax)
+      proofs.push_back({HintCode::endpoint_acceleration_exceeds_amax,
+                        std::string("the given ") + name + " acceleration " + format((*acceleration)->norm()) +
+                            " m/s^2 exceeds amax = " + format(amax) + " m/s^2",
+                        (*acceleration)->norm()});
+  }
+  for (std::size_t i = 0; i < p.obstacles.size(); ++i) {
+    const Obstacle& o = p.obstacles[i];
+    const double radius = o.radius + p.robot_radius;
+    for (const auto& [state, name, code] : {std::tuple{&p.start, "start", HintCode::start_inside_obstacle},
+                                            std::tuple{&p.goal, "goal", HintCode::goal_inside_obstacle}}) {
+      const double depth = radius - std::hypot((*state)(0) - o.x, (*state)(1) - o.y);
+      if (depth > 1e-12 * radius)
+        proofs.push_back({code,
+                          std::string("the ") + name + " position " + vector_text(state->head<2>()) + " lies " +
+                              format(depth) + " m inside obstacle " + std::to_string(i) + " (centre " +
+                              vector_text({o.x, o.y}) + ", radius " + format(o.radius) +
+                              (p.robot_radius > 0.0 ? " plus the robot's " + format(p.robot_radius) : std::string()) + " m)",
+                          static_cast<double>(i)});
+    }
+  }
+
+  const Eigen::Vector2d chord = p.goal.head<2>() - p.start.head<2>();
+  const double distance = chord.norm();
+  const bool at_rest = p.start.tail<2>().isZero() && p.goal.tail<2>().isZero();
+  // Rounding must never make a proof: a displacement counts as out of reach only beyond this.
+  const double slack = 1e-9 * problem_size(p);
+  if (distance > vmax * tf + slack) {
+    proofs.push_back({HintCode::distance_exceeds_vmax_tf,
+                      "the straight distance " + format(distance) + " m exceeds vmax * tf = " + format(vmax * tf) +
+                          " m; tf must be at least " + format(distance / vmax) + " s",
+                      distance / vmax});
+    return proofs;
+  }
+  // From rest to rest the motion along the chord is a double integrator with |a| <= amax: it
+  // covers d in at least 2 sqrt(d / amax).
+  if (at_rest && distance > 0.25 * amax * tf * tf + slack) {
+    const double least = 2.0 * std::sqrt(distance / amax);
+    proofs.push_back({HintCode::rest_to_rest_exceeds_amax,
+                      "from rest to rest over " + format(distance) + " m with |a| <= " + format(amax) +
+                          " m/s^2 takes at least " + format(least) + " s, more than tf = " + format(tf) + " s",
+                      least});
+    return proofs;
+  }
+  if (vmax == infinity && amax == infinity) return proofs;
+  // Along any unit direction e, e.x(t) is a motion on a line with |e.v| <= vmax and |e.a| <= amax:
+  // its displacement e.(goal - start) must lie within what such motions reach. The chord, the
+  // velocity change and 64 directions between them are checked; the most violated one is told.
+  std::vector<Eigen::Vector2d> directions;
+  if (distance > 0.0) directions.push_back(chord / distance);
+  if (const Eigen::Vector2d change = p.goal.tail<2>() - p.start.tail<2>(); change.norm() > 0.0)
+    directions.push_back(change.normalized());
+  for (int k = 0; k < 64; ++k) directions.emplace_back(std::cos(pi * k / 32.0), std::sin(pi * k / 32.0));
+  double worst = 0.0;
+  Hint proof{HintCode::motion_exceeds_limits, "", std::numeric_limits<double>::quiet_NaN()};
+  for (const Eigen::Vector2d& e : directions) {
+    const double d = e.dot(chord), u0 = e.dot(p.start.tail<2>()), u1 = e.dot(p.goal.tail<2>());
+    const double most = largest_displacement(u0, u1, tf, vmax, amax);
+    const double least = -largest_displacement(-u0, -u1, tf, vmax, amax);
+    const double excess = std::max(d - most, least - d);
+    if (!(excess > slack) || excess <= worst) continue;
+    worst = excess;
+    proof.message = most == -infinity
+                        ? "along " + vector_text(e) + " the velocity must change from " + format(u0) + " to " + format(u1) +
+                              " m/s, more than amax * tf = " + format(amax * tf) + " m/s allows"
+                        : "along " + vector_text(e) + ", from " + format(u0) + " to " + format(u1) + " m/s with |v| <= " +
+                              format(vmax) + " m/s and |a| <= " + format(amax) + " m/s^2, the robot moves between " +
+                              format(least) + " and " + format(most) + " m in tf = " + format(tf) +
+                              " s; the goal is " + format(d) + " m away along it";
+    proof.value = d;
+  }
+  if (worst > 0.0) proofs.push_back(proof);
+  return proofs;
+}
+
+}  // namespace omnitraj::detail
