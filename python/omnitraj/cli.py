@@ -2,8 +2,10 @@
 
     omnitraj solve FILE [--degree N] [--global] [--json OUT] [--plot OUT.png]
 
-Exit codes: 0 solved, 1 not solved (the status and hints say why), 2 bad input (the message on
-stderr names the file and the field). Results go to stdout, progress to stderr.
+Exit codes: 0 solved; 1 infeasible, proven (a hint carries the proof); 3 not solved otherwise
+(no_solution_found, max_iterations, time_limit, uncertified, numerical_error: the hints say what to
+try); 2 bad input (the message on stderr names the file and the field). Results go to stdout,
+progress to stderr.
 """
 
 import argparse
@@ -15,7 +17,7 @@ from ._core import Trajectory, feasibility_tolerance, solve
 from .result_json import result_to_dict
 from .scenario import load_scenario, problem_to_dict
 
-EXIT_SOLVED, EXIT_NOT_SOLVED, EXIT_BAD_INPUT = 0, 1, 2
+EXIT_SOLVED, EXIT_INFEASIBLE, EXIT_BAD_INPUT, EXIT_NOT_SOLVED = 0, 1, 2, 3
 # Units of ConstraintMargin.margin by ConstraintKind name.
 MARGIN_UNITS = {"obstacle": "m^2", "velocity": "m^2/s^2", "acceleration": "m^2/s^4"}
 
@@ -96,7 +98,9 @@ def run_solve(args):
         published = _published_trajectory(problem, extras)
         title = f"{extras.get('name', os.path.basename(args.file))}: {result.status}, J = {result.cost:.5g}"
         _save(plot.plot_summary(problem, result.trajectory, published, title=title), args.plot)
-    return EXIT_SOLVED if result.success else EXIT_NOT_SOLVED
+    if result.success:
+        return EXIT_SOLVED
+    return EXIT_INFEASIBLE if result.status == "infeasible" else EXIT_NOT_SOLVED
 
 
 def format_summary(name, problem, result):

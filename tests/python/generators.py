@@ -67,3 +67,18 @@ def any_problem(rng):
         R=(R + R.T) / 2,
         degree=int(rng.integers(4, 13)),
     )
+
+
+def room(seed=0, chairs=10, tf=8.0):
+    """A 6 m x 4 m room: from (0.5, 0.5) moving at (0.5, 0) m/s to (5.5, 3.5) at rest in tf, vmax
+    = 1.2 m/s, amax = 1 m/s^2, `chairs` circles of radius 0.25-0.4 m at least 0.3 m clear of both
+    ends and 0.1 m of each other."""
+    rng = np.random.default_rng(seed)
+    start, goal = np.array([0.5, 0.5]), np.array([5.5, 3.5])
+    found = []
+    while len(found) < chairs:
+        centre, radius = rng.uniform([0.5, 0.5], [5.5, 3.5]), rng.uniform(0.25, 0.4)
+        clear = min(np.hypot(*(centre - start)), np.hypot(*(centre - goal))) > radius + 0.3
+        if clear and all(np.hypot(*(centre - (x, y))) > radius + r + 0.1 for x, y, r in found):
+            found.append((*centre, radius))
+    return ot.Problem(start=(*start, 0.5, 0.0), goal=(*goal, 0, 0), tf=tf, obstacles=found, vmax=1.2, amax=1.0)

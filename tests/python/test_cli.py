@@ -62,6 +62,13 @@ def test_infeasible_scenario_exits_1(capsys, tmp_path):
     assert "hints:" in out
 
 
+def test_unsolved_but_unproven_scenario_exits_3(capsys, tmp_path):
+    # 1 m from rest to rest in 1.2 s with |a| <= 3 is possible (1.15 s suffice), not at degree 4.
+    code, out, err = run(capsys, "solve", write(tmp_path, {"goal": [1, 0], "tf": 1.2, "amax": 3.0}))
+    assert code == 3, err
+    assert "no_solution_found" in out and "longer_tf_solves" in out
+
+
 def test_hints_are_printed_when_the_result_has_them(capsys, monkeypatch):
     class WithHints:
         """A real (solved) result with a hint added, to check how hints are printed."""

@@ -1,8 +1,8 @@
 """Invariances: the problem transformed as a whole gives the correspondingly transformed solution.
 
-* Translation by d (start, goal, obstacles): positions shift by d, velocities unchanged. Q weighs
-  absolute positions, so these cases use Q with zero position weights (velocity weights general);
-  then J is unchanged.
+* Translation by d (start, goal, obstacles): positions shift by d, velocities unchanged, J
+  unchanged for any weights, since Q weighs the position measured from the start (cost.hpp); the
+  cases use the paper's I4 and a general Q with position weights.
 * Rotation by an angle and mirroring (orthogonal maps about the origin): positions and velocities
   map by the same matrix; with Q = [[qp I, qc I], [qc I, qv I]] and R = r I (invariant under every
   orthogonal map) J is unchanged.
@@ -29,6 +29,7 @@ import numpy as np
 import omnitraj as ot
 import pytest
 import reference as ref
+from generators import chord_problem
 
 POSITION_TOL = 1e-6
 VELOCITY_TOL = 1e-6
@@ -143,8 +144,8 @@ def compare(base, transformed, matrix, shift, s=1.0, k=1.0, cost_factor=1.0, Q=N
     return pos_err, vel_err, cost_err
 
 
-# Q without position weights (translation), and a rotation-invariant Q with position weights.
-Q_NO_POSITION = np.array([[0, 0, 0, 0], [0, 0, 0, 0], [0, 0, 1.0, 0.3], [0, 0, 0.3, 0.5]])
+# A general Q with position and cross weights (translation), and a rotation-invariant Q.
+Q_GENERAL = np.array([[0.7, 0.1, 0.2, 0], [0.1, 0.4, 0, 0.1], [0.2, 0, 1.0, 0.3], [0, 0.1, 0.3, 0.5]])
 R_GENERAL = np.array([[1.0, 0.2], [0.2, 0.7]])
 Q_ISOTROPIC = np.array([[0.8, 0, 0.2, 0], [0, 0.8, 0, 0.2], [0.2, 0, 0.5, 0], [0, 0.2, 0, 0.5]])
 
@@ -155,16 +156,11 @@ Q_ISOTROPIC = np.array([[0.8, 0, 0.2, 0], [0, 0.8, 0, 0.2], [0.2, 0, 0.5, 0], [0
     [(1.0, -2.0), (-37.5, 12.25), (100.0, 100.0), (1e3, 1e3), (-1e4, 3e3), (1e5, -1e5)],
     ids=["shift1", "shift40", "shift100", "shift1e3", "shift1e4", "shift1e5"],
 )
-def test_translation(name, shift):
+@pytest.mark.parametrize("weights", ["paper", "general"])
+def test_translation(name, shift, weights):
     base = base_problems()[name]
-    compare(
-        base,
-        affine(base, np.eye(2), np.array(shift)),
-        np.eye(2),
-        np.array(shift),
-        Q=Q_NO_POSITION,
-        R=R_GENERAL,
-    )
+    Q, R = (None, None) if weights == "paper" else (Q_GENERAL, R_GENERAL)
+    compare(base, affine(base, np.eye(2), np.array(shift)), np.eye(2), np.array(shift), Q=Q, R=R)
 
 
 @pytest.mark.parametrize("name", ["paper1", "moving"])
@@ -188,7 +184,32 @@ def test_mirror(name, axis):
 def test_rotation_and_translation_together(name):
     base = base_problems()[name]
     m, d = rotation(0.7), np.array([5.0, -3.0])
-    compare(base, affine(base, m, d), m, d, Q=np.diag([0.0, 0.0, 0.4, 0.4]), R=0.6 * np.eye(2))
+    compare(base, affine(base, m, d), m, d, Q=Q_ISOTROPIC, R=0.6 * np.eye(2))
+
+
+@pytest.mark.parametrize("case", range(12))
+def test_random_problems_moved_and_turned_give_moved_and_turned_plans(case):
+    # Seeded random problems (generators.chord_problem: moving ends, obstacles, limits, the paper's
+    # weights I4 and I2, which are isotropic): moved by a random vector and turned by a random
+    # angle about the origin, each must end as its original does, at the moved and turned plan.
+    problem = chord_problem(SEED, case)
+    rng = np.random.default_rng([SEED, case, 1])
+    m, d = rotation(rng.uniform(-math.pi, math.pi)), rng.uniform(-50.0, 50.0, 2)
+    fields = {
+        "start": problem.start, "goal": problem.goal, "tf": problem.tf, "degree": problem.degree,
+        "obstacles": [(o.x, o.y, o.radius) for o in problem.obstacles],
+        "vmax": None if math.isinf(problem.vmax) else problem.vmax,
+        "amax": None if math.isinf(problem.amax) else problem.amax,
+    }
+    original = ot.solve(problem, options=ot.Options(diagnose=False))
+    if not original.success:
+        moved = ot.solve(build(affine(fields, m, d), None, None), options=ot.Options(diagnose=False))
+        assert moved.status == original.status
+        return
+    compare(fields, affine(fields, m, d), m, d)
+
+
+SEED = 20261215
 
 
 def scale_id(s, k):

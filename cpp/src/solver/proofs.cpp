@@ -65,6 +65,8 @@ std::vector<Hint> infeasibility_proofs(const Problem& p) {
     }
   }
 
+  // The motion checks below assume boundary speeds within vmax; above it, that proof stands alone.
+  if (!proofs.empty() && proofs.front().code == HintCode::endpoint_speed_exceeds_vmax) return proofs;
   const Eigen::Vector2d chord = p.goal.head<2>() - p.start.head<2>();
   const double distance = chord.norm();
   const bool at_rest = p.start.tail<2>().isZero() && p.goal.tail<2>().isZero();

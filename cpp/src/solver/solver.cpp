@@ -79,19 +79,25 @@ detail::LocalSolve continue_degree(const Problem& problem, const Options& option
   return current;
 }
 
-// Options::auto_degree: from a failed first degree, climb one at a time (each from the default
-// starting points and the last attempt's path) until one solves; then continue upward while the
-// cost improves; last, a cold solve at the degree reached, which may find a cheaper way past the
+// Options::auto_degree: from a failed first degree, climb in growing steps (+1, +2, +4, ...) up to
+// max_auto_degree until one solves, each a probe from two points only (the last attempt's path
+// and the least violating default start) of at most climb_iterations Ipopt iterations each, so that
+// a climb that never succeeds costs a few short failed solves; then continue upward while the cost
+// improves; last, a cold solve at the degree reached, which may find a cheaper way past the
 // obstacles than the continuation followed from the lower degree.
+constexpr int climb_iterations = 100;
+
 detail::LocalSolve auto_degree(const Problem& problem, const Options& options, detail::LocalSolve first,
                                detail::Deadline deadline) {
   detail::LocalSolve s = std::move(first);
-  for (int degree = problem.degree + 1; !s.result.success() && degree <= options.max_auto_degree; ++degree) {
+  Options climb = options;
+  climb.max_iterations = std::min(options.max_iterations, climb_iterations);
+  for (int step = 1, degree = problem.degree; !s.result.success() && degree < options.max_auto_degree; step *= 2) {
     if (std::chrono::steady_clock::now() >= deadline) return s;
+    degree = std::min(degree + step, options.max_auto_degree);
     detail::ReducedNlp nlp(at_degree(problem, degree), options.minima_per_constraint);
-    std::vector<Eigen::VectorXd> starts = detail::starting_points(nlp);
-    starts.push_back(nlp.from_trajectory(s.result.trajectory));
-    detail::LocalSolve attempt = detail::solve_local(options, nlp, starts, deadline);
+    const std::vector<Eigen::VectorXd> starts = {nlp.from_trajectory(s.result.trajectory), detail::starting_points(nlp).front()};
+    detail::LocalSolve attempt = detail::solve_local(climb, nlp, starts, deadline);
     attempt.result.iterations += s.result.iterations;
     s = std::move(attempt);
   }
