@@ -52,11 +52,10 @@ std::vector<Hint> diagnose(const Problem& problem, const Options& options, const
                      "Ipopt reached Options.max_iterations = " + std::to_string(options.max_iterations) +
                          " in a local solve without converging; raise it or give an initial guess",
                      double(options.max_iterations)});
-  if (result.status == Status::time_limit) {
+  if (result.status == Status::time_limit)
     hints.push_back({HintCode::time_limit, "stopped at Options.max_time = " + format(options.max_time) + " s", options.max_time});
-    return hints;  // no time left for probes
-  }
   for (Hint& h : violation_hints(result.certificate)) hints.push_back(std::move(h));
+  if (result.status == Status::time_limit) return hints;  // no time left for probes
 
   // Probes: solves of a changed problem within the diagnosis's own budget.
   const Deadline budget = std::min(deadline, deadline_after(options.diagnosis_time, std::chrono::steady_clock::now()));
