@@ -10,7 +10,9 @@
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
 
+#include <algorithm>
 #include <climits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -235,38 +237,73 @@ Eigen::Matrix<double, n, n> to_weight(nb::handle value, const std::string& field
   return value.is_none() ? Eigen::Matrix<double, n, n>::Identity() : to_square<n>(value, field);
 }
 
-/// Obstacles from a list of Obstacle, (x, y, radius) [m] or {"x": .., "y": .., "radius": ..},
-/// mixed as it may be, or an (m, 3) array.
-inline std::vector<Obstacle> to_obstacles(nb::handle value, const std::string& field) {
-  std::vector<Obstacle> obstacles;
+/// Items of a bound value type T from a list of T, of rows of numbers (of one of `lengths`) or of
+/// dicts of T's fields, mixed as it may be, or an (m, length) array; from_row makes a T of a row.
+template <class T, class FromRow>
+std::vector<T> to_items(nb::handle value, const std::string& field, const std::vector<Eigen::Index>& lengths,
+                        const std::string& row, FromRow from_row) {
+  const std::string name = nb::cast<std::string>(nb::type<T>().attr("__name__"));
+  std::string counts;
+  for (Eigen::Index n : lengths) counts += (counts.empty() ? "" : " or ") + std::to_string(n);
+  const auto make = [&](const Eigen::VectorXd& v, const std::string& item) {
+    if (std::find(lengths.begin(), lengths.end(), v.size()) == lengths.end())
+      throw InvalidInput(item, "expected " + row + " (" + counts + " values), got " + how_many(v.size()));
+    return from_row(v);
+  };
+  std::vector<T> items;
   if (PyList_Check(value.ptr()) || PyTuple_Check(value.ptr())) {
     for (std::size_t i = 0; i < nb::len(value); ++i) {
-      const nb::object row = value[i];
+      const nb::object entry = value[i];
       const std::string item = field + "[" + std::to_string(i) + "]";
-      if (nb::isinstance<Obstacle>(row)) {
-        obstacles.push_back(nb::cast<Obstacle>(row));
-        continue;
-      }
-      if (PyDict_Check(row.ptr())) {
-        obstacles.push_back(construct_from_dict<Obstacle>(row, item));
-        continue;
-      }
-      const Eigen::VectorXd v = to_vector(row, item, "(x, y, radius) as floats, a dict or an omnitraj.Obstacle");
-      if (v.size() != 3)
-        throw InvalidInput(item, "expected (x, y, radius), got " + how_many(v.size()));
-      obstacles.push_back({v(0), v(1), v(2)});
+      if (nb::isinstance<T>(entry)) items.push_back(nb::cast<T>(entry));
+      else if (PyDict_Check(entry.ptr())) items.push_back(construct_from_dict<T>(entry, item));
+      else items.push_back(make(to_vector(entry, item, row + " as floats, a dict or an omnitraj." + name), item));
     }
-    return obstacles;
+    return items;
   }
-  const nb::object array = real_array(value, field, "a list of (x, y, radius) or an (m, 3) array");
-  if (ndim(array) == 0)
-    type_error(field, "expected a list of (x, y, radius) or an (m, 3) array, got " + type_of(value));
+  const std::string expected = "a list of " + row + " or an (m, " + counts + ") array";
+  const nb::object array = real_array(value, field, expected);
+  if (ndim(array) == 0) type_error(field, "expected " + expected + ", got " + type_of(value));
   const std::vector<std::size_t> dims = shape(array);
-  if (dims.size() != 2 || dims[1] != 3)
-    throw InvalidInput(field, "expected shape (m, 3), got " + shape_of(array));
-  const auto rows = nb::cast<Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>(array);
-  for (Eigen::Index i = 0; i < rows.rows(); ++i) obstacles.push_back({rows(i, 0), rows(i, 1), rows(i, 2)});
-  return obstacles;
+  if (dims.size() != 2 || std::find(lengths.begin(), lengths.end(), static_cast<Eigen::Index>(dims[1])) == lengths.end())
+    throw InvalidInput(field, "expected shape (m, " + counts + "), got " + shape_of(array));
+  const auto rows = nb::cast<Eigen::MatrixXd>(array);
+  for (Eigen::Index i = 0; i < rows.rows(); ++i) items.push_back(from_row(Eigen::VectorXd(rows.row(i).transpose())));
+  return items;
+}
+
+/// Obstacles: Obstacle items (Obstacle.following(...) among them), (x, y, radius) or (x, y,
+/// radius, vx, vy) [m, m/s], dicts, or an (m, 3) or (m, 5) array.
+inline std::vector<Obstacle> to_obstacles(nb::handle value, const std::string& field) {
+  return to_items<Obstacle>(value, field, {3, 5}, "(x, y, radius[, vx, vy])", [](const Eigen::VectorXd& v) {
+    Obstacle o{v(0), v(1), v(2)};
+    if (v.size() == 5) {
+      o.vx = v(3);
+      o.vy = v(4);
+    }
+    return o;
+  });
+}
+
+/// Walls: Wall items, (x1, y1, x2, y2, clearance) [m], dicts, or an (m, 5) array.
+inline std::vector<Wall> to_walls(nb::handle value, const std::string& field) {
+  return to_items<Wall>(value, field, {5}, "(x1, y1, x2, y2, clearance)",
+                        [](const Eigen::VectorXd& v) { return Wall{v(0), v(1), v(2), v(3), v(4)}; });
+}
+
+/// (xmin, ymin, xmax, ymax) [m], or None or an empty sequence for no bounds.
+inline std::optional<Eigen::Vector4d> to_bounds(nb::handle value, const std::string& field) {
+  if (value.is_none()) return std::nullopt;
+  const Eigen::VectorXd v = to_vector(value, field, "(xmin, ymin, xmax, ymax) as floats or None");
+  if (v.size() == 0) return std::nullopt;
+  if (v.size() != 4) throw InvalidInput(field, "expected (xmin, ymin, xmax, ymax), got " + how_many(v.size()));
+  return Eigen::Vector4d(v);
+}
+
+/// A Trajectory (a copy, shared by the obstacles made from it), or None.
+inline std::shared_ptr<const Trajectory> to_path(nb::handle value, const std::string& field) {
+  if (value.is_none()) return nullptr;
+  return std::make_shared<const Trajectory>(to_instance<Trajectory>(value, field));
 }
 
 }  // namespace omnitraj::python

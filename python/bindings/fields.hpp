@@ -27,7 +27,7 @@ namespace nb = nanobind;
 
 /// How a field's value looks to Python and in a scenario file: it gives the field's Python type
 /// (type_of_kind) and omnitraj.scenario has a reader and a writer per kind.
-enum class Kind { number, integer, boolean, limit, state, vector2_or_none, matrix, obstacles, enumeration };
+enum class Kind { number, integer, boolean, limit, state, vector2_or_none, matrix, obstacles, walls, bounds, path, enumeration };
 
 /// One field of class C: its name, kind and one-line doc; get returns a copy as Python sees it
 /// (arrays read-only, lists as tuples), set converts a Python value and names the field in its errors.
@@ -53,6 +53,10 @@ template <class T>
 struct is_optional : std::false_type {};
 template <class T>
 struct is_optional<std::optional<T>> : std::true_type {};
+template <class T>
+struct is_shared : std::false_type {};
+template <class T>
+struct is_shared<std::shared_ptr<T>> : std::true_type {};
 
 /// A copy as Python sees it: numbers and enums as themselves, Eigen matrices as read-only numpy
 /// arrays (an edit in place would change a copy, so it raises), vectors as tuples.
@@ -62,7 +66,7 @@ nb::object to_python(const T& value) {
     nb::object array = nb::cast(value, nb::rv_policy::copy);
     array.attr("flags").attr("writeable") = false;
     return array;
-  } else if constexpr (is_optional<T>::value) {
+  } else if constexpr (is_optional<T>::value || is_shared<T>::value) {
     return value ? to_python(*value) : nb::none();
   } else if constexpr (is_vector<T>::value) {
     nb::list items;
@@ -114,7 +118,10 @@ inline std::string type_of_kind(Kind kind, nb::handle default_value) {
     case Kind::vector2_or_none:
     case Kind::matrix: return "numpy.typing.ArrayLike | None";
     case Kind::obstacles:
-      return "collections.abc.Sequence[Obstacle | numpy.typing.ArrayLike | dict[str, float]] | numpy.typing.ArrayLike";
+      return "collections.abc.Sequence[Obstacle | numpy.typing.ArrayLike | dict[str, typing.Any]] | numpy.typing.ArrayLike";
+    case Kind::walls: return "collections.abc.Sequence[Wall | numpy.typing.ArrayLike | dict[str, float]] | numpy.typing.ArrayLike";
+    case Kind::bounds: return "numpy.typing.ArrayLike | None";
+    case Kind::path: return "Trajectory | None";
     case Kind::enumeration: {
       const nb::handle type = default_value.type();
       std::string names;
@@ -138,6 +145,9 @@ inline std::string returned_type_of_kind(Kind kind, nb::handle default_value) {
     case Kind::matrix: return "numpy.typing.NDArray[numpy.float64]";
     case Kind::vector2_or_none: return "numpy.typing.NDArray[numpy.float64] | None";
     case Kind::obstacles: return "tuple[Obstacle, ...]";
+    case Kind::walls: return "tuple[Wall, ...]";
+    case Kind::bounds: return "numpy.typing.NDArray[numpy.float64] | None";
+    case Kind::path: return "Trajectory | None";
     case Kind::enumeration: return nb::cast<std::string>(default_value.type().attr("__name__"));
   }
   return "object";
@@ -153,6 +163,9 @@ inline const char* kind_name(Kind kind) {
     case Kind::vector2_or_none: return "vector2_or_none";
     case Kind::matrix: return "matrix";
     case Kind::obstacles: return "obstacles";
+    case Kind::walls: return "walls";
+    case Kind::bounds: return "bounds";
+    case Kind::path: return "path";
     case Kind::enumeration: return "enum";
   }
   return "object";
@@ -182,7 +195,7 @@ nb::object state_of(nb::handle object) {
 /// Binds a data class from its table: the constructor (its first `positional` fields may come by
 /// position), properties (read-only if frozen), repr with the fields that differ from their
 /// defaults, equality, pickling, copy and deepcopy, and `_fields`, a tuple of (name, kind, required,
-/// default as a literal) for omnitraj.scenario. finish (may be null) checks a constructed object; aliases are deprecated names.
+/// default as a literal, positional) for omnitraj.scenario. finish (may be null) checks a constructed object; aliases are deprecated names.
 template <class C, const auto& table>
 void def_fields(nb::class_<C>& cls, bool frozen, std::size_t positional = 0, void (*finish)(const C&) = nullptr,
                 std::vector<Alias> aliases = {}) {
@@ -233,8 +246,9 @@ void def_fields(nb::class_<C>& cls, bool frozen, std::size_t positional = 0, voi
   }
 
   nb::list names;
-  for (const Field<C>& f : table)
-    names.append(nb::make_tuple(f.name, detail::kind_name(f.kind), f.required, detail::literal(f.get(defaults))));
+  for (std::size_t i = 0; i < count; ++i)
+    names.append(nb::make_tuple(table[i].name, detail::kind_name(table[i].kind), table[i].required,
+                                detail::literal(table[i].get(defaults)), i < positional));
   cls.attr("_fields") = nb::tuple(names);
   cls.def("__repr__", [](const C& c) {
     const C defaults{};

@@ -8,9 +8,21 @@ namespace omnitraj::python {
 namespace {
 
 inline constexpr std::array obstacle_fields{
-    field<&Obstacle::x, to_float>("x", Kind::number, "Centre x [m] (eq. 11).", true),
-    field<&Obstacle::y, to_float>("y", Kind::number, "Centre y [m] (eq. 11).", true),
-    field<&Obstacle::radius, to_float>("radius", Kind::number, "Radius [m] (eq. 11).", true),
+    field<&Obstacle::x, to_float>("x", Kind::number, "Centre x at t = 0 [m] (eq. 11).", true),
+    field<&Obstacle::y, to_float>("y", Kind::number, "Centre y at t = 0 [m] (eq. 11).", true),
+    field<&Obstacle::radius, to_float>("radius", Kind::number, "Radius at t = 0 [m] (eq. 11).", true),
+    field<&Obstacle::vx, to_float>("vx", Kind::number, "Centre velocity x [m/s]."),
+    field<&Obstacle::vy, to_float>("vy", Kind::number, "Centre velocity y [m/s]."),
+    field<&Obstacle::growth, to_float>("growth", Kind::number, "How fast the radius grows [m/s], >= 0."),
+    field<&Obstacle::path, to_path>("path", Kind::path, "The path the centre follows (Obstacle.following), or None."),
+};
+
+inline constexpr std::array wall_fields{
+    field<&Wall::x1, to_float>("x1", Kind::number, "First end x [m].", true),
+    field<&Wall::y1, to_float>("y1", Kind::number, "First end y [m].", true),
+    field<&Wall::x2, to_float>("x2", Kind::number, "Second end x [m].", true),
+    field<&Wall::y2, to_float>("y2", Kind::number, "Second end y [m].", true),
+    field<&Wall::clearance, to_float>("clearance", Kind::number, "Distance the robot's centre keeps [m] (plus its radius).", true),
 };
 
 inline constexpr std::array problem_fields{
@@ -18,7 +30,9 @@ inline constexpr std::array problem_fields{
     field<&Problem::goal, to_state>("goal", Kind::state, "State (x, y, vx, vy) at t = tf [m, m/s] (eq. 4); (x, y): at rest.",
                                     true),
     field<&Problem::tf, to_float>("tf", Kind::number, "Duration tf [s].", true),
-    field<&Problem::obstacles, to_obstacles>("obstacles", Kind::obstacles, "Circles to stay out of at every t (eq. 11)."),
+    field<&Problem::obstacles, to_obstacles>("obstacles", Kind::obstacles, "Circles to stay out of at every t, static or moving (eq. 11)."),
+    field<&Problem::walls, to_walls>("walls", Kind::walls, "Segments to keep clear of at every t."),
+    field<&Problem::bounds, to_bounds>("bounds", Kind::bounds, "(xmin, ymin, xmax, ymax) [m] the centre stays in; None: none."),
     field<&Problem::vmax, to_limit>("vmax", Kind::limit, "Speed limit |v| <= vmax [m/s] (eq. 6); None: no limit."),
     field<&Problem::amax, to_limit>("amax", Kind::limit, "Acceleration limit |a| <= amax [m/s^2] (eq. 7); None: no limit."),
     field<&Problem::Q, to_weight<4>>("Q", Kind::matrix, "State weight in J, symmetric PSD (eq. 2); None: I4 (eq. 8)."),
@@ -34,8 +48,20 @@ inline constexpr std::array problem_fields{
 }  // namespace
 
 void bind_problem(nb::module_& m) {
-  nb::class_<Obstacle> obstacle(m, "Obstacle", "A circular obstacle (paper Assumption 3, eq. 11); a frozen value.");
-  def_fields<Obstacle, obstacle_fields>(obstacle, /*frozen=*/true, /*positional=*/3);
+  nb::class_<Obstacle> obstacle(m, "Obstacle",
+                                "A circular obstacle, static or moving: centre (x + vx t, y + vy t), radius + growth t; a frozen value.");
+  def_fields<Obstacle, obstacle_fields>(obstacle, /*frozen=*/true, /*positional=*/5);
+  obstacle.def_static(
+      "following",
+      [](nb::handle trajectory, nb::handle radius) {
+        return Obstacle::following(to_instance<Trajectory>(trajectory, "trajectory"), to_float(radius, "radius"));
+      },
+      nb::arg("trajectory").none(), nb::arg("radius").none(),
+      nb::sig("def following(trajectory: Trajectory, radius: float) -> Obstacle"),
+      "An obstacle whose centre follows a trajectory (past its duration, its end state continued).");
+
+  nb::class_<Wall> wall(m, "Wall", "A segment the robot's centre keeps clearance (plus its radius) away from; a frozen value.");
+  def_fields<Wall, wall_fields>(wall, /*frozen=*/true, /*positional=*/5);
 
   nb::class_<Problem> problem(m, "Problem", "The optimal control problem of the paper (eqs. 2-7) at a polynomial degree.");
   def_fields<Problem, problem_fields>(problem, /*frozen=*/false, 0, [](const Problem& p) { validate(p); });

@@ -48,7 +48,8 @@ void bind_results(nb::module_& m) {
 
   nb::enum_<ConstraintKind> kind(m, "ConstraintKind", "Which family of the paper a constraint belongs to.");
   kind.value("obstacle", ConstraintKind::obstacle).value("velocity", ConstraintKind::velocity)
-      .value("acceleration", ConstraintKind::acceleration);
+      .value("acceleration", ConstraintKind::acceleration).value("wall", ConstraintKind::wall)
+      .value("bound", ConstraintKind::bound);
   named(kind);
 
   nb::enum_<HintCode> code(m, "HintCode", "What a hint is about: a stable identifier; the proofs of infeasibility among them.");
@@ -112,7 +113,13 @@ void bind_results(nb::module_& m) {
     const Trajectory& b = nb::cast<const Trajectory&>(other);
     return a.duration() == b.duration() && a.x_chebyshev() == b.x_chebyshev() && a.y_chebyshev() == b.y_chebyshev();
   });
-  trajectory.attr("__hash__") = nb::none();
+  // Immutable from Python, so it hashes (an Obstacle that follows it does too).
+  trajectory.def("__hash__", [](const Trajectory& t) {
+    std::size_t h = std::hash<double>()(t.duration());
+    for (const auto& c : {t.x_chebyshev(), t.y_chebyshev()})
+      for (Eigen::Index i = 0; i < c.size(); ++i) h = h * 1000003u ^ std::hash<double>()(c(i));
+    return h;
+  });
   trajectory.def("__copy__", [](const Trajectory& t) { return Trajectory(t); });
   trajectory.def("__deepcopy__", [](const Trajectory& t, nb::handle) { return Trajectory(t); }, nb::arg("memo"));
 

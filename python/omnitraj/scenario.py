@@ -8,8 +8,15 @@ The format (every length in m, speed in m/s, acceleration in m/s^2, time in s)::
       "start": [x, y, vx, vy] or [x, y],     optional, default [0, 0] at rest (eq. 3)
       "goal": [x, y, vx, vy] or [x, y],      required; [x, y] means at rest (eq. 4)
       "tf": 3.0,                             required, the duration, > 0
-      "obstacles": [[x, y, r], ...]          optional, circles (eq. 11); each also as
-                   or [{"x": .., "y": .., "radius": ..}, ...]
+      "obstacles": [[x, y, r], ...]          optional, circles (eq. 11); [x, y, r, vx, vy] for one
+                   or [{"x": .., "y": .., "radius": ..}, ...]   moving at (vx, vy) m/s; objects
+                                             also take "growth" (m/s) and "path", a trajectory
+                                             {"x_coeffs": [...], "y_coeffs": [...], "tf": ..}
+                                             that the centre follows
+      "walls": [[x1, y1, x2, y2, clearance], ...]
+                                             optional, segments to keep clear of
+      "bounds": [xmin, ymin, xmax, ymax] or null,
+                                             optional, the rectangle the centre stays in
       "vmax": 1.0 or null,                   optional, speed limit (eq. 6); null or absent: none
       "amax": 1.5 or null,                   optional, acceleration limit (eq. 7); likewise
       "Q": [[...] x 4] x 4,                  optional, state weight (eq. 2); default I4 (eq. 8)
@@ -26,7 +33,7 @@ The format (every length in m, speed in m/s, acceleration in m/s^2, time in s)::
     }
 
 The problem's and the options' keys are their classes' fields (``Problem._fields``,
-``Options._fields``: name, kind, required, default), so every field of either is read and written
+``Options._fields``: name, kind, required, default, positional), so every field of either is read and written
 here without being listed: this module has one reader and one writer per kind of field.
 
 Unknown keys are an error. Every error is an omnitraj.InvalidInput (a ValueError) whose message
@@ -42,7 +49,7 @@ import os
 
 import numpy as np
 
-from ._core import InvalidInput, Obstacle, Options, Problem
+from ._core import InvalidInput, Obstacle, Options, Problem, Trajectory, Wall
 
 _EXTRA_KEYS = ("name", "description", "published")
 
@@ -134,7 +141,7 @@ def save_scenario(path, problem, options=None, extras=None):
 def _read_fields(cls, data, path):
     """cls(**fields) from a JSON object, each value checked by its kind's reader, then by the class."""
     fields = {}
-    for name, kind, required, default in cls._fields:
+    for name, kind, required, default, _ in cls._fields:
         if name in data:
             fields[name] = _READERS[kind](data[name], _join(path, name), default)
         elif required:
@@ -146,7 +153,7 @@ def _read_fields(cls, data, path):
 
 
 def _write_fields(instance):
-    return {name: _WRITERS[kind](getattr(instance, name)) for name, kind, _, _ in type(instance)._fields}
+    return {name: _WRITERS[kind](getattr(instance, name)) for name, kind, *_ in type(instance)._fields}
 
 
 def _read_state(value, path, default):
@@ -176,34 +183,66 @@ def _read_enum(value, path, default):
     return names[value]
 
 
-def _read_obstacles(value, path, default):
+def _read_items(cls, value, path):
+    """A list of a frozen class's items, each as a list of its positional fields or an object."""
     if not isinstance(value, list):
         raise _invalid(path, f"must be a list (got {_describe(value)})")
-    keys = tuple(name for name, *_ in Obstacle._fields)
-    required = tuple(name for name, _, needed, _ in Obstacle._fields if needed)
-    lengths = tuple(range(len(required), len(keys) + 1))
+    keys = tuple(name for name, *_ in cls._fields)
+    required = [name for name, _, needed, _, _ in cls._fields if needed]
+    positional = [name for name, *_, by_position in cls._fields if by_position]
+    lengths = (len(required), len(positional))  # the required fields, or all the positional ones
     rows = []
     for i, item in enumerate(value):
         item_path = f"{path}[{i}]"
         if isinstance(item, dict):
             _check_keys(item, item_path, keys)
-            rows.append(_read_fields(Obstacle, item, item_path))
+            rows.append(_read_fields(cls, item, item_path))
         elif isinstance(item, list):
-            rows.append(Obstacle(*_numbers(item, item_path, lengths=lengths)))
+            rows.append(cls(*_numbers(item, item_path, lengths=lengths)))
         else:
             raise _invalid(item_path, f"must be [{', '.join(required)}, ...] or an object (got {_describe(item)})")
     return rows
 
 
-def _write_obstacles(obstacles):
-    """[x, y, radius] where an obstacle's other fields keep their defaults, else an object of the set ones."""
+def _write_items(items):
+    """Each item as the list of its positional fields where the others keep their defaults, else an
+    object of the fields that differ from their defaults (the required ones always)."""
     rows = []
-    for obstacle in obstacles:
-        fields = _write_fields(obstacle)
-        shown = [name for name, _, needed, default in Obstacle._fields if needed or fields[name] != default]
-        required = [name for name, _, needed, _ in Obstacle._fields if needed]
-        rows.append([fields[name] for name in required] if shown == required else {name: fields[name] for name in shown})
+    for item in items:
+        fields = _write_fields(item)
+        table = type(item)._fields
+        shown = [name for name, _, needed, default, _ in table if needed or fields[name] != default]
+        positional = [name for name, *_, by_position in table if by_position]
+        if set(shown) <= set(positional):
+            last = max(positional.index(name) for name in shown)
+            rows.append([fields[name] for name in positional[: last + 1]])
+        else:
+            rows.append({name: fields[name] for name in shown})
     return rows
+
+
+def _read_bounds(value, path, default):
+    return None if value is None else _numbers(value, path, lengths=(4,))
+
+
+def _read_path(value, path, default):
+    if value is None:
+        return None
+    if not isinstance(value, dict):
+        raise _invalid(path, f'must be {{"x_coeffs": [...], "y_coeffs": [...], "tf": ..}} (got {_describe(value)})')
+    _check_keys(value, path, ("x_coeffs", "y_coeffs", "tf"), required=("x_coeffs", "y_coeffs", "tf"))
+    try:
+        return Trajectory(_numbers(value["x_coeffs"], f"{path}.x_coeffs"), _numbers(value["y_coeffs"], f"{path}.y_coeffs"),
+                          _number(value["tf"], f"{path}.tf"))
+    except (TypeError, ValueError) as error:
+        raise _invalid(_join(path, str(error).split(":", 1)[0]), str(error).split(": ", 1)[1]) from None
+
+
+def _write_path(trajectory):
+    if trajectory is None:
+        return None
+    return {"x_coeffs": [float(v) for v in trajectory.x_coeffs], "y_coeffs": [float(v) for v in trajectory.y_coeffs],
+            "tf": float(trajectory.duration)}
 
 
 _READERS = {
@@ -214,7 +253,10 @@ _READERS = {
     "state": _read_state,
     "vector2_or_none": _read_vector2_or_none,
     "matrix": _read_matrix,
-    "obstacles": _read_obstacles,
+    "obstacles": lambda value, path, default: _read_items(Obstacle, value, path),
+    "walls": lambda value, path, default: _read_items(Wall, value, path),
+    "bounds": _read_bounds,
+    "path": _read_path,
     "enum": _read_enum,
 }
 
@@ -226,7 +268,10 @@ _WRITERS = {
     "state": lambda value: [float(v) for v in value],
     "vector2_or_none": lambda value: None if value is None else [float(v) for v in value],
     "matrix": lambda value: np.asarray(value, dtype=float).tolist(),
-    "obstacles": _write_obstacles,
+    "obstacles": _write_items,
+    "walls": _write_items,
+    "bounds": lambda value: None if value is None else [float(v) for v in value],
+    "path": _write_path,
     "enum": str,
 }
 

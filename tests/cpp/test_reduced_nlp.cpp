@@ -374,8 +374,9 @@ void test_slots_against_certificate() {
       // n eps sum |g_m| rather than eps |g|; the slot evaluates the distance directly. Compare to
       // that error, carried through c = sqrt(1 + m) - 1 (slope 1 / (2 (1 + c))).
       const int n = p.degree, k = specs[i].order;
-      VectorXd g(2 * (n - k) + 1);
-      omnitraj::constraint_polynomial(specs[i], t.x_chebyshev(k), t.y_chebyshev(k), g);
+      const omnitraj::ConstraintPart& part = specs[i].parts.front();  // these problems' constraints have one part each
+      VectorXd g(omnitraj::constraint_length(specs[i], part, n + 1 - k));
+      omnitraj::constraint_polynomial(specs[i], part, t.x_chebyshev(k), t.y_chebyshev(k), g);
       const double exact = distance_form(margin);
       const double tolerance = 1e-13 + 4e-16 * (n + 1) * g.cwiseAbs().sum() / margin.scale / (2.0 * std::max(1e-3, 1.0 + exact));
       CHECK(lowest >= exact - tolerance);

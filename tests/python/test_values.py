@@ -30,12 +30,18 @@ def other_value(cls, name, kind, default):
     if kind == "enum":
         return next(member for member in type(default) if member != default)
     if kind == "obstacles":
-        return [(5.0, 5.0, 0.25), {"x": -3.0, "y": 2.0, "radius": 0.5}]
+        path = ot.Trajectory([4.0, 0.5, 0.0], [4.0, 0.0, 0.1], 2.0)
+        return [(5.0, 5.0, 0.25), {"x": -3.0, "y": 2.0, "radius": 0.5, "vx": 0.1, "growth": 0.05},
+                (9.0, -9.0, 0.5, 0.25, -0.125), ot.Obstacle.following(path, 0.2)]
+    if kind == "walls":
+        return [(-5.0, -5.0, 5.0, -5.0, 0.1), {"x1": 6.0, "y1": 6.0, "x2": 6.0, "y2": 6.0, "clearance": 0.25}]
+    if kind == "bounds":
+        return (-20.0, -20.0, 20.0, 20.0)
     raise AssertionError(f"{cls.__name__}.{name}: no test value for kind {kind!r}")
 
 
 def fields_unlike_defaults(cls, base=None):
-    return {name: other_value(cls, name, kind, default) for name, kind, _, default in cls._fields} | (base or {})
+    return {name: other_value(cls, name, kind, default) for name, kind, _, default, _ in cls._fields} | (base or {})
 
 
 def assert_same(a, b):
@@ -49,8 +55,8 @@ def test_every_field_round_trips(cls):
     values = fields_unlike_defaults(cls)
     made = cls(**values)
     # Each field took its value, unlike the default's.
-    defaults = cls(**{name: values[name] for name, _, required, _ in cls._fields if required})
-    for name, _, required, _ in cls._fields:
+    defaults = cls(**{name: values[name] for name, _, required, *_ in cls._fields if required})
+    for name, _, required, *_ in cls._fields:
         assert required or not np.array_equal(np.asarray(getattr(made, name), dtype=object), np.asarray(getattr(defaults, name), dtype=object)), name
     # Properties: set one by one on the defaults, they make the same object.
     built = copy.copy(defaults)

@@ -65,20 +65,19 @@ LocalSolve global_search(ReducedNlp& nlp, const Options& options, const std::vec
   record(best);
   double best_cost = best.result.success() ? best.result.cost : std::numeric_limits<double>::infinity();
 
-  // The subproblem of a node: the cleared obstacles and the first j crossed ones, solved from the
-  // cheapest path through a point beside each crossed obstacle, on its assigned side.
+  // The subproblem of a node: the cleared items (obstacles and walls) and the first j crossed ones,
+  // solved from the cheapest path through a point beside each crossed item, on its assigned side.
   const auto solve_node = [&](const std::vector<int>& sides) -> std::optional<LocalSolve> {
-    Problem sub = problem;
-    sub.obstacles.clear();
-    for (int i : cleared) sub.obstacles.push_back(problem.obstacles[i]);
+    std::vector<Closest> items;
+    for (int i : cleared) items.push_back(approaches[i]);
     std::vector<Anchor> anchors;
     for (std::size_t k = 0; k < sides.size(); ++k) {
       const Closest& c = approaches[crossed[k]];
-      sub.obstacles.push_back(problem.obstacles[crossed[k]]);
+      items.push_back(c);
       const Eigen::Vector2d normal = left_normal(path, c.tau * problem.tf, problem);
       anchors.emplace_back(c.tau, c.centre - sides[k] * anchor_clearance * c.radius * normal);
     }
-    ReducedNlp sub_nlp(std::move(sub), options.minima_per_constraint);
+    ReducedNlp sub_nlp(with_items(problem, items), options.minima_per_constraint);
     LocalSolve s = solve_local(options, sub_nlp, {sub_nlp.through_points(anchors)}, deadline);
     if (!s.result.success()) return std::nullopt;
     return s;
@@ -111,7 +110,7 @@ LocalSolve global_search(ReducedNlp& nlp, const Options& options, const std::vec
       LocalSolve& s = *solved[i];
       iterations += s.result.iterations;
       if (children[i].size() == crossed.size()) {  // a leaf: every obstacle is in its subproblem
-        // The subproblem lists the obstacles in another order: certify against the problem's.
+        // The subproblem lists the items in another order: certify against the problem's.
         s.result.certificate = certify(problem, s.result.trajectory);
         if (!s.result.certificate.feasible()) s.result.status = Status::uncertified;
         record(s);

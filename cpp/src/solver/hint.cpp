@@ -12,6 +12,10 @@ std::string to_string(HintCode code) {
     case HintCode::motion_exceeds_limits: return "motion_exceeds_limits";
     case HintCode::start_inside_obstacle: return "start_inside_obstacle";
     case HintCode::goal_inside_obstacle: return "goal_inside_obstacle";
+    case HintCode::start_inside_wall: return "start_inside_wall";
+    case HintCode::goal_inside_wall: return "goal_inside_wall";
+    case HintCode::start_out_of_bounds: return "start_out_of_bounds";
+    case HintCode::goal_out_of_bounds: return "goal_out_of_bounds";
     case HintCode::higher_degree_solves: return "higher_degree_solves";
     case HintCode::longer_tf_solves: return "longer_tf_solves";
     case HintCode::iteration_limit: return "iteration_limit";
@@ -30,7 +34,11 @@ bool is_proof(HintCode code) {
     case HintCode::rest_to_rest_exceeds_amax:
     case HintCode::motion_exceeds_limits:
     case HintCode::start_inside_obstacle:
-    case HintCode::goal_inside_obstacle: return true;
+    case HintCode::goal_inside_obstacle:
+    case HintCode::start_inside_wall:
+    case HintCode::goal_inside_wall:
+    case HintCode::start_out_of_bounds:
+    case HintCode::goal_out_of_bounds: return true;
     default: return false;
   }
 }

@@ -49,19 +49,45 @@ std::vector<Hint> infeasibility_proofs(const Problem& p) {
                             " m/s^2 exceeds amax = " + format(amax) + " m/s^2",
                         (*acceleration)->norm()});
   }
-  for (std::size_t i = 0; i < p.obstacles.size(); ++i) {
-    const Obstacle& o = p.obstacles[i];
-    const double radius = o.radius + p.robot_radius;
-    for (const auto& [state, name, code] : {std::tuple{&p.start, "start", HintCode::start_inside_obstacle},
-                                            std::tuple{&p.goal, "goal", HintCode::goal_inside_obstacle}}) {
-      const double depth = radius - std::hypot((*state)(0) - o.x, (*state)(1) - o.y);
+  // The ends where the robot is at t = 0 and t = tf, against every shape at that time.
+  for (const auto& [state, t, name] : {std::tuple{&p.start, 0.0, "start"}, std::tuple{&p.goal, tf, "goal"}}) {
+    const bool start = t == 0.0;
+    const Eigen::Vector2d at = state->head<2>();
+    for (std::size_t i = 0; i < p.obstacles.size(); ++i) {
+      const Obstacle& o = p.obstacles[i];
+      const double radius = o.radius + o.growth * t + p.robot_radius;
+      const double depth = radius - (at - o.centre(t)).norm();
       if (depth > 1e-12 * radius)
-        proofs.push_back({code,
-                          std::string("the ") + name + " position " + vector_text(state->head<2>()) + " lies " +
-                              format(depth) + " m inside obstacle " + std::to_string(i) + " (centre " +
-                              vector_text({o.x, o.y}) + ", radius " + format(o.radius) +
-                              (p.robot_radius > 0.0 ? " plus the robot's " + format(p.robot_radius) : std::string()) + " m)",
+        proofs.push_back({start ? HintCode::start_inside_obstacle : HintCode::goal_inside_obstacle,
+                          std::string("the ") + name + " position " + vector_text(at) + " lies " + format(depth) +
+                              " m inside obstacle " + std::to_string(i) + " (centre " + vector_text(o.centre(t)) +
+                              (o.moves() ? " at t = " + format(t) + " s" : std::string()) + ", radius " + format(radius) +
+                              " m" + (p.robot_radius > 0.0 ? " with the robot's " + format(p.robot_radius) : std::string()) + ")",
                           static_cast<double>(i)});
+    }
+    for (std::size_t i = 0; i < p.walls.size(); ++i) {
+      const Wall& w = p.walls[i];
+      const Eigen::Vector2d a(w.x1, w.y1), d(w.x2 - w.x1, w.y2 - w.y1);
+      const double s = d.squaredNorm() > 0.0 ? std::clamp((at - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+      const double clearance = w.clearance + p.robot_radius, depth = clearance - (at - a - s * d).norm();
+      if (depth > 1e-12 * clearance)
+        proofs.push_back({start ? HintCode::start_inside_wall : HintCode::goal_inside_wall,
+                          std::string("the ") + name + " position " + vector_text(at) + " lies " + format(depth) +
+                              " m within the clearance " + format(clearance) + " m of wall " + std::to_string(i) + " from " +
+                              vector_text(a) + " to " + vector_text(a + d),
+                          static_cast<double>(i)});
+    }
+    if (p.bounds) {
+      const Eigen::Vector4d& b = *p.bounds;
+      const double r = p.robot_radius;
+      const double outside = std::max({b(0) + r - at(0), b(1) + r - at(1), at(0) - (b(2) - r), at(1) - (b(3) - r)});
+      if (outside > 1e-12 * std::max({1.0, b.cwiseAbs().maxCoeff()}))
+        proofs.push_back({start ? HintCode::start_out_of_bounds : HintCode::goal_out_of_bounds,
+                          std::string("the ") + name + " position " + vector_text(at) + " lies " + format(outside) +
+                              " m outside the bounds x in [" + format(b(0) + r) + ", " + format(b(2) - r) + "], y in [" +
+                              format(b(1) + r) + ", " + format(b(3) - r) + "]" +
+                              (r > 0.0 ? " (shrunk by the robot's radius)" : ""),
+                          outside});
     }
   }
 

@@ -9,7 +9,8 @@ namespace omnitraj::detail {
 
 /// Facts of the problem's data that no trajectory of any degree can satisfy at its tf, each a
 /// Hint whose code is a proof (is_proof): a boundary speed above vmax or a given boundary
-/// acceleration above amax; the start or goal inside an obstacle (inflated by the robot's radius);
+/// acceleration above amax; the start or goal inside an obstacle or a wall's clearance (at t = 0
+/// and tf, with the robot's radius) or outside the bounds;
 /// the distance beyond vmax tf; a rest-to-rest move beyond what amax allows in tf; and, along each
 /// of a set of directions, the start state that cannot reach the goal's in tf with |v| <= vmax and
 /// |a| <= amax. Empty where none holds. Costs microseconds: it runs before any solve.

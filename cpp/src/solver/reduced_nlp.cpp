@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 
@@ -112,14 +113,31 @@ ReducedNlp::ReducedNlp(Problem problem, int minima_per_constraint)
   length_scale_ = motion > 0.0 ? motion : largest_radius > 0.0 ? largest_radius : 1.0;
 
   specs_ = constraint_specs(problem_);
+  int largest = 1;
   for (std::size_t j = 0; j < specs_.size(); ++j) {
+    const ConstraintSpec& spec = specs_[j];
     first_slot_.push_back(static_cast<int>(slots_.size()));
     for (int k = 0; k < minima_per_constraint_; ++k) slots_.push_back({static_cast<int>(j), false, 0.0});
     // Position and velocity at the ends are fixed by the boundary conditions; an acceleration is
     // free unless given.
-    if (specs_[j].order >= 2) {
+    if (spec.order >= 2) {
       if (!p.start_acceleration) slots_.push_back({static_cast<int>(j), true, 0.0});
       if (!p.goal_acceleration) slots_.push_back({static_cast<int>(j), true, 1.0});
+    }
+    parts_.emplace_back();
+    const Eigen::Index length = n_ + 1 - spec.order;
+    for (const ConstraintPart& part : spec.parts) {
+      PartCache cache;
+      if (part.lo != 0.0 || part.hi != 1.0) cache.restrict = cheb::restriction(length, part.lo, part.hi);
+      cache.centre_x_sigma = Eigen::VectorXd::Zero(std::max<Eigen::Index>(1, part.centre_x.size() - 1));
+      cache.centre_y_sigma = Eigen::VectorXd::Zero(std::max<Eigen::Index>(1, part.centre_y.size() - 1));
+      cheb::derivative(part.centre_x, cache.centre_x_sigma);
+      cheb::derivative(part.centre_y, cache.centre_y_sigma);
+      cache.degree = static_cast<int>(constraint_length(spec, part, length)) - 1;
+      largest = std::max(largest, cache.degree);
+      if (std::find(minimizer_degree_.begin(), minimizer_degree_.end(), cache.degree) == minimizer_degree_.end())
+        minimizer_degree_.push_back(cache.degree);
+      parts_.back().push_back(std::move(cache));
     }
   }
   const Eigen::Index count = static_cast<Eigen::Index>(slots_.size());
@@ -132,12 +150,20 @@ ReducedNlp::ReducedNlp(Problem problem, int minima_per_constraint)
     x_[k].resize(n_ + 1);
     y_[k].resize(n_ + 1);
   }
-  poly_.resize(2 * n_ + 1);
-  poly_d1_.resize(2 * n_ + 1);
-  poly_d2_.resize(2 * n_ + 1);
-  minimizers_.reserve(3);  // constructed in place: RealSchur's copy reads its unset status
-  for (int k = 0; k <= 2; ++k) minimizers_.emplace_back(2 * (n_ - k));
-  minima_.reserve(2 * n_ + 2);
+  x_part_.resize(n_ + 1);
+  y_part_.resize(n_ + 1);
+  poly_.resize(largest + 1);
+  poly_d1_.resize(largest + 1);
+  poly_d2_.resize(largest + 1);
+  minimizers_.reserve(minimizer_degree_.size());  // constructed in place: RealSchur's copy reads its unset status
+  for (int degree : minimizer_degree_) minimizers_.emplace_back(degree);
+  candidates_.reserve(4 * (largest + 2));
+}
+
+IntervalMinimizer& ReducedNlp::minimizer(int degree) {
+  std::size_t i = 0;
+  while (minimizer_degree_[i] != degree) ++i;
+  return minimizers_[i];
 }
 
 void ReducedNlp::coefficients(const Eigen::Ref<const Eigen::VectorXd>& z, Eigen::Ref<Eigen::VectorXd> x,
@@ -241,40 +267,59 @@ bool ReducedNlp::evaluate(const Eigen::Ref<const Eigen::VectorXd>& z) {
   for (std::size_t j = 0; j < specs_.size(); ++j) {
     const ConstraintSpec& spec = specs_[j];
     const int k = spec.order;
-    const Eigen::Index length = 2 * (n_ - k) + 1;
-    auto g = poly_.head(length);
-    constraint_polynomial(spec, x_[k].head(n_ + 1 - k), y_[k].head(n_ + 1 - k), g);
-    auto g1 = poly_d1_.head(length - 1);
-    cheb::derivative(g, g1);
-    auto g2 = poly_d2_.head(std::max<Eigen::Index>(1, length - 2));
-    cheb::derivative(g1, g2);
-    IntervalMinimizer& minimizer = minimizers_[k];
-    const int count = minimizer.find_critical_points(g);
-    if (count < 0) return false;
-    // Strict local minima, plus the lowest critical point if it is a degenerate minimum below
-    // both ends: that one decides feasibility even where g_tautau vanishes.
-    const double at_ends = std::min(cheb::evaluate(g, 0.0), cheb::evaluate(g, 1.0));
-    minima_.clear();
-    int lowest = -1;
-    double lowest_value = at_ends;
-    for (int i = 0; i < count; ++i) {
-      const double tau = minimizer.critical_point(i);
-      const double value = cheb::evaluate(g, tau);
-      if (cheb::evaluate(g2, tau) > 0.0) minima_.push_back({value, tau});
-      else if (value < lowest_value) { lowest = i; lowest_value = value; }
+    const Eigen::Index length = n_ + 1 - k;
+    // Candidates from every part where it applies: strict local minima, plus the lowest critical
+    // point if it is a degenerate minimum below the ends, which decides feasibility even where
+    // g_tautau vanishes.
+    candidates_.clear();
+    double at_ends = std::numeric_limits<double>::infinity();
+    Candidate lowest{at_ends, 0.0, -1, 0.0};
+    for (std::size_t q = 0; q < spec.parts.size(); ++q) {
+      const ConstraintPart& part = spec.parts[q];
+      const PartCache& cache = parts_[j][q];
+      auto px = x_part_.head(length), py = y_part_.head(length);
+      if (cache.restrict.size() > 0) {
+        px.noalias() = cache.restrict * x_[k].head(length);
+        py.noalias() = cache.restrict * y_[k].head(length);
+      } else {
+        px = x_[k].head(length);
+        py = y_[k].head(length);
+      }
+      auto g = poly_.head(cache.degree + 1);
+      constraint_polynomial(spec, part, px, py, g);
+      auto g1 = poly_d1_.head(std::max(1, cache.degree));
+      cheb::derivative(g, g1);
+      auto g2 = poly_d2_.head(std::max(1, cache.degree - 1));
+      cheb::derivative(g1, g2);
+      IntervalMinimizer& m = minimizer(cache.degree);
+      const int count = m.find_critical_points(g);
+      if (count < 0) return false;
+      const double span = part.hi - part.lo;
+      if (part.lo == 0.0) at_ends = std::min(at_ends, cheb::evaluate(g, 0.0));
+      if (part.hi == 1.0) at_ends = std::min(at_ends, cheb::evaluate(g, 1.0));
+      for (int i = 0; i < count; ++i) {
+        const double sigma = m.critical_point(i), tau = part.lo + span * sigma;
+        if (part.segment_direction.squaredNorm() > 0.0 &&
+            !part.applies(tau, Eigen::Vector2d(cheb::evaluate(x_[0], tau), cheb::evaluate(y_[0], tau))))
+          continue;
+        const Candidate c{cheb::evaluate(g, sigma), tau, static_cast<int>(q), cheb::evaluate(g2, sigma) / (span * span)};
+        if (c.curvature > 0.0) candidates_.push_back(c);
+        else if (c.value < lowest.value) lowest = c;
+      }
     }
-    if (lowest >= 0 && (minima_.empty() || lowest_value < std::min_element(minima_.begin(), minima_.end())->first))
-      minima_.push_back({lowest_value, minimizer.critical_point(lowest)});
-    std::sort(minima_.begin(), minima_.end());
+    if (lowest.part >= 0 && lowest.value < at_ends &&
+        (candidates_.empty() || lowest.value < std::min_element(candidates_.begin(), candidates_.end())->value))
+      candidates_.push_back(lowest);
+    std::sort(candidates_.begin(), candidates_.end());
     int kept = 0;
-    for (std::size_t i = 0; i < minima_.size() && kept < minima_per_constraint_; ++i) {
+    for (std::size_t i = 0; i < candidates_.size() && kept < minima_per_constraint_; ++i) {
       // Two eigenvalues of a near-double root polish to one point: one constraint, not two.
       bool duplicate = false;
-      for (int q = 0; q < kept; ++q) duplicate |= std::abs(minima_[i].second - minima_[q].second) < 1e-9;
+      for (int q = 0; q < kept; ++q) duplicate |= std::abs(candidates_[i].tau - candidates_[q].tau) < 1e-9;
       if (duplicate) continue;
-      minima_[kept] = minima_[i];
-      const double tau = minima_[kept].second;
-      fill_slot(first_slot_[j] + kept, tau, cheb::evaluate(g2, tau) / spec.scale);
+      candidates_[kept] = candidates_[i];
+      const Candidate& c = candidates_[kept];
+      fill_slot(first_slot_[j] + kept, c.tau, c.part, c.curvature / spec.scale);
       ++kept;
     }
     for (int q = kept; q < minima_per_constraint_; ++q) {
@@ -284,41 +329,56 @@ bool ReducedNlp::evaluate(const Eigen::Ref<const Eigen::VectorXd>& z) {
       jacobian_.row(s).setZero();
     }
     const int end = j + 1 < specs_.size() ? first_slot_[j + 1] : num_slots();
-    for (int s = first_slot_[j] + minima_per_constraint_; s < end; ++s) fill_slot(s, slots_[s].end_tau, 0.0);
+    for (int s = first_slot_[j] + minima_per_constraint_; s < end; ++s) fill_slot(s, slots_[s].end_tau, 0, 0.0);
   }
   return values_.allFinite() && jacobian_.allFinite();
 }
 
-void ReducedNlp::fill_slot(int s, double tau, double curvature) {
+void ReducedNlp::fill_slot(int s, double tau, int part_index, double curvature) {
   Slot& slot = slots_[s];
   const ConstraintSpec& spec = specs_[slot.spec];
+  const ConstraintPart& part = spec.parts[part_index];
+  const PartCache& cache = parts_[slot.spec][part_index];
   const int k = spec.order;
-  const double px = cheb::evaluate(x_[k], tau) - spec.centre(0);
-  const double py = cheb::evaluate(y_[k], tau) - spec.centre(1);
-  const double px_tau = cheb::evaluate(x_[k + 1], tau);
-  const double py_tau = cheb::evaluate(y_[k + 1], tau);
-  const double factor = 2.0 * spec.weight / spec.scale;
+  // e = q - c(tau) and its tau-derivative, with c's series in sigma = (tau - lo) / (hi - lo).
+  const double span = part.hi - part.lo, sigma = (tau - part.lo) / span;
+  const Eigen::Vector2d q(cheb::evaluate(x_[k], tau), cheb::evaluate(y_[k], tau));
+  const Eigen::Vector2d e = q - Eigen::Vector2d(cheb::evaluate(part.centre_x, sigma), cheb::evaluate(part.centre_y, sigma));
+  const Eigen::Vector2d e_tau = Eigen::Vector2d(cheb::evaluate(x_[k + 1], tau), cheb::evaluate(y_[k + 1], tau)) -
+                                Eigen::Vector2d(cheb::evaluate(cache.centre_x_sigma, sigma), cheb::evaluate(cache.centre_y_sigma, sigma)) / span;
+  // dg/dq = 2 w S e + l and d g_tau / dq, d g_tau / dq_tau, per axis, scaled by 1 / scale.
+  const Eigen::Vector2d dg = (2.0 * spec.weight * (part.metric * e) + spec.linear) / spec.scale;
+  const Eigen::Vector2d dg_tau = 2.0 * spec.weight * (part.metric * e_tau) / spec.scale;
   for (int j = 0; j < nf_; ++j) {
     const double u = cheb::evaluate(basis_[k].col(j), tau);
     const double u_tau = cheb::evaluate(basis_[k + 1].col(j), tau);
     u_(s, j) = u;
-    grad_g_(s, j) = factor * px * u;
-    grad_g_(s, nf_ + j) = factor * py * u;
-    w_(s, j) = factor * (px_tau * u + px * u_tau);
-    w_(s, nf_ + j) = factor * (py_tau * u + py * u_tau);
+    for (int axis = 0; axis < 2; ++axis) {
+      grad_g_(s, axis * nf_ + j) = dg(axis) * u;
+      w_(s, axis * nf_ + j) = dg_tau(axis) * u + dg(axis) * u_tau;
+    }
   }
-  // The slot is the distance form c = sign (N - rho) / rho of g = sign (N^2 - rho^2): the
-  // clearance (d - r) / r, or (vmax - |v|) / vmax. Same sign and minimizer as g, but nearly
-  // linear in z near the boundary, where g's linearization overshoots by r^2 / d from inside an
-  // obstacle (its gradient vanishes at the centre). c' = 1 / (2 rho N), c'' = -sign / (4 rho N^3).
-  const double sign = spec.weight > 0.0 ? 1.0 : -1.0;
-  const double rho = std::sqrt(spec.scale);
-  const double norm = std::max(std::sqrt(std::abs(spec.weight) * (px * px + py * py)), 1e-8 * rho);
+  slot.part = part_index;
   slot.active = true;
   slot.curvature = curvature;
-  slot.first = rho / (2.0 * norm);
-  slot.second = -sign * std::pow(rho / norm, 3) / 4.0;
-  values_(s) = sign * (norm - rho) / rho;
+  const double g = spec.weight * e.dot(part.metric * e) + spec.linear.dot(q) + cheb::evaluate(part.offset, sigma);
+  if (spec.weight == 0.0) {  // linear in q (a bound): the slot is g / scale itself
+    slot.first = 1.0;
+    slot.second = 0.0;
+    values_(s) = g / spec.scale;
+  } else {
+    // The slot is the distance form c = sign (N - rho) / rho of g = sign (N^2 - rho^2), N^2 =
+    // rho^2 + sign g: the clearance (d - r) / r, or (vmax - |v|) / vmax. Same sign and minimizer
+    // as g, but nearly linear in z near the boundary, where g's linearization overshoots by r^2 / d
+    // from inside an obstacle (its gradient vanishes at the centre). c' = 1 / (2 rho N),
+    // c'' = -sign / (4 rho N^3).
+    const double sign = spec.weight > 0.0 ? 1.0 : -1.0;
+    const double rho = std::sqrt(spec.scale);
+    const double norm = std::max(std::sqrt(std::max(0.0, spec.scale + sign * g)), 1e-8 * rho);
+    slot.first = rho / (2.0 * norm);
+    slot.second = -sign * std::pow(rho / norm, 3) / 4.0;
+    values_(s) = sign * (norm - rho) / rho;
+  }
   jacobian_.row(s) = slot.first * grad_g_.row(s);
 }
 
@@ -330,12 +390,14 @@ void ReducedNlp::add_slot_hessians(const double* multipliers, Eigen::Ref<Eigen::
     // Chain rule through c(g): c' times the Hessian of g / scale, plus c'' (grad g)(grad g)'.
     const double lambda = multipliers[s] * slot.first;
     const auto grad = grad_g_.row(s).transpose();
-    hessian.noalias() += (multipliers[s] * slot.second) * grad * grad.transpose();
-    // g is a quadratic in z at fixed tau: 2 weight u u' on each axis' block.
+    if (slot.second != 0.0) hessian.noalias() += (multipliers[s] * slot.second) * grad * grad.transpose();
+    // g is a quadratic in z at fixed tau: 2 weight S_ab u u' in block (a, b).
     const double a = lambda * 2.0 * spec.weight / spec.scale;
+    const Eigen::Matrix2d& S = spec.parts[slot.part].metric;
     const auto u = u_.row(s).transpose();
-    hessian.topLeftCorner(nf_, nf_).noalias() += a * u * u.transpose();
-    hessian.bottomRightCorner(nf_, nf_).noalias() += a * u * u.transpose();
+    for (int row = 0; row < 2 && a != 0.0; ++row)
+      for (int col = 0; col < 2; ++col)
+        if (S(row, col) != 0.0) hessian.block(row * nf_, col * nf_, nf_, nf_).noalias() += (a * S(row, col)) * u * u.transpose();
     // The minimizer tau*(z) moves with z (g_tau = 0 there): d^2/dz^2 g(tau*(z), z) adds
     // -g_ztau g_ztau' / g_tautau. Skipped where the minimum is degenerate, whose curvature is noise.
     if (!slot.at_end && slot.curvature > 1e-10) {

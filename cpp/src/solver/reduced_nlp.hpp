@@ -85,14 +85,30 @@ class ReducedNlp {
     bool at_end = false;   // a fixed tau (0 or 1) instead of a moving local minimum
     double end_tau = 0.0;
     // Filled by evaluate():
+    int part = 0;          // the part of the spec that applies at the slot's tau
     bool active = false;   // false: padding, the value is a constant 1 with zero gradient
     double curvature = 0;  // g_tautau at the minimum, scaled; <= 0 drops the moving-minimum term
     double first = 0;      // dc/dg times scale, for the chain rule from g / scale to the slot c
     double second = 0;     // d2c/dg2 times scale^2
   };
-  void fill_slot(int s, double tau, double curvature);
+  // What evaluate() needs of a constraint's part beyond ConstraintPart: the restriction of the
+  // trajectory to the part's interval (empty: the whole one) and its centre's derivative.
+  struct PartCache {
+    Eigen::MatrixXd restrict;
+    Eigen::VectorXd centre_x_sigma, centre_y_sigma;  // dc/dsigma
+    int degree = 0;                                   // of its g, the minimizer it takes
+  };
+  // A candidate minimum of a spec: g there, tau, the part, g_tautau.
+  struct Candidate {
+    double value, tau;
+    int part;
+    double curvature;
+    bool operator<(const Candidate& other) const { return value < other.value; }
+  };
+  void fill_slot(int s, double tau, int part, double curvature);
   // Position at tau as offset + (basis' z_x, basis' z_y): basis holds the nf basis functions at tau.
   void position_map(double tau, Eigen::Ref<Eigen::VectorXd> basis, Eigen::Vector2d& offset) const;
+  IntervalMinimizer& minimizer(int degree);
 
   double bubble(double tau) const;
 
@@ -112,6 +128,7 @@ class ReducedNlp {
   mutable Eigen::VectorXd hz_;          // H z, so that cost() does not allocate
 
   std::vector<ConstraintSpec> specs_;
+  std::vector<std::vector<PartCache>> parts_;  // per spec, per part
   std::vector<Slot> slots_;
   std::vector<int> first_slot_;         // per spec
   int minima_per_constraint_ = 1;
@@ -120,11 +137,13 @@ class ReducedNlp {
   Eigen::MatrixXd u_;                   // per slot: d p^(k) / dz_axis at the slot's tau (nf)
   Eigen::MatrixXd grad_g_;              // per slot: d g / dz (2 nf), scaled
   Eigen::MatrixXd w_;                   // per slot: d g_tau / dz (2 nf), scaled
-  // Work space for evaluate(): x and y and their derivatives at the current z; g, g', g''.
-  Eigen::VectorXd x_[4], y_[4];
+  // Work space for evaluate(): x and y and their derivatives at the current z, restricted to a
+  // part's interval; g, g', g''; a minimizer per degree of g; the candidates of one spec.
+  Eigen::VectorXd x_[4], y_[4], x_part_, y_part_;
   Eigen::VectorXd poly_, poly_d1_, poly_d2_;
-  std::vector<IntervalMinimizer> minimizers_;  // one per derivative order 0..2
-  std::vector<std::pair<double, double>> minima_;  // (value, tau) candidates of one spec
+  std::vector<int> minimizer_degree_;
+  std::vector<IntervalMinimizer> minimizers_;
+  std::vector<Candidate> candidates_;
 };
 
 }  // namespace omnitraj::detail

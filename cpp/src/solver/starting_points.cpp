@@ -10,17 +10,38 @@
 namespace omnitraj::detail {
 
 std::vector<Closest> closest_approaches(const Trajectory& path, const Problem& problem) {
-  const int n = path.degree();
-  IntervalMinimizer minimizer(2 * n);
-  Eigen::VectorXd g(2 * n + 1);
   std::vector<Closest> out;
   for (const ConstraintSpec& spec : constraint_specs(problem)) {
-    if (spec.kind != ConstraintKind::obstacle) continue;
-    constraint_polynomial(spec, path.x_chebyshev(), path.y_chebyshev(), g);
-    const Extremum closest = minimizer.minimize(g);
-    out.push_back({closest.tau, std::sqrt(std::max(0.0, closest.value + spec.scale)), spec.centre, std::sqrt(spec.scale)});
+    if (spec.kind != ConstraintKind::obstacle && spec.kind != ConstraintKind::wall) continue;
+    const double tau = constraint_minimum(spec, path).tau, t = tau * problem.tf;
+    const Eigen::Vector2d p = path.position(t);
+    Closest c{spec.kind, spec.index, tau, 0.0, Eigen::Vector2d::Zero(), 0.0};
+    if (spec.kind == ConstraintKind::obstacle) {
+      const Obstacle& o = problem.obstacles[spec.index];
+      c.centre = o.centre(t);
+      c.radius = o.radius + o.growth * t + problem.robot_radius;
+    } else {
+      const Wall& w = problem.walls[spec.index];
+      const Eigen::Vector2d a(w.x1, w.y1), d(w.x2 - w.x1, w.y2 - w.y1);
+      const double s = d.squaredNorm() > 0.0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+      c.centre = a + s * d;
+      c.radius = w.clearance + problem.robot_radius;
+    }
+    c.distance = (p - c.centre).norm();
+    out.push_back(c);
   }
   return out;
+}
+
+Problem with_items(const Problem& problem, const std::vector<Closest>& items) {
+  Problem sub = problem;
+  sub.obstacles.clear();
+  sub.walls.clear();
+  for (const Closest& c : items) {
+    if (c.kind == ConstraintKind::obstacle) sub.obstacles.push_back(problem.obstacles[c.index]);
+    else sub.walls.push_back(problem.walls[c.index]);
+  }
+  return sub;
 }
 
 std::vector<Eigen::VectorXd> starting_points(const ReducedNlp& nlp) {

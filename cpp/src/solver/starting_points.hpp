@@ -2,6 +2,7 @@
 
 #include "reduced_nlp.hpp"
 
+#include <omnitraj/trajectory/constraint.hpp>
 #include <omnitraj/trajectory/problem.hpp>
 #include <omnitraj/trajectory/trajectory.hpp>
 
@@ -15,15 +16,23 @@ namespace omnitraj::detail {
 /// for the path's bend between such points.
 inline constexpr double anchor_clearance = 1.2;
 
-/// An obstacle's closest approach along a path: at tau, at distance from its centre [m].
+/// The closest approach of a path to an obstacle or a wall (an "item"), where its constraint is
+/// least met: at tau, at distance [m] from the nearest point of the item then (an obstacle's centre,
+/// a wall's nearest point), whose radius [m] (the obstacle's or the clearance, the robot's included)
+/// the path must keep.
 struct Closest {
+  ConstraintKind kind;  // obstacle or wall
+  int index;
   double tau, distance;
   Eigen::Vector2d centre;
   double radius;
 };
 
-/// Each obstacle's closest approach along the path, exact, in the order of problem.obstacles.
+/// Every obstacle's, then every wall's closest approach along the path, exact.
 std::vector<Closest> closest_approaches(const Trajectory& path, const Problem& problem);
+
+/// The problem with only the listed obstacles and walls (bounds and limits kept), in that order.
+Problem with_items(const Problem& problem, const std::vector<Closest>& items);
 
 /// Starting points for a solve without a user's guess, least violating first: the unconstrained
 /// optimum, that path pushed out of the obstacles it crosses (if any), and that path bent to

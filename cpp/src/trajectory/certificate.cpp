@@ -51,39 +51,49 @@ double boundary_error(const Problem& p, const Trajectory& t) {
 
 }  // namespace
 
+Extremum constraint_minimum(const ConstraintSpec& spec, const Trajectory& trajectory) {
+  const int n = trajectory.degree(), k = spec.order;
+  const double tf = trajectory.duration();
+  if (k > n) return {spec.value(0.0, Eigen::Vector2d::Zero(), trajectory.position(0.0)), 0.0};  // the derivative vanishes
+  const Eigen::VectorXd dx = trajectory.x_chebyshev(k), dy = trajectory.y_chebyshev(k);
+  // Each part's expanded g only locates the candidates: its coefficients carry rounding of the size
+  // of |p|^2 (a long path past a small obstacle), so each candidate's margin is evaluated from
+  // p(tau) itself, whose rounding is relative to the margin.
+  const auto direct = [&](double tau) {
+    const Eigen::Vector2d q(cheb::evaluate(dx, tau), cheb::evaluate(dy, tau));
+    return spec.value(tau, q, trajectory.position(tau * tf));
+  };
+  Extremum worst{direct(0.0), 0.0};
+  const auto consider = [&](double tau) {
+    if (const double value = direct(tau); value < worst.value) worst = {value, tau};
+  };
+  for (const ConstraintPart& part : spec.parts) {
+    const bool whole = part.lo == 0.0 && part.hi == 1.0;
+    const Eigen::MatrixXd restrict = whole ? Eigen::MatrixXd() : cheb::restriction(dx.size(), part.lo, part.hi);
+    const Eigen::VectorXd px = whole ? dx : Eigen::VectorXd(restrict * dx), py = whole ? dy : Eigen::VectorXd(restrict * dy);
+    Eigen::VectorXd g(constraint_length(spec, part, px.size()));
+    constraint_polynomial(spec, part, px, py, g);
+    IntervalMinimizer minimizer(static_cast<int>(g.size()) - 1);
+    const int count = minimizer.find_critical_points(g);
+    if (count < 0) return {std::numeric_limits<double>::quiet_NaN(), 0.0};  // no extremum known: no proof
+    consider(part.lo);
+    consider(part.hi);
+    for (int i = 0; i < count; ++i) {
+      const double tau = part.lo + (part.hi - part.lo) * minimizer.critical_point(i);
+      if (part.applies(tau, trajectory.position(tau * tf))) consider(tau);
+    }
+  }
+  return worst;
+}
+
 Certificate certify(const Problem& problem, const Trajectory& trajectory) {
   Certificate certificate;
   certificate.boundary_error = boundary_error(problem, trajectory);
-  const int n = trajectory.degree();
-  IntervalMinimizer minimizer(2 * n);
-  Eigen::VectorXd g(2 * n + 1);
   // The limits are judged on the trajectory's own duration, which is what its speeds follow from.
   Problem judged = problem;
   judged.tf = trajectory.duration();
   for (const ConstraintSpec& spec : constraint_specs(judged)) {
-    const int k = spec.order;
-    if (k > n) {  // the derivative vanishes: the constraint is the constant offset
-      certificate.constraints.push_back({spec.name(), spec.kind, spec.index, spec.offset, spec.scale, 0.0});
-      continue;
-    }
-    auto gk = g.head(2 * (n - k) + 1);
-    constraint_polynomial(spec, trajectory.x_chebyshev(k), trajectory.y_chebyshev(k), gk);
-    // The expanded g only locates the candidates: its coefficients carry rounding of the size of
-    // |p|^2 (a long path past a small obstacle), so each candidate's margin is evaluated from
-    // p(tau) itself, weight |p^(k)(tau) - c|^2 + offset, whose rounding is relative to the margin.
-    const auto direct = [&](double tau) {
-      const Eigen::Vector2d d(cheb::evaluate(trajectory.x_chebyshev(k), tau) - spec.centre(0),
-                              cheb::evaluate(trajectory.y_chebyshev(k), tau) - spec.centre(1));
-      return spec.weight * d.squaredNorm() + spec.offset;
-    };
-    Extremum worst{direct(0.0), 0.0};
-    if (const double at_one = direct(1.0); at_one < worst.value) worst = {at_one, 1.0};
-    const int count = minimizer.find_critical_points(gk);
-    if (count < 0) worst = {std::numeric_limits<double>::quiet_NaN(), 0.0};  // no extremum known: no proof
-    for (int i = 0; i < count; ++i) {
-      const double tau = minimizer.critical_point(i);
-      if (const double value = direct(tau); value < worst.value) worst = {value, tau};
-    }
+    const Extremum worst = constraint_minimum(spec, trajectory);
     certificate.constraints.push_back(
         {spec.name(), spec.kind, spec.index, worst.value, spec.scale, worst.tau * trajectory.duration()});
   }
@@ -92,15 +102,11 @@ Certificate certify(const Problem& problem, const Trajectory& trajectory) {
 
 double peak_norm(const Trajectory& trajectory, int k) {
   if (k < 0) throw InvalidInput("k", "must be >= 0 (the order of the derivative)");
-  const int n = trajectory.degree();
-  if (k > n) return 0.0;
-  ConstraintSpec spec;
-  spec.order = k;
-  spec.weight = -std::pow(trajectory.duration(), -2 * k);
-  Eigen::VectorXd g(2 * (n - k) + 1);
-  constraint_polynomial(spec, trajectory.x_chebyshev(k), trajectory.y_chebyshev(k), g);
-  IntervalMinimizer minimizer(2 * (n - k));
-  const double peak_squared = -minimizer.minimize(g).value;
+  if (k > trajectory.degree()) return 0.0;
+  // max |p^(k)|^2 = -min of g = -tf^-2k |d^k p / dtau^k|^2.
+  ConstraintSpec spec{ConstraintKind::velocity, -1, k, -std::pow(trajectory.duration(), -2 * k), Eigen::Vector2d::Zero(), 1.0,
+                      {ConstraintPart{}}};
+  const double peak_squared = -constraint_minimum(spec, trajectory).value;
   return std::isnan(peak_squared) ? peak_squared : std::sqrt(std::max(0.0, peak_squared));
 }
 

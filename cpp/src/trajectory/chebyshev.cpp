@@ -86,6 +86,18 @@ Eigen::VectorXd interpolate(const Eigen::VectorXd& values) {
   return c;
 }
 
+Eigen::MatrixXd restriction(Eigen::Index size, double lo, double hi) {
+  const Eigen::VectorXd sigma = nodes(static_cast<int>(size) - 1);
+  Eigen::MatrixXd out(size, size);
+  Eigen::VectorXd values(size);
+  for (Eigen::Index j = 0; j < size; ++j) {
+    const Eigen::VectorXd unit = Eigen::VectorXd::Unit(size, j);
+    for (Eigen::Index i = 0; i < size; ++i) values(i) = evaluate(unit, lo + (hi - lo) * sigma(i));
+    out.col(j) = interpolate(values);
+  }
+  return out;
+}
+
 Eigen::VectorXd to_monomial(const Eigen::VectorXd& chebyshev) {
   const Eigen::Index n = chebyshev.size();
   Eigen::VectorXd out = Eigen::VectorXd::Zero(std::max<Eigen::Index>(n, 1));

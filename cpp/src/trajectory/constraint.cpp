@@ -1,63 +1,199 @@
-#include <omnitraj/trajectory/constraint.hpp>
 #include <omnitraj/trajectory/chebyshev.hpp>
+#include <omnitraj/trajectory/constraint.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 
 namespace omnitraj {
+namespace {
+
+constexpr double infinity = std::numeric_limits<double>::infinity();
+
+// The Chebyshev series in sigma of a + b sigma.
+Eigen::VectorXd line(double a, double b) { return (Eigen::VectorXd(2) << a + 0.5 * b, 0.5 * b).finished(); }
+
+// -(a + b sigma)^2 in sigma: a circle's offset for a radius that grows linearly.
+Eigen::VectorXd minus_square(double a, double b) {
+  Eigen::VectorXd monomial(3);
+  monomial << -a * a, -2.0 * a * b, -b * b;
+  return cheb::from_monomial(monomial);
+}
+
+// A circle part on [lo, hi] of tau for an obstacle of radius r0 + growth t (the robot's included).
+ConstraintPart circle(const Obstacle& o, double r0, double tf, double lo, double hi) {
+  ConstraintPart part;
+  part.lo = lo;
+  part.hi = hi;
+  const double t0 = lo * tf, span = (hi - lo) * tf;  // t = t0 + span sigma
+  part.offset = minus_square(r0 + o.growth * t0, o.growth * span);
+  if (!o.path) {
+    part.centre_x = line(o.x + o.vx * t0, o.vx * span);
+    part.centre_y = line(o.y + o.vy * t0, o.vy * span);
+    return part;
+  }
+  const Trajectory& path = *o.path;
+  if (t0 >= path.duration()) {  // past the path's end: its end state at its end velocity
+    const Eigen::Vector2d p = path.position(path.duration()), v = path.velocity(path.duration());
+    part.centre_x = line(p(0) + v(0) * (t0 - path.duration()), v(0) * span);
+    part.centre_y = line(p(1) + v(1) * (t0 - path.duration()), v(1) * span);
+    return part;
+  }
+  // Within the path's duration its position is a polynomial of its degree: interpolation at that
+  // many Chebyshev points of [lo, hi] is exact.
+  const Eigen::VectorXd sigma = cheb::nodes(path.degree());
+  Eigen::VectorXd x(sigma.size()), y(sigma.size());
+  for (Eigen::Index j = 0; j < sigma.size(); ++j) {
+    const Eigen::Vector2d p = path.position(t0 + span * sigma(j));
+    x(j) = p(0);
+    y(j) = p(1);
+  }
+  part.centre_x = cheb::interpolate(x);
+  part.centre_y = cheb::interpolate(y);
+  return part;
+}
+
+// Adds scale * u v into out over the product T_i T_j = (T_{i+j} + T_{|i-j|}) / 2, where u(i) and
+// v(j) are computed on the fly: the difference of two series is never stored.
+template <class U, class V>
+void add_product(Eigen::Index length, const U& u, const V& v, double scale, Eigen::Ref<Eigen::VectorXd> out) {
+  for (Eigen::Index i = 0; i < length; ++i) {
+    const double ui = 0.5 * scale * u(i);
+    if (ui == 0.0) continue;
+    for (Eigen::Index j = 0; j < length; ++j) {
+      out(i + j) += ui * v(j);
+      out(std::abs(i - j)) += ui * v(j);
+    }
+  }
+}
+
+double at(const Eigen::Ref<const Eigen::VectorXd>& c, Eigen::Index i) { return i < c.size() ? c(i) : 0.0; }
+
+}  // namespace
+
+bool ConstraintPart::applies(double tau, const Eigen::Vector2d& position) const {
+  if (tau < lo || tau > hi) return false;
+  const double length2 = segment_direction.squaredNorm();
+  if (length2 == 0.0) return true;
+  const double s = (position - segment_start).dot(segment_direction) / length2;
+  return s >= s_low && s <= s_high;
+}
 
 std::string ConstraintSpec::name() const {
+  static const char* const sides[] = {"xmin", "ymin", "xmax", "ymax"};
   switch (kind) {
     case ConstraintKind::obstacle: return "obstacle " + std::to_string(index);
     case ConstraintKind::velocity: return "velocity";
     case ConstraintKind::acceleration: return "acceleration";
+    case ConstraintKind::wall: return "wall " + std::to_string(index);
+    case ConstraintKind::bound: return std::string("bound ") + sides[index];
   }
   return "?";
+}
+
+double ConstraintSpec::value(double tau, const Eigen::Vector2d& q, const Eigen::Vector2d& position) const {
+  const ConstraintPart* part = &parts.front();
+  for (const ConstraintPart& p : parts)
+    if (p.applies(tau, position)) {
+      part = &p;
+      break;
+    }
+  const double sigma = part->hi > part->lo ? (tau - part->lo) / (part->hi - part->lo) : 0.0;
+  const Eigen::Vector2d e = q - Eigen::Vector2d(cheb::evaluate(part->centre_x, sigma), cheb::evaluate(part->centre_y, sigma));
+  return weight * e.dot(part->metric * e) + linear.dot(q) + cheb::evaluate(part->offset, sigma);
 }
 
 std::vector<ConstraintSpec> constraint_specs(const Problem& p) {
   std::vector<ConstraintSpec> specs;
   for (std::size_t i = 0; i < p.obstacles.size(); ++i) {
     const Obstacle& o = p.obstacles[i];
-    const double r = o.radius + p.robot_radius;
-    const double r2 = r * r;
-    specs.push_back({ConstraintKind::obstacle, static_cast<int>(i), 0, 1.0, {o.x, o.y}, -r2, r2});
+    const double r0 = o.radius + p.robot_radius;
+    ConstraintSpec spec{ConstraintKind::obstacle, static_cast<int>(i), 0, 1.0, Eigen::Vector2d::Zero(), r0 * r0, {}};
+    // A followed path that ends within tf: its polynomial up to its end, then its continuation.
+    const double end = o.path ? o.path->duration() / p.tf : 1.0;
+    if (end < 1.0) {
+      spec.parts = {circle(o, r0, p.tf, 0.0, end), circle(o, r0, p.tf, end, 1.0)};
+    } else {
+      spec.parts = {circle(o, r0, p.tf, 0.0, 1.0)};
+    }
+    specs.push_back(std::move(spec));
+  }
+  for (std::size_t i = 0; i < p.walls.size(); ++i) {
+    const Wall& w = p.walls[i];
+    const double c = w.clearance + p.robot_radius;
+    const Eigen::Vector2d a(w.x1, w.y1), d(w.x2 - w.x1, w.y2 - w.y1);
+    ConstraintSpec spec{ConstraintKind::wall, static_cast<int>(i), 0, 1.0, Eigen::Vector2d::Zero(), c * c, {}};
+    const auto end_circle = [&](const Eigen::Vector2d& centre, double s_low, double s_high) {
+      ConstraintPart part;
+      part.centre_x(0) = centre(0);
+      part.centre_y(0) = centre(1);
+      part.offset(0) = -c * c;
+      part.segment_start = a;
+      part.segment_direction = d;
+      part.s_low = s_low;
+      part.s_high = s_high;
+      return part;
+    };
+    if (d.squaredNorm() == 0.0) {
+      spec.parts = {end_circle(a, -infinity, infinity)};
+    } else {
+      ConstraintPart band = end_circle(a, 0.0, 1.0);
+      const Eigen::Vector2d normal = Eigen::Vector2d(-d(1), d(0)).normalized();
+      band.metric = normal * normal.transpose();
+      spec.parts = {band, end_circle(a, -infinity, 0.0), end_circle(a + d, 1.0, infinity)};
+    }
+    specs.push_back(std::move(spec));
+  }
+  if (p.bounds) {
+    const Eigen::Vector4d& b = *p.bounds;
+    const double size = std::max(b(2) - b(0), b(3) - b(1));
+    for (int side = 0; side < 4; ++side) {
+      const int axis = side % 2;
+      const double sign = side < 2 ? 1.0 : -1.0;  // x - (xmin + r) >= 0, (xmax - r) - x >= 0
+      ConstraintSpec spec{ConstraintKind::bound, side, 0, 0.0, sign * Eigen::Vector2d::Unit(axis), size, {ConstraintPart{}}};
+      spec.parts[0].metric.setZero();
+      spec.parts[0].offset(0) = side < 2 ? -(b(side) + p.robot_radius) : b(side) - p.robot_radius;
+      specs.push_back(std::move(spec));
+    }
   }
   if (p.vmax != no_limit) {
     const double v2 = p.vmax * p.vmax;
-    specs.push_back({ConstraintKind::velocity, -1, 1, -std::pow(p.tf, -2), Eigen::Vector2d::Zero(), v2, v2});
+    ConstraintSpec spec{ConstraintKind::velocity, -1, 1, -std::pow(p.tf, -2), Eigen::Vector2d::Zero(), v2, {ConstraintPart{}}};
+    spec.parts[0].offset(0) = v2;
+    specs.push_back(std::move(spec));
   }
   if (p.amax != no_limit) {
     const double a2 = p.amax * p.amax;
-    specs.push_back({ConstraintKind::acceleration, -1, 2, -std::pow(p.tf, -4), Eigen::Vector2d::Zero(), a2, a2});
+    ConstraintSpec spec{ConstraintKind::acceleration, -1, 2, -std::pow(p.tf, -4), Eigen::Vector2d::Zero(), a2, {ConstraintPart{}}};
+    spec.parts[0].offset(0) = a2;
+    specs.push_back(std::move(spec));
   }
   return specs;
 }
 
-namespace {
-
-// Adds scale * (p - c)^2 with c taken from p's constant coefficient before squaring: expanding
-// |p|^2 - 2 c.p + |c|^2 instead cancels like eps |c|^2 / r^2 far from the origin. T_i T_j =
-// (T_{i+j} + T_{|i-j|}) / 2, as in cheb::multiply_add, which would need a shifted copy of p.
-void add_square(const Eigen::Ref<const Eigen::VectorXd>& p, double c, double scale, Eigen::Ref<Eigen::VectorXd> out) {
-  for (Eigen::Index i = 0; i < p.size(); ++i) {
-    const double pi = 0.5 * scale * (i == 0 ? p(0) - c : p(i));
-    for (Eigen::Index j = 0; j < p.size(); ++j) {
-      const double pj = j == 0 ? p(0) - c : p(j);
-      out(i + j) += pi * pj;
-      out(std::abs(i - j)) += pi * pj;
-    }
-  }
+Eigen::Index constraint_length(const ConstraintSpec& spec, const ConstraintPart& part, Eigen::Index length) {
+  if (spec.weight == 0.0) return std::max(length, part.offset.size());
+  const Eigen::Index terms = std::max({length, part.centre_x.size(), part.centre_y.size()});
+  return std::max(2 * terms - 1, part.offset.size());
 }
 
-}  // namespace
-
-void constraint_polynomial(const ConstraintSpec& spec, const Eigen::Ref<const Eigen::VectorXd>& dx,
+void constraint_polynomial(const ConstraintSpec& spec, const ConstraintPart& part, const Eigen::Ref<const Eigen::VectorXd>& dx,
                            const Eigen::Ref<const Eigen::VectorXd>& dy, Eigen::Ref<Eigen::VectorXd> out) {
   out.setZero();
-  add_square(dx, spec.centre(0), spec.weight, out);
-  add_square(dy, spec.centre(1), spec.weight, out);
-  out(0) += spec.offset;
+  if (spec.weight != 0.0) {
+    // The centre is subtracted coefficient by coefficient before squaring: expanding |q|^2 - 2 c.q
+    // + |c|^2 instead cancels like eps |c|^2 / r^2 far from the origin.
+    const Eigen::Index terms = std::max({dx.size(), part.centre_x.size(), part.centre_y.size()});
+    const auto ex = [&](Eigen::Index i) { return at(dx, i) - at(part.centre_x, i); };
+    const auto ey = [&](Eigen::Index i) { return at(dy, i) - at(part.centre_y, i); };
+    const Eigen::Matrix2d& S = part.metric;
+    if (S(0, 0) != 0.0) add_product(terms, ex, ex, spec.weight * S(0, 0), out);
+    if (S(1, 1) != 0.0) add_product(terms, ey, ey, spec.weight * S(1, 1), out);
+    if (S(0, 1) != 0.0) add_product(terms, ex, ey, 2.0 * spec.weight * S(0, 1), out);
+  }
+  for (Eigen::Index i = 0; i < dx.size(); ++i) out(i) += spec.linear(0) * dx(i) + spec.linear(1) * dy(i);
+  out.head(part.offset.size()) += part.offset;
 }
 
 }  // namespace omnitraj

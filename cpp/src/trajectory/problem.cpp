@@ -53,6 +53,20 @@ void require_symmetric(const Eigen::Matrix<double, N, N>& m, const std::string& 
 
 }  // namespace
 
+Obstacle Obstacle::following(const Trajectory& path, double radius) {
+  Obstacle o;
+  const Eigen::Vector2d start = path.position(0.0);
+  o.x = start(0);
+  o.y = start(1);
+  o.radius = radius;
+  o.path = std::make_shared<const Trajectory>(path);
+  return o;
+}
+
+Eigen::Vector2d Obstacle::centre(double t) const {
+  return path ? path->position(t) : Eigen::Vector2d(x + vx * t, y + vy * t);
+}
+
 void validate(const Problem& p) {
   require_state(p.start, "start");
   require_state(p.goal, "goal");
@@ -88,6 +102,35 @@ void validate(const Problem& p) {
       throw InvalidInput(field, "centre exceeds " + max_text + " m in magnitude");
     if (!(o.radius >= Problem::min_magnitude && o.radius <= Problem::max_magnitude))
       throw InvalidInput(field + ".radius", range_reason(Problem::min_magnitude, Problem::max_magnitude, "m", o.radius));
+    for (const auto& [value, name] : {std::pair{o.vx, ".vx"}, std::pair{o.vy, ".vy"}})
+      if (!(std::abs(value) <= Problem::max_magnitude))
+        throw InvalidInput(field + name, "must be finite and at most " + max_text + " m/s in magnitude (got " +
+                                             detail::format(value) + ")");
+    if (!(o.growth >= 0.0 && o.growth <= Problem::max_magnitude))
+      throw InvalidInput(field + ".growth", range_reason(0.0, Problem::max_magnitude, "m/s", o.growth));
+    if (o.path && o.path->degree() > Problem::max_degree)
+      throw InvalidInput(field + ".path", "degree " + std::to_string(o.path->degree()) + " exceeds " +
+                                              std::to_string(Problem::max_degree) + ", the largest the constraints take");
+  }
+  for (std::size_t i = 0; i < p.walls.size(); ++i) {
+    const Wall& w = p.walls[i];
+    const std::string field = "walls[" + std::to_string(i) + "]";
+    for (const double v : {w.x1, w.y1, w.x2, w.y2})
+      if (!(std::abs(v) <= Problem::max_magnitude))
+        throw InvalidInput(field, "end points must be finite and at most " + max_text + " m in magnitude");
+    if (!(w.clearance >= 0.0 && w.clearance <= Problem::max_magnitude))
+      throw InvalidInput(field + ".clearance", range_reason(0.0, Problem::max_magnitude, "m", w.clearance));
+    if (w.clearance + p.robot_radius < Problem::min_magnitude)
+      throw InvalidInput(field + ".clearance", "must be > 0 where robot_radius is 0: with none, nothing keeps a path "
+                                               "from crossing the wall");
+  }
+  if (p.bounds) {
+    const Eigen::Vector4d& b = *p.bounds;
+    if (!(b.cwiseAbs().maxCoeff() <= Problem::max_magnitude))
+      throw InvalidInput("bounds", "must be finite and at most " + max_text + " m in magnitude");
+    if (!(b(0) + 2.0 * p.robot_radius < b(2)) || !(b(1) + 2.0 * p.robot_radius < b(3)))
+      throw InvalidInput("bounds", "must be (xmin, ymin, xmax, ymax) with xmin < xmax and ymin < ymax, wider than the "
+                                   "robot (robot_radius " + detail::format(p.robot_radius) + " m on each side)");
   }
 }
 

@@ -14,8 +14,12 @@ enum class HintCode {
   endpoint_acceleration_exceeds_amax,  ///< proof: a given boundary acceleration exceeds amax (value: it [m/s^2])
   rest_to_rest_exceeds_amax,           ///< proof: a rest-to-rest move needs more than amax in tf (value: the least tf [s])
   motion_exceeds_limits,               ///< proof: along some direction vmax and amax cannot bring the start state to the goal's in tf
-  start_inside_obstacle,               ///< proof: the start lies inside an obstacle (value: its index)
-  goal_inside_obstacle,                ///< proof: the goal lies inside an obstacle (value: its index)
+  start_inside_obstacle,               ///< proof: the start lies inside an obstacle at t = 0 (value: its index)
+  goal_inside_obstacle,                ///< proof: the goal lies inside an obstacle at t = tf (value: its index)
+  start_inside_wall,                   ///< proof: the start lies within a wall's clearance (value: its index)
+  goal_inside_wall,                    ///< proof: the goal lies within a wall's clearance (value: its index)
+  start_out_of_bounds,                 ///< proof: the start lies outside the bounds (value: how far [m])
+  goal_out_of_bounds,                  ///< proof: the goal lies outside the bounds (value: how far [m])
   higher_degree_solves,                ///< a probe at a higher degree solves (value: the degree)
   longer_tf_solves,                    ///< a probe with a longer tf solves (value: the smallest tf found [s])
   iteration_limit,                     ///< Options::max_iterations stopped a local solve

@@ -14,7 +14,7 @@ namespace omnitraj {
 struct LocalOptimum {
   double cost = 0.0;
   Trajectory trajectory;
-  /// Per obstacle: +1 if it lies to the left of the motion at the closest approach, -1 if to the right.
+  /// Per obstacle, then per wall: +1 if it lies to the left of the motion at the closest approach, -1 if to the right.
   std::vector<int> sides;
 };
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <omnitraj/trajectory/constraint.hpp>
+#include <omnitraj/trajectory/extrema.hpp>
 #include <omnitraj/trajectory/problem.hpp>
 #include <omnitraj/trajectory/trajectory.hpp>
 
@@ -15,13 +16,15 @@ inline constexpr double feasibility_tolerance = 1e-9;
 
 /// The worst value of one constraint over the whole interval [0, tf], from its exact extrema.
 struct ConstraintMargin {
-  std::string name;                                   ///< "obstacle 0", "velocity" or "acceleration"
+  std::string name;                                   ///< "obstacle 0", "wall 1", "bound xmin", "velocity", ...
   ConstraintKind kind = ConstraintKind::obstacle;
-  int index = -1;                                     ///< the obstacle's index; -1 for a limit
-  /// min over t of d^2 - r^2 [m^2] (eq. 11), vmax^2 - |v|^2 [m^2/s^2] (eq. 6) or amax^2 - |a|^2 [m^2/s^4] (eq. 7);
-  /// NaN where the extrema cannot be computed (a trajectory too large for double precision).
+  int index = -1;                                     ///< the obstacle's, wall's or bound side's index; -1 for a limit
+  /// min over t of d^2 - r^2 [m^2] (eq. 11; d to a wall's segment, r its clearance), vmax^2 - |v|^2
+  /// [m^2/s^2] (eq. 6), amax^2 - |a|^2 [m^2/s^4] (eq. 7) or the distance inside a bound [m]; the
+  /// radii and clearances include the robot's. NaN where the extrema cannot be computed (a
+  /// trajectory too large for double precision).
   double margin = 0.0;
-  double scale = 1.0;                                 ///< r^2, vmax^2 or amax^2, the margin's unit of judgement
+  double scale = 1.0;                                 ///< r^2, vmax^2, amax^2 or the bounds' size [m]: the margin's unit of judgement
   double time = 0.0;                                  ///< where the minimum is taken [s]
   /// margin / scale: >= 0 where the constraint holds.
   double relative_margin() const { return margin / scale; }
@@ -44,6 +47,11 @@ struct Certificate {
 /// The certificate of a trajectory for a problem: exact minima over [0, tf] of every constraint
 /// polynomial, from the real roots of its derivative (IntervalMinimizer).
 Certificate certify(const Problem& problem, const Trajectory& trajectory);
+
+/// The exact minimum of one constraint's g over tau in [0, 1] for a trajectory (its candidates:
+/// each part's critical points where the part applies, and the parts' ends): value NaN where the
+/// extrema cannot be computed.
+Extremum constraint_minimum(const ConstraintSpec& spec, const Trajectory& trajectory);
 
 /// The size the boundary error is relative to: the largest of the positions, velocity * tf,
 /// acceleration * tf^2 and the start-goal distance [m], at least 1e-300 so that a motionless

@@ -30,6 +30,10 @@ Eigen::VectorXd nodes(int degree);
 /// of a polynomial of degree <= n, a near-best approximation otherwise; well conditioned at any degree.
 Eigen::VectorXd interpolate(const Eigen::VectorXd& values_at_nodes);
 
+/// The matrix taking a series of `size` values on [0, 1] to the series, in sigma, of its restriction
+/// to [lo, hi], tau = lo + (hi - lo) sigma (exact: a polynomial stays one of its degree).
+Eigen::MatrixXd restriction(Eigen::Index size, double lo, double hi);
+
 /// The coefficients in ascending powers of tau of a Chebyshev series (ill-conditioned at high
 /// degree, as the monomial form itself is: for reporting, not for computing).
 Eigen::VectorXd to_monomial(const Eigen::VectorXd& chebyshev);

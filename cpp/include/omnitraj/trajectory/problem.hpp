@@ -1,8 +1,11 @@
 #pragma once
 
+#include <omnitraj/trajectory/trajectory.hpp>
+
 #include <Eigen/Core>
 
 #include <limits>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -11,11 +14,35 @@ namespace omnitraj {
 /// A limit that is not imposed.
 inline constexpr double no_limit = std::numeric_limits<double>::infinity();
 
-/// A circular obstacle: centre (x, y) [m] and radius [m] (paper Assumption 3, eq. 11).
+/// A circular obstacle (paper Assumption 3, eq. 11, with S_i(X, t) time-varying as eq. 5 allows):
+/// at time t its centre is (x + vx t, y + vy t) [m] and its radius radius + growth t [m], or, for
+/// one that follows a path, its centre is path->position(t) (past the path's duration, its end
+/// state continued at its end velocity: Trajectory::position).
 struct Obstacle {
   double x = 0.0;
   double y = 0.0;
   double radius = 0.0;
+  /// Centre velocity [m/s].
+  double vx = 0.0;
+  double vy = 0.0;
+  /// How fast the radius grows [m/s], >= 0: an uncertain prediction widens.
+  double growth = 0.0;
+  /// The centre's path, for an obstacle that follows one (another robot's plan); null otherwise.
+  std::shared_ptr<const Trajectory> path;
+
+  /// An obstacle of a radius [m] whose centre follows a trajectory (x, y: its start).
+  static Obstacle following(const Trajectory& path, double radius);
+  /// Whether the centre or the radius change with time.
+  bool moves() const { return path || vx != 0.0 || vy != 0.0 || growth != 0.0; }
+  /// The centre at time t [s] -> [m].
+  Eigen::Vector2d centre(double t) const;
+};
+
+/// A line segment from (x1, y1) to (x2, y2) [m] that the robot's centre keeps `clearance` [m] away
+/// from (plus the robot's radius); a zero-length wall is a circle of radius clearance.
+struct Wall {
+  double x1 = 0.0, y1 = 0.0, x2 = 0.0, y2 = 0.0;
+  double clearance = 0.0;
 };
 
 /// The optimal control problem of the paper (eqs. 2-7), to be solved over polynomials of a degree.
@@ -26,8 +53,13 @@ struct Problem {
   Eigen::Vector4d goal = Eigen::Vector4d::Zero();
   /// Duration tf [s].
   double tf = 1.0;
-  /// Circles to stay out of at every t in [0, tf] (eq. 11).
+  /// Circles to stay out of at every t in [0, tf] (eq. 11), static or moving.
   std::vector<Obstacle> obstacles;
+  /// Segments to keep clear of at every t in [0, tf]: a room's or a corridor's walls.
+  std::vector<Wall> walls;
+  /// The rectangle (xmin, ymin, xmax, ymax) [m] the robot's centre stays in at every t (shrunk by
+  /// the robot's radius); none: no bounds.
+  std::optional<Eigen::Vector4d> bounds;
   /// Speed limit |v| <= vmax [m/s] (eq. 6); no_limit to leave it out.
   double vmax = no_limit;
   /// Acceleration limit |a| <= amax [m/s^2] (eq. 7); no_limit to leave it out.
@@ -40,7 +72,7 @@ struct Problem {
   Eigen::Matrix2d R = Eigen::Matrix2d::Identity();
   /// Polynomial degree n of x(t) and y(t) (eqs. 12-13), min_degree() <= n <= max_degree.
   int degree = 4;
-  /// The robot's radius [m], >= 0: every obstacle counts as its radius plus this one.
+  /// The robot's radius [m], >= 0: obstacles grow by it, walls' clearances too, bounds shrink by it.
   double robot_radius = 0.0;
   /// Acceleration (ax, ay) at t = 0 [m/s^2]; none (the default): free, as in the paper. Given, it is
   /// met exactly, which takes one more coefficient per axis.
