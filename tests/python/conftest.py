@@ -23,18 +23,58 @@ def problem_like(problem, **changes):
     return ot.Problem(**fields)
 
 
+def centre_of(obstacle, t):
+    """An obstacle's centre at times t, from its own fields: (x + vx t, y + vy t), or its path's
+    polynomial (numpy, from the coefficients) and past the path's duration its end state moving on."""
+    t = np.asarray(t, dtype=float)
+    if obstacle.path is None:
+        return obstacle.x + obstacle.vx * t, obstacle.y + obstacle.vy * t
+    path, end = obstacle.path, obstacle.path.duration
+    inside = np.minimum(t, end)
+    beyond = np.maximum(t - end, 0.0)
+    return tuple(
+        derivative(c, inside) + beyond * derivative(c, end, 1) for c in (path.x_coeffs, path.y_coeffs)
+    )
+
+
+def segment_distance(px, py, wall):
+    """Distance from points (px, py) to a wall's segment [m]."""
+    ax, ay, dx, dy = wall.x1, wall.y1, wall.x2 - wall.x1, wall.y2 - wall.y1
+    length2 = dx * dx + dy * dy
+    s = np.clip(((px - ax) * dx + (py - ay) * dy) / length2, 0.0, 1.0) if length2 > 0 else 0.0
+    return np.hypot(px - ax - s * dx, py - ay - s * dy)
+
+
 def relative_constraints(problem, x, y):
     """name (as in the certificate) -> f(t), the relative margin of that constraint at t.
 
-    f = (d^2 - r^2) / r^2 for an obstacle, (vmax^2 - |v|^2) / vmax^2 and (amax^2 - |a|^2) / amax^2
-    for the limits that are set; >= 0 where the constraint holds.
+    f = (d^2 - r^2) / r0^2 for an obstacle (d from its centre at t, r its radius at t and r0 at 0,
+    the robot's radius included), (d^2 - c^2) / c^2 for a wall (d to its segment, c its clearance
+    plus the robot's radius), the distance inside a bound over the bounds' larger side, and
+    (vmax^2 - |v|^2) / vmax^2 and (amax^2 - |a|^2) / amax^2 for the limits that are set; >= 0
+    where the constraint holds.
     """
     funcs = {}
+    grown = problem.robot_radius
     for i, o in enumerate(problem.obstacles):
-        r2 = (o.radius + problem.robot_radius) ** 2
-        funcs[f"obstacle {i}"] = lambda t, o=o, r2=r2: (
-            ((derivative(x, t) - o.x) ** 2 + (derivative(y, t) - o.y) ** 2 - r2) / r2
-        )
+        r0 = o.radius + grown
+
+        def obstacle(t, o=o, r0=r0):
+            cx, cy = centre_of(o, t)
+            return ((derivative(x, t) - cx) ** 2 + (derivative(y, t) - cy) ** 2 - (r0 + o.growth * t) ** 2) / r0**2
+
+        funcs[f"obstacle {i}"] = obstacle
+    for i, w in enumerate(problem.walls):
+        c = w.clearance + grown
+        funcs[f"wall {i}"] = lambda t, w=w, c=c: (segment_distance(derivative(x, t), derivative(y, t), w) ** 2 - c**2) / c**2
+    if problem.bounds is not None:
+        xmin, ymin, xmax, ymax = problem.bounds
+        size = max(xmax - xmin, ymax - ymin)
+        for name, coeffs, low, high in (("x", x, xmin, xmax), ("y", y, ymin, ymax)):
+            funcs[f"bound {name}min"] = lambda t, c=coeffs, low=low: (derivative(c, t) - low - grown) / size
+            funcs[f"bound {name}max"] = lambda t, c=coeffs, high=high: (high - grown - derivative(c, t)) / size
+        order = ["bound xmin", "bound ymin", "bound xmax", "bound ymax"]  # the certificate's order
+        funcs.update({name: funcs.pop(name) for name in order})
     for name, k, limit in (("velocity", 1, problem.vmax), ("acceleration", 2, problem.amax)):
         if np.isfinite(limit):
             funcs[name] = lambda t, k=k, l2=limit**2: (

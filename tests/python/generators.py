@@ -82,3 +82,47 @@ def room(seed=0, chairs=10, tf=8.0):
         if clear and all(np.hypot(*(centre - (x, y))) > radius + r + 0.1 for x, y, r in found):
             found.append((*centre, radius))
     return ot.Problem(start=(*start, 0.5, 0.0), goal=(*goal, 0, 0), tf=tf, obstacles=found, vmax=1.2, amax=1.0)
+
+
+def world_problem(rng, kind):
+    """From (0, 0) to (4, 0) at rest in 6 s, degree 8, vmax = 2, amax = 2, with shapes of one kind
+    (or all) around the straight path, clear of both ends at the times the robot is there:
+    "moving" and "growing" circles, "following-short"/"-long" circles that follow a path of 3 s or
+    8 s, "walls" (one of zero length), "bounds", or "everything" together."""
+    start, goal, tf = np.array([0.0, 0.0]), np.array([4.0, 0.0]), 6.0
+    obstacles, walls, bounds = [], [], None
+
+    def clear(centre, radius, t):
+        end = start if t == 0 else goal
+        return np.hypot(*(np.asarray(centre) - end)) > radius + 0.15
+
+    def circles(count, growth=0.0, speed=0.4):
+        while len(obstacles) < count:
+            x, y, r = rng.uniform(0.8, 3.2), rng.uniform(-1.0, 1.0), rng.uniform(0.15, 0.35)
+            vx, vy = rng.uniform(-speed, speed, 2)
+            g = rng.uniform(0.0, growth)
+            if clear((x, y), r, 0) and clear((x + vx * tf, y + vy * tf), r + g * tf, tf):
+                obstacles.append({"x": x, "y": y, "radius": r, "vx": vx, "vy": vy, "growth": g})
+
+    def following(duration):
+        path = ot.solve(ot.Problem(start=(2.0, -2.5), goal=(rng.uniform(1.0, 3.0), 2.5), tf=duration, degree=5))
+        obstacles.append(ot.Obstacle.following(path.trajectory, rng.uniform(0.15, 0.3)))
+
+    if kind in ("moving", "everything"):
+        circles(2 if kind == "moving" else 1)
+    if kind == "growing":
+        circles(2, growth=0.04)
+    if kind in ("following-short", "everything"):
+        following(3.0)
+    if kind == "following-long":
+        following(8.0)
+    if kind in ("walls", "everything"):
+        walls = [(1.0, rng.uniform(0.2, 0.6), 3.0, rng.uniform(0.2, 0.6), 0.05), (2.0, -0.6, 2.0, -1.5, 0.05)]
+        walls.append((rng.uniform(1.5, 2.5), -0.3, None, None, 0.1))
+        walls[-1] = (walls[-1][0], -0.3, walls[-1][0], -0.3, 0.1)  # zero length: a circle
+    if kind in ("bounds", "everything"):
+        bounds = (-0.5, rng.uniform(-0.4, -0.2), 4.5, rng.uniform(0.2, 0.4))
+        if kind == "bounds":
+            obstacles.append({"x": 2.0, "y": 0.0, "radius": 0.12})
+    return ot.Problem(start=start, goal=goal, tf=tf, obstacles=obstacles, walls=walls, bounds=bounds, vmax=2.0, amax=2.0,
+                      degree=8)

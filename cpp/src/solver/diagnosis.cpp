@@ -39,6 +39,13 @@ std::vector<Hint> violation_hints(const Certificate& certificate) {
       case ConstraintKind::acceleration:
         what = "acceleration " + format(std::sqrt(c.scale - c.margin)) + " m/s^2 exceeds amax " + format(limit) + " m/s^2";
         break;
+      case ConstraintKind::wall:
+        what = "the path comes within " + format(std::sqrt(std::max(0.0, c.margin + c.scale))) + " m of " + c.name +
+               ", whose clearance is " + format(limit) + " m";
+        break;
+      case ConstraintKind::bound:
+        what = "the path leaves the bounds by " + format(-c.margin) + " m (" + c.name + ")";
+        break;
     }
     hints.push_back({HintCode::violated_constraint, what + " at t = " + format(c.time) + " s", c.relative_margin()});
   }

@@ -74,8 +74,7 @@ LocalSolve global_search(ReducedNlp& nlp, const Options& options, const std::vec
     for (std::size_t k = 0; k < sides.size(); ++k) {
       const Closest& c = approaches[crossed[k]];
       items.push_back(c);
-      const Eigen::Vector2d normal = left_normal(path, c.tau * problem.tf, problem);
-      anchors.emplace_back(c.tau, c.centre - sides[k] * anchor_clearance * c.radius * normal);
+      anchors.emplace_back(c.tau, c.passing_point(left_normal(path, c.tau * problem.tf, problem), sides[k]));
     }
     ReducedNlp sub_nlp(with_items(problem, items), options.minima_per_constraint);
     LocalSolve s = solve_local(options, sub_nlp, {sub_nlp.through_points(anchors)}, deadline);

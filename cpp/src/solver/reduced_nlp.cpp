@@ -134,6 +134,7 @@ ReducedNlp::ReducedNlp(Problem problem, int minima_per_constraint)
       cheb::derivative(part.centre_x, cache.centre_x_sigma);
       cheb::derivative(part.centre_y, cache.centre_y_sigma);
       cache.degree = static_cast<int>(constraint_length(spec, part, length)) - 1;
+      cache.band = part.segment_direction.squaredNorm() > 0.0 && part.s_low == 0.0 && part.s_high == 1.0;
       largest = std::max(largest, cache.degree);
       if (std::find(minimizer_degree_.begin(), minimizer_degree_.end(), cache.degree) == minimizer_degree_.end())
         minimizer_degree_.push_back(cache.degree);
@@ -302,8 +303,10 @@ bool ReducedNlp::evaluate(const Eigen::Ref<const Eigen::VectorXd>& z) {
         if (part.segment_direction.squaredNorm() > 0.0 &&
             !part.applies(tau, Eigen::Vector2d(cheb::evaluate(x_[0], tau), cheb::evaluate(y_[0], tau))))
           continue;
-        const Candidate c{cheb::evaluate(g, sigma), tau, static_cast<int>(q), cheb::evaluate(g2, sigma) / (span * span)};
-        if (c.curvature > 0.0) candidates_.push_back(c);
+        Candidate c{cheb::evaluate(g, sigma), tau, static_cast<int>(q), cheb::evaluate(g2, sigma) / (span * span)};
+        if (cache.band && std::sqrt(std::max(0.0, c.value + spec.scale)) < 1e-9 * std::sqrt(spec.scale))
+          c.curvature = -1.0;  // a crossing: fill_crossing, whatever g_tautau is
+        if (c.curvature > 0.0 || c.curvature == -1.0) candidates_.push_back(c);
         else if (c.value < lowest.value) lowest = c;
       }
     }
@@ -319,7 +322,8 @@ bool ReducedNlp::evaluate(const Eigen::Ref<const Eigen::VectorXd>& z) {
       if (duplicate) continue;
       candidates_[kept] = candidates_[i];
       const Candidate& c = candidates_[kept];
-      fill_slot(first_slot_[j] + kept, c.tau, c.part, c.curvature / spec.scale);
+      if (c.curvature == -1.0) fill_crossing(first_slot_[j] + kept, c.tau, c.part);
+      else fill_slot(first_slot_[j] + kept, c.tau, c.part, c.curvature / spec.scale);
       ++kept;
     }
     for (int q = kept; q < minima_per_constraint_; ++q) {
@@ -360,6 +364,7 @@ void ReducedNlp::fill_slot(int s, double tau, int part_index, double curvature) 
   }
   slot.part = part_index;
   slot.active = true;
+  slot.crossing = false;
   slot.curvature = curvature;
   const double g = spec.weight * e.dot(part.metric * e) + spec.linear.dot(q) + cheb::evaluate(part.offset, sigma);
   if (spec.weight == 0.0) {  // linear in q (a bound): the slot is g / scale itself
@@ -382,10 +387,31 @@ void ReducedNlp::fill_slot(int s, double tau, int part_index, double curvature) 
   jacobian_.row(s) = slot.first * grad_g_.row(s);
 }
 
+void ReducedNlp::fill_crossing(int s, double tau, int part_index) {
+  Slot& slot = slots_[s];
+  const ConstraintPart& part = specs_[slot.spec].parts[part_index];
+  const double length = part.segment_direction.norm(), clearance = std::sqrt(specs_[slot.spec].scale);
+  const Eigen::Vector2d along = part.segment_direction / length, normal(-along(1), along(0));
+  const Eigen::Vector2d p(cheb::evaluate(x_[0], tau), cheb::evaluate(y_[0], tau));
+  const Eigen::Vector2d p_tau(cheb::evaluate(x_[1], tau), cheb::evaluate(y_[1], tau));
+  const double w = along.dot(p - part.segment_start);
+  // dw/dz = along.u + (along.p_tau) dtau*/dz, dtau*/dz = -(normal.u) / (normal.p_tau).
+  const double drift = normal.dot(p_tau) != 0.0 ? along.dot(p_tau) / normal.dot(p_tau) : 0.0;
+  const double sign = w < 0.5 * length ? -1.0 : 1.0;  // toward the nearer end
+  for (int j = 0; j < nf_; ++j) {
+    const double u = cheb::evaluate(basis_[0].col(j), tau);
+    for (int axis = 0; axis < 2; ++axis) jacobian_(s, axis * nf_ + j) = sign * (along(axis) - drift * normal(axis)) * u / clearance;
+  }
+  slot.part = part_index;
+  slot.active = true;
+  slot.crossing = true;
+  values_(s) = -(std::min(w, length - w) + clearance) / clearance;
+}
+
 void ReducedNlp::add_slot_hessians(const double* multipliers, Eigen::Ref<Eigen::MatrixXd> hessian) const {
   for (int s = 0; s < num_slots(); ++s) {
     const Slot& slot = slots_[s];
-    if (!slot.active || multipliers[s] == 0.0) continue;
+    if (!slot.active || slot.crossing || multipliers[s] == 0.0) continue;  // a crossing's Hessian: none (first order)
     const ConstraintSpec& spec = specs_[slot.spec];
     // Chain rule through c(g): c' times the Hessian of g / scale, plus c'' (grad g)(grad g)'.
     const double lambda = multipliers[s] * slot.first;

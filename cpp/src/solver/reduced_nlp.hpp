@@ -87,6 +87,7 @@ class ReducedNlp {
     // Filled by evaluate():
     int part = 0;          // the part of the spec that applies at the slot's tau
     bool active = false;   // false: padding, the value is a constant 1 with zero gradient
+    bool crossing = false; // where the path crosses a wall's line between its ends (fill_crossing)
     double curvature = 0;  // g_tautau at the minimum, scaled; <= 0 drops the moving-minimum term
     double first = 0;      // dc/dg times scale, for the chain rule from g / scale to the slot c
     double second = 0;     // d2c/dg2 times scale^2
@@ -97,6 +98,7 @@ class ReducedNlp {
     Eigen::MatrixXd restrict;
     Eigen::VectorXd centre_x_sigma, centre_y_sigma;  // dc/dsigma
     int degree = 0;                                   // of its g, the minimizer it takes
+    bool band = false;                                // a wall's line between its ends
   };
   // A candidate minimum of a spec: g there, tau, the part, g_tautau.
   struct Candidate {
@@ -106,6 +108,12 @@ class ReducedNlp {
     bool operator<(const Candidate& other) const { return value < other.value; }
   };
   void fill_slot(int s, double tau, int part, double curvature);
+  // A slot where the path crosses a wall's line between its ends. There the distance is 0 whatever
+  // small change z makes, which gives Ipopt no direction; the slot measures instead how far the
+  // crossing point must move along the wall to pass its nearer end, -(min(w, L - w) + c) / c, w
+  // its distance from the first end, and its gradient moves the crossing (tau*(z) with the line's
+  // signed distance h = 0 there). It meets the end circle's (d - c) / c = -1 as w reaches an end.
+  void fill_crossing(int s, double tau, int part);
   // Position at tau as offset + (basis' z_x, basis' z_y): basis holds the nf basis functions at tau.
   void position_map(double tau, Eigen::Ref<Eigen::VectorXd> basis, Eigen::Vector2d& offset) const;
   IntervalMinimizer& minimizer(int degree);

@@ -15,22 +15,42 @@ std::vector<Closest> closest_approaches(const Trajectory& path, const Problem& p
     if (spec.kind != ConstraintKind::obstacle && spec.kind != ConstraintKind::wall) continue;
     const double tau = constraint_minimum(spec, path).tau, t = tau * problem.tf;
     const Eigen::Vector2d p = path.position(t);
-    Closest c{spec.kind, spec.index, tau, 0.0, Eigen::Vector2d::Zero(), 0.0};
+    Closest c{spec.kind, spec.index, tau, 0.0, Eigen::Vector2d::Zero(), 0.0, {}};
     if (spec.kind == ConstraintKind::obstacle) {
       const Obstacle& o = problem.obstacles[spec.index];
-      c.centre = o.centre(t);
+      c.centre = c.ends[0] = c.ends[1] = o.centre(t);
       c.radius = o.radius + o.growth * t + problem.robot_radius;
     } else {
       const Wall& w = problem.walls[spec.index];
       const Eigen::Vector2d a(w.x1, w.y1), d(w.x2 - w.x1, w.y2 - w.y1);
       const double s = d.squaredNorm() > 0.0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
       c.centre = a + s * d;
+      c.ends[0] = a;
+      c.ends[1] = a + d;
       c.radius = w.clearance + problem.robot_radius;
     }
     c.distance = (p - c.centre).norm();
     out.push_back(c);
   }
   return out;
+}
+
+bool Closest::crosses_between_ends() const {
+  const Eigen::Vector2d d = ends[1] - ends[0];
+  if (d.squaredNorm() == 0.0) return false;
+  const double s = (centre - ends[0]).dot(d) / d.squaredNorm();
+  return distance < radius && s > 0.0 && s < 1.0;
+}
+
+Eigen::Vector2d Closest::passing_point(const Eigen::Vector2d& left, int side) const {
+  if (crosses_between_ends()) {
+    // The end that lies on the other side of the motion than the wall is to: past it, outward.
+    for (int e = 0; e < 2; ++e) {
+      const Eigen::Vector2d outward = (ends[e] - ends[1 - e]).normalized();
+      if (side * left.dot(ends[e] - centre) < 0.0) return ends[e] + anchor_clearance * radius * outward;
+    }
+  }
+  return centre - side * anchor_clearance * radius * left;
 }
 
 Problem with_items(const Problem& problem, const std::vector<Closest>& items) {
@@ -62,11 +82,17 @@ std::vector<Eigen::VectorXd> starting_points(const ReducedNlp& nlp) {
     for (const Closest& c : closest_approaches(current, problem)) {
       if (c.distance >= c.radius) continue;
       const Eigen::Vector2d at = current.position(c.tau * problem.tf);
+      const Eigen::Vector2d v = current.velocity(c.tau * problem.tf);
+      const Eigen::Vector2d left = v.norm() > 0.0 ? Eigen::Vector2d(-v(1), v(0)).normalized() : Eigen::Vector2d::UnitY();
       Eigen::Vector2d direction = at - c.centre;
-      if (direction.norm() < 1e-9 * c.radius) {
-        const Eigen::Vector2d v = current.velocity(c.tau * problem.tf);
-        direction = v.norm() > 0.0 ? Eigen::Vector2d(-v(1), v(0)) : Eigen::Vector2d::UnitY();
+      if (c.crosses_between_ends()) {
+        // Around the nearer end, which keeps the wall on the side its farther end lies.
+        const bool first = (c.centre - c.ends[0]).norm() < (c.centre - c.ends[1]).norm();
+        anchors.emplace_back(c.tau, c.passing_point(left, left.dot(c.ends[first ? 1 : 0] - c.centre) > 0.0 ? 1 : -1));
+        added = true;
+        continue;
       }
+      if (direction.norm() < 1e-9 * c.radius) direction = left;
       anchors.emplace_back(c.tau, c.centre + anchor_clearance * c.radius * direction.normalized());
       added = true;
     }
@@ -83,12 +109,15 @@ std::vector<Eigen::VectorXd> starting_points(const ReducedNlp& nlp) {
   double height[2] = {0.0, 0.0};  // bump needed on the side of +normal and of -normal
   for (const Closest& c : approaches) {
     if (c.distance >= c.radius) continue;  // the path already clears it
-    const double offset = (c.centre - path.position(c.tau * problem.tf)).dot(normal);
+    // How far the item reaches to either side (a wall's ends, an obstacle's centre), from the path.
+    const Eigen::Vector2d at = path.position(c.tau * problem.tf);
+    const double reach_plus = std::max((c.ends[0] - at).dot(normal), (c.ends[1] - at).dot(normal));
+    const double reach_minus = std::min((c.ends[0] - at).dot(normal), (c.ends[1] - at).dot(normal));
     // The bend at the closest approach is the bump's shape there times its height; at least a
     // tenth of it, so that obstacles near an end do not ask for an unbounded bend.
     const double shape = std::max(0.1, nlp.bump_shape(c.tau));
-    height[0] = std::max(height[0], anchor_clearance * (offset + c.radius) / shape);
-    height[1] = std::max(height[1], anchor_clearance * (c.radius - offset) / shape);
+    height[0] = std::max(height[0], anchor_clearance * (reach_plus + c.radius) / shape);
+    height[1] = std::max(height[1], anchor_clearance * (c.radius - reach_minus) / shape);
   }
   for (int side = 0; side < 2; ++side)
     if (height[side] > 0.0) points.push_back(nlp.bend(straight, (side == 0 ? 1.0 : -1.0) * height[side] * normal));

@@ -26,6 +26,14 @@ struct Closest {
   double tau, distance;
   Eigen::Vector2d centre;
   double radius;
+  Eigen::Vector2d ends[2];  // a wall's ends (an obstacle's: its centre twice)
+
+  /// Whether the path crosses a wall between its ends there: it must go around an end instead.
+  bool crosses_between_ends() const;
+  /// The point to steer the path through at tau so that the item lies on `side` of the motion
+  /// (+1: left of `left`, the motion's left normal; -1: right): beside an obstacle, past a crossed
+  /// wall's end on the other side.
+  Eigen::Vector2d passing_point(const Eigen::Vector2d& left, int side) const;
 };
 
 /// Every obstacle's, then every wall's closest approach along the path, exact.
