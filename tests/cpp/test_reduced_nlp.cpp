@@ -249,6 +249,36 @@ Problem random_constrained_problem() {
   return p;
 }
 
+// random_constrained_problem with its world grown: obstacles that move and grow, one that follows
+// a path ending within tf, a wall beside the path and bounds around it.
+Problem random_world_problem() {
+  Problem p = random_constrained_problem();
+  const ReducedNlp plain(p, 1);
+  const omnitraj::Trajectory path = plain.trajectory(plain.unconstrained_optimum());
+  const double size = omnitraj::problem_size(p);
+  for (omnitraj::Obstacle& o : p.obstacles) {
+    o.vx = 0.1 * size / p.tf * normal();
+    o.vy = 0.1 * size / p.tf * normal();
+    o.growth = uniform(0.0, 0.05) * o.radius / p.tf;
+  }
+  VectorXd ox(6), oy(6);  // a path of 0.6 tf near the robot's
+  for (int k = 0; k < 6; ++k) {
+    ox(k) = k == 0 ? path.position(0.5 * p.tf)(0) : 0.3 * size * normal() / std::pow(p.tf, k);
+    oy(k) = k == 0 ? path.position(0.5 * p.tf)(1) : 0.3 * size * normal() / std::pow(p.tf, k);
+  }
+  p.obstacles.push_back(omnitraj::Obstacle::following(omnitraj::Trajectory(ox, oy, 0.6 * p.tf), uniform(0.05, 0.2) * size));
+  const Eigen::Vector2d a = path.position(uniform(0.2, 0.8) * p.tf) + 0.2 * size * Eigen::Vector2d(normal(), normal());
+  const Eigen::Vector2d b = a + 0.5 * size * Eigen::Vector2d(normal(), normal());
+  p.walls.push_back({a(0), a(1), b(0), b(1), uniform(0.02, 0.1) * size});
+  Eigen::Vector2d low = path.position(0.0), high = low;
+  for (int i = 0; i <= 20; ++i) {
+    low = low.cwiseMin(path.position(p.tf * i / 20.0));
+    high = high.cwiseMax(path.position(p.tf * i / 20.0));
+  }
+  p.bounds = Eigen::Vector4d(low(0) - 0.05 * size, low(1) - 0.05 * size, high(0) + 0.05 * size, high(1) + 0.05 * size);
+  return p;
+}
+
 struct Probe {
   VectorXd values[5];  // slot values at z + k h d, k = -2..2
 };
@@ -288,6 +318,8 @@ void compare_direction(ReducedNlp& nlp, const VectorXd& z, const VectorXd& d, do
     ++stats.compared;
     const double slope = (4 * d1_h - d1_2h) / 3, curvature = (4 * d2_h - d2_2h) / 3;
     const double jacobian_error = std::abs(J.row(s).dot(d) - slope) / (J.row(s).norm() * d.norm() + std::abs(v0) + 1e-12);
+    // A wall crossing's slot (value below -1, reduced_nlp.hpp) is first order: no Hessian to compare.
+    const bool first_order = v0 < -1.0 - 1e-12;
     std::fill(multipliers.begin(), multipliers.end(), 0.0);
     multipliers[s] = 1.0;
     MatrixXd hessian = MatrixXd::Zero(nlp.num_free(), nlp.num_free());
@@ -303,7 +335,7 @@ void compare_direction(ReducedNlp& nlp, const VectorXd& z, const VectorXd& d, do
         std::printf("  slot %d (value %.6g): J d = %.12g, finite differences %.12g (steps h, 2h: %.12g, %.12g)\n", s,
                     v0, J.row(s).dot(d), slope, d1_h, d1_2h);
     }
-    if (hessian_error > 1e-4) {
+    if (hessian_error > 1e-4 && !first_order) {
       ++stats.hessian_failures;
       if (stats.hessian_failures <= 5)
         std::printf("  slot %d: d'Hd = %.10g, finite differences %.10g (step %.3g)\n", s, predicted, curvature, h);
@@ -337,6 +369,25 @@ void test_slot_derivatives() {
   CHECK(stats.compared >= 300);
   CHECK(stats.jacobian_failures == 0);
   CHECK(stats.hessian_failures == 0);
+
+  // The same for the world's constraints: moving, growing and followed obstacles, walls, bounds.
+  SlotStats world;
+  for (int trial = 0; trial < 40; ++trial) {
+    const Problem p = random_world_problem();
+    ReducedNlp nlp(p, integer(1, 3));
+    const double size = omnitraj::problem_size(p);
+    for (int point = 0; point < 4; ++point) {
+      const VectorXd z = nlp.unconstrained_optimum() + random_vector(nlp.num_free(), 0.1 * size);
+      const double h = 1e-4 * size;
+      for (int j = 0; j < nlp.num_free(); ++j) compare_direction(nlp, z, VectorXd::Unit(nlp.num_free(), j), h, world);
+      for (int r = 0; r < 3; ++r) compare_direction(nlp, z, random_vector(nlp.num_free(), 1.0).normalized(), h, world);
+    }
+  }
+  std::printf("(c) world slots: %d slot-direction comparisons (%d skipped as non-smooth), worst relative error: "
+              "Jacobian %.3g, Hessian %.3g\n", world.compared, world.skipped, world.worst_jacobian, world.worst_hessian);
+  CHECK(world.compared >= 300);
+  CHECK(world.jacobian_failures == 0);
+  CHECK(world.hessian_failures == 0);
 }
 
 // Slots are the certificate's margins in distance form: for every constraint, its lowest slot is at

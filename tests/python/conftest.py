@@ -48,7 +48,7 @@ def segment_distance(px, py, wall):
 def relative_constraints(problem, x, y):
     """name (as in the certificate) -> f(t), the relative margin of that constraint at t.
 
-    f = (d^2 - r^2) / r0^2 for an obstacle (d from its centre at t, r its radius at t and r0 at 0,
+    f = (d^2 - r^2) / R^2 for an obstacle (d from its centre at t, r its radius at t and R at tf,
     the robot's radius included), (d^2 - c^2) / c^2 for a wall (d to its segment, c its clearance
     plus the robot's radius), the distance inside a bound over the bounds' larger side, and
     (vmax^2 - |v|^2) / vmax^2 and (amax^2 - |a|^2) / amax^2 for the limits that are set; >= 0
@@ -59,9 +59,9 @@ def relative_constraints(problem, x, y):
     for i, o in enumerate(problem.obstacles):
         r0 = o.radius + grown
 
-        def obstacle(t, o=o, r0=r0):
+        def obstacle(t, o=o, r0=r0, largest=r0 + o.growth * problem.tf):
             cx, cy = centre_of(o, t)
-            return ((derivative(x, t) - cx) ** 2 + (derivative(y, t) - cy) ** 2 - (r0 + o.growth * t) ** 2) / r0**2
+            return ((derivative(x, t) - cx) ** 2 + (derivative(y, t) - cy) ** 2 - (r0 + o.growth * t) ** 2) / largest**2
 
         funcs[f"obstacle {i}"] = obstacle
     for i, w in enumerate(problem.walls):

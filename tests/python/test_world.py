@@ -52,7 +52,8 @@ def mp_margin(problem, trajectory, name, t):
                 for c in (o.path.x_coeffs, o.path.y_coeffs)
             )
         r0 = o.radius + grown
-        return ((px - cx) ** 2 + (py - cy) ** 2 - (r0 + o.growth * t) ** 2) / r0**2
+        largest = r0 + o.growth * mpmath.mpf(problem.tf)
+        return ((px - cx) ** 2 + (py - cy) ** 2 - (r0 + o.growth * t) ** 2) / largest**2
     if kind == "wall":
         w = problem.walls[int(index)]
         c = w.clearance + grown

@@ -16,6 +16,10 @@
 namespace omnitraj::detail {
 namespace {
 
+// The least distance (relative to the radius) the distance form resolves: below it the slot's
+// value is -1 and its derivative that of the floor.
+constexpr double distance_floor = 1e-8;
+
 // The Hermite interpolant h of degree a + b - 1 whose derivatives 0..a-1 at tau = 0 are at0 and
 // 0..b-1 at tau = 1 are at1, as a Chebyshev series of n + 1 values: a small solve in powers of tau
 // (at most 6 x 6), where d^d/dtau^d tau^m is m! / (m - d)! tau^(m - d).
@@ -304,8 +308,10 @@ bool ReducedNlp::evaluate(const Eigen::Ref<const Eigen::VectorXd>& z) {
             !part.applies(tau, Eigen::Vector2d(cheb::evaluate(x_[0], tau), cheb::evaluate(y_[0], tau))))
           continue;
         Candidate c{cheb::evaluate(g, sigma), tau, static_cast<int>(q), cheb::evaluate(g2, sigma) / (span * span)};
-        if (cache.band && std::sqrt(std::max(0.0, c.value + spec.scale)) < 1e-9 * std::sqrt(spec.scale))
-          c.curvature = -1.0;  // a crossing: fill_crossing, whatever g_tautau is
+        // A crossing, where the line's distance is 0 to within the least fill_slot resolves (its
+        // norm's floor): fill_crossing, whatever g_tautau is.
+        if (cache.band && std::sqrt(std::max(0.0, c.value + spec.scale)) < distance_floor * std::sqrt(spec.scale))
+          c.curvature = -1.0;
         if (c.curvature > 0.0 || c.curvature == -1.0) candidates_.push_back(c);
         else if (c.value < lowest.value) lowest = c;
       }
@@ -379,7 +385,7 @@ void ReducedNlp::fill_slot(int s, double tau, int part_index, double curvature) 
     // c'' = -sign / (4 rho N^3).
     const double sign = spec.weight > 0.0 ? 1.0 : -1.0;
     const double rho = std::sqrt(spec.scale);
-    const double norm = std::max(std::sqrt(std::max(0.0, spec.scale + sign * g)), 1e-8 * rho);
+    const double norm = std::max(std::sqrt(std::max(0.0, spec.scale + sign * g)), distance_floor * rho);
     slot.first = rho / (2.0 * norm);
     slot.second = -sign * std::pow(rho / norm, 3) / 4.0;
     values_(s) = sign * (norm - rho) / rho;

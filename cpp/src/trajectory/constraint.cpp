@@ -109,7 +109,10 @@ std::vector<ConstraintSpec> constraint_specs(const Problem& p) {
   for (std::size_t i = 0; i < p.obstacles.size(); ++i) {
     const Obstacle& o = p.obstacles[i];
     const double r0 = o.radius + p.robot_radius;
-    ConstraintSpec spec{ConstraintKind::obstacle, static_cast<int>(i), 0, 1.0, Eigen::Vector2d::Zero(), r0 * r0, {}};
+    // Judged against the largest radius, at tf: d^2 - r(t)^2 + scale >= d^2 >= 0 then, which the
+    // NLP's distance form needs.
+    const double largest = r0 + o.growth * p.tf;
+    ConstraintSpec spec{ConstraintKind::obstacle, static_cast<int>(i), 0, 1.0, Eigen::Vector2d::Zero(), largest * largest, {}};
     // A followed path that ends within tf: its polynomial up to its end, then its continuation.
     const double end = o.path ? o.path->duration() / p.tf : 1.0;
     if (end < 1.0) {

@@ -24,7 +24,7 @@ struct ConstraintMargin {
   /// radii and clearances include the robot's. NaN where the extrema cannot be computed (a
   /// trajectory too large for double precision).
   double margin = 0.0;
-  double scale = 1.0;                                 ///< r^2, vmax^2, amax^2 or the bounds' size [m]: the margin's unit of judgement
+  double scale = 1.0;                                 ///< r^2 (largest over [0, tf]), vmax^2, amax^2 or the bounds' size [m]: the margin's unit
   double time = 0.0;                                  ///< where the minimum is taken [s]
   /// margin / scale: >= 0 where the constraint holds.
   double relative_margin() const { return margin / scale; }

@@ -47,8 +47,8 @@ struct ConstraintSpec {
   int order = 0;           ///< k, the derivative of the position it constrains
   double weight = 1.0;     ///< [1 / s^(2k)]
   Eigen::Vector2d linear = Eigen::Vector2d::Zero();
-  /// r^2, vmax^2, amax^2, (clearance + robot radius)^2 or, for a bound side, the bounds' larger side
-  /// [m]: the size margins are judged against.
+  /// r^2 (a growing obstacle's largest, at tf), vmax^2, amax^2, (clearance + robot radius)^2 or, for a
+  /// bound side, the bounds' larger side [m]: the size margins are judged against.
   double scale = 1.0;
   std::vector<ConstraintPart> parts;
 
