@@ -1,6 +1,6 @@
 """The omnitraj command: solve a scenario file and certify the result.
 
-    omnitraj solve FILE [--degree N] [--global] [--json OUT] [--plot OUT.png]
+    omnitraj solve FILE [--degree N] [--global] [--json OUT] [--plot OUT.png] [--animate OUT.gif]
 
 Exit codes: 0 solved; 1 infeasible, proven (a hint carries the proof); 3 not solved otherwise
 (no_solution_found, max_iterations, time_limit, uncertified, numerical_error: the hints say what to
@@ -19,7 +19,17 @@ from .scenario import load_scenario, problem_to_dict
 
 EXIT_SOLVED, EXIT_INFEASIBLE, EXIT_BAD_INPUT, EXIT_NOT_SOLVED = 0, 1, 2, 3
 # Units of ConstraintMargin.margin by ConstraintKind name.
-MARGIN_UNITS = {"obstacle": "m^2", "velocity": "m^2/s^2", "acceleration": "m^2/s^4"}
+MARGIN_UNITS = {
+    "obstacle": "m^2",
+    "wall": "m^2",
+    "bound": "m",
+    "velocity": "m^2/s^2",
+    "acceleration": "m^2/s^4",
+}
+# --animate: frames per second, and the longest playback [s]; a longer plan plays faster, so that
+# the GIF stays small.
+ANIMATION_FPS = 10
+ANIMATION_SECONDS = 10.0
 
 
 class UsageError(Exception):
@@ -64,6 +74,9 @@ def _parser():
     solve_cmd.add_argument(
         "--plot", metavar="OUT.png", help="draw the path, speed and acceleration (matplotlib)"
     )
+    solve_cmd.add_argument(
+        "--animate", metavar="OUT.gif", help="write an animated GIF of the robot in its world (matplotlib)"
+    )
     solve_cmd.set_defaults(run=run_solve)
 
     return parser
@@ -73,8 +86,10 @@ def _parser():
 
 
 def run_solve(args):
-    """`omnitraj solve`: loads, solves, prints the summary, writes --json and --plot; the exit code."""
-    plot = _plot_module() if args.plot else None  # fail before solving if matplotlib is missing
+    """`omnitraj solve`: loads, solves, prints the summary, writes --json, --plot and --animate; the exit
+    code."""
+    # Fail before solving if matplotlib is missing.
+    plot = _plot_module() if args.plot or args.animate else None
     problem, options, extras = load_scenario(args.file)
     if args.degree is not None:
         problem.degree = args.degree
@@ -94,10 +109,14 @@ def run_solve(args):
         with open(args.json, "w", encoding="utf-8") as file:
             file.write(json.dumps(solution_to_dict(problem, result), indent=2, allow_nan=False) + "\n")
         print(f"wrote {args.json}", file=sys.stderr)
-    if plot:
+    if args.plot:
         published = _published_trajectory(problem, extras)
         title = f"{extras.get('name', os.path.basename(args.file))}: {result.status}, J = {result.cost:.5g}"
         _save(plot.plot_summary(problem, result.trajectory, published, title=title), args.plot)
+    if args.animate:
+        seconds = min(problem.tf, ANIMATION_SECONDS)
+        plot.animate(problem, result.trajectory, args.animate, fps=ANIMATION_FPS, seconds=seconds)
+        print(f"wrote {args.animate}", file=sys.stderr)
     if result.success:
         return EXIT_SOLVED
     return EXIT_INFEASIBLE if result.status == "infeasible" else EXIT_NOT_SOLVED
@@ -108,7 +127,8 @@ def format_summary(name, problem, result):
     certificate table (exact worst margin of each constraint over [0, tf], eqs. 6, 7, 11) and hints."""
     certificate = result.certificate
     lines = [
-        f"{name}: degree {problem.degree}, tf = {problem.tf:g} s, obstacles: {len(problem.obstacles)}",
+        f"{name}: degree {problem.degree}, tf = {problem.tf:g} s, obstacles: {len(problem.obstacles)}"
+        + (f", walls: {len(problem.walls)}" if problem.walls else ""),
         f"  status          {result.status}  ({result.message})",
         f"  cost J (eq. 2)  {result.cost:.6f}",
         f"  iterations      {result.iterations}",

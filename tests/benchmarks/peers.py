@@ -221,3 +221,160 @@ class SlsqpPeer:
     def outcome(self, result):
         status = "solved" if result.success else str(result.message)
         return Outcome(status, self.reduced.trajectory(result.x), float(result.fun), int(result.nit))
+
+
+# ---------------------------------------------------------------------------------------------------
+# CasADi + Ipopt in a changing world: moving (or growing) circles, walls and bounds, sampled
+
+
+def casadi_world_constraints(reduced, N, z):
+    """(g, lbg, ubg) for casadi.nlpsol: every constraint of reduced.problem at N uniform times as a
+    CasADi expression in z, the form a CasADi user writes:
+
+      moving circle  |p(t_j) - c(t_j)|^2 >= (r + growth t_j + robot_radius)^2, c(t) = (x + vx t, y + vy t)
+      wall           |p - q|^2 >= (clearance + robot_radius)^2, q = a + s (b - a) the nearest point of
+                     the segment, s the projection parameter clamped to [0, 1] with fmin/fmax
+      bounds         xmin + robot_radius <= x <= xmax - robot_radius, and so for y
+      limits         |v|^2 <= vmax^2, |a|^2 <= amax^2
+    """
+    problem = reduced.problem
+    sampled = reduced.sampled(N)
+    t = reduced.tf * np.linspace(0.0, 1.0, N)
+    x, y, vx, vy, ax, ay = [casadi.mtimes(casadi.DM(A), z) + casadi.DM(b) for A, b in sampled.maps]
+    parts, lower, upper = [], [], []
+
+    def add(expression, lo, hi):
+        parts.append(expression)
+        lower.append(np.broadcast_to(lo, (N,)))
+        upper.append(np.broadcast_to(hi, (N,)))
+
+    rr = problem.robot_radius
+    for o in problem.obstacles:
+        if o.path is not None:
+            raise ValueError("casadi_world_constraints: obstacles that follow a path are not sampled here")
+        cx, cy = casadi.DM(o.x + o.vx * t), casadi.DM(o.y + o.vy * t)
+        add((x - cx) ** 2 + (y - cy) ** 2, (o.radius + o.growth * t + rr) ** 2, np.inf)
+    for w in problem.walls:
+        dx, dy = w.x2 - w.x1, w.y2 - w.y1
+        length2 = dx * dx + dy * dy
+        if length2 > 0.0:
+            s = casadi.fmin(casadi.fmax(((x - w.x1) * dx + (y - w.y1) * dy) / length2, 0.0), 1.0)
+        else:
+            s = 0.0 * x  # a point: its one end is the nearest point
+        add((x - w.x1 - s * dx) ** 2 + (y - w.y1 - s * dy) ** 2, (w.clearance + rr) ** 2, np.inf)
+    if problem.bounds is not None:
+        xmin, ymin, xmax, ymax = np.asarray(problem.bounds, dtype=float)
+        add(x, xmin + rr, xmax - rr)
+        add(y, ymin + rr, ymax - rr)
+    if sampled.vmax is not None:
+        add(vx**2 + vy**2, -np.inf, sampled.vmax**2)
+    if sampled.amax is not None:
+        add(ax**2 + ay**2, -np.inf, sampled.amax**2)
+    if not parts:
+        return casadi.SX(0, 1), np.zeros(0), np.zeros(0)
+    return casadi.vertcat(*parts), np.concatenate(lower), np.concatenate(upper)
+
+
+class CasadiWorldPeer(CasadiPeer):
+    """CasadiPeer on casadi_world_constraints: moving circles, walls and bounds as well as static circles
+    (where it has only static circles it builds the same NLP as CasadiPeer)."""
+
+    def __init__(self, reduced, N, max_wall_time=None):
+        self.reduced = reduced
+        z = casadi.SX.sym("z", reduced.nz)
+        constraints, self.lbg, self.ubg = casadi_world_constraints(reduced, N, z)
+        H, g = casadi.DM(reduced.H), casadi.DM(reduced.g)
+        objective = 0.5 * casadi.mtimes([z.T, H, z]) + casadi.mtimes(g.T, z) + reduced.c
+        options = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes"}
+        if max_wall_time is not None:
+            options["ipopt.max_wall_time"] = float(max_wall_time)
+        self.solver = casadi.nlpsol("s", "ipopt", {"x": z, "f": objective, "g": constraints}, options)
+        self.z0 = np.zeros(reduced.nz)
+
+
+# ---------------------------------------------------------------------------------------------------
+# CasADi + Ipopt in a replanning loop
+
+
+class CasadiReplanPeer:
+    """A replanning loop's NLP as a CasADi user writes it: built once per degree, the start state,
+    start acceleration, goal, tf and the obstacles' positions and velocities as parameters.
+
+    Variables: the coefficients alpha_0..alpha_n, beta_0..beta_n of x and y in normalized time
+    tau = t / tf, the boundary states as equality constraints (x, v and a at the start; x and v at the
+    goal). Cost: 1/2 int (|v|^2 + |a|^2) dt (Q = diag(0, 0, 1, 1), R = I2) exactly (the Gram matrix
+    of the monomials). Constraints sampled at N uniform times: each moving circle
+    |p - c(t)|^2 >= radius^2, the field's bounds shrunk by robot_radius, |v|^2 <= vmax^2 and
+    |a|^2 <= amax^2. solve() warm-starts Ipopt from a given trajectory (for example the last plan's
+    tail) and from the last call's multipliers."""
+
+    def __init__(self, degree, obstacles, radius, robot_radius, bounds, vmax, amax, N, max_wall_time):
+        n = degree
+        self.degree, self.count = n, obstacles
+        alpha, beta = casadi.SX.sym("alpha", n + 1), casadi.SX.sym("beta", n + 1)
+        start, acceleration, goal = casadi.SX.sym("start", 4), casadi.SX.sym("a0", 2), casadi.SX.sym("goal", 4)
+        tf, world = casadi.SX.sym("tf"), casadi.SX.sym("obstacles", 4 * obstacles)
+        k = np.arange(n + 1)
+        D = np.zeros((n + 1, n + 1))  # d/dtau on ascending coefficients
+        D[k[:-1], k[1:]] = k[1:]
+        gram = casadi.DM(1.0 / (k[:, None] + k[None, :] + 1))
+        D = casadi.DM(D)
+
+        def quadratic(c):
+            return casadi.mtimes([c.T, gram, c])
+
+        cost = 0.0
+        for c in (alpha, beta):
+            dc = casadi.mtimes(D, c)
+            cost += quadratic(dc) / tf**2 + quadratic(casadi.mtimes(D, dc)) / tf**4
+        cost = 0.5 * tf * cost
+
+        ones = casadi.DM.ones(n + 1)
+        g, lower, upper = [], [], []
+
+        def add(expression, lo, hi):
+            g.append(expression)
+            lower.append(np.full(expression.shape[0], lo))
+            upper.append(np.full(expression.shape[0], hi))
+
+        for c, p0, v0, a0, pf, vf in ((alpha, start[0], start[2], acceleration[0], goal[0], goal[2]),
+                                      (beta, start[1], start[3], acceleration[1], goal[1], goal[3])):
+            add(casadi.vertcat(c[0] - p0, c[1] - v0 * tf, 2 * c[2] - a0 * tf**2,
+                               casadi.dot(ones, c) - pf, casadi.dot(casadi.DM(k), c) - vf * tf), 0.0, 0.0)
+        tau = np.linspace(0.0, 1.0, N)
+        V = casadi.DM(tau[:, None] ** k[None, :])  # rows: tau_j^k
+        x, y = casadi.mtimes(V, alpha), casadi.mtimes(V, beta)
+        vx, vy = casadi.mtimes(V, casadi.mtimes(D, alpha)) / tf, casadi.mtimes(V, casadi.mtimes(D, beta)) / tf
+        ax = casadi.mtimes(V, casadi.mtimes(D, casadi.mtimes(D, alpha))) / tf**2
+        ay = casadi.mtimes(V, casadi.mtimes(D, casadi.mtimes(D, beta))) / tf**2
+        t = tf * casadi.DM(tau)
+        for i in range(obstacles):
+            ox, oy, ovx, ovy = world[4 * i], world[4 * i + 1], world[4 * i + 2], world[4 * i + 3]
+            add((x - ox - ovx * t) ** 2 + (y - oy - ovy * t) ** 2, (radius + robot_radius) ** 2, np.inf)
+        xmin, ymin, xmax, ymax = bounds
+        add(x, xmin + robot_radius, xmax - robot_radius)
+        add(y, ymin + robot_radius, ymax - robot_radius)
+        add(vx**2 + vy**2, -np.inf, vmax**2)
+        add(ax**2 + ay**2, -np.inf, amax**2)
+        options = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes",
+                   "ipopt.max_wall_time": float(max_wall_time), "ipopt.warm_start_init_point": "yes"}
+        nlp = {"x": casadi.vertcat(alpha, beta), "p": casadi.vertcat(start, acceleration, goal, tf, world),
+               "f": cost, "g": casadi.vertcat(*g)}
+        self.solver = casadi.nlpsol("replan", "ipopt", nlp, options)
+        self.lbg, self.ubg = np.concatenate(lower), np.concatenate(upper)
+        self.lam_g = np.zeros(self.lbg.size)
+
+    def solve(self, start, acceleration, goal, tf, obstacles, guess):
+        """One plan: Outcome with the trajectory in physical time; obstacles: rows (x, y, vx, vy) at
+        t = 0; guess: an omnitraj.Trajectory of duration tf to start from."""
+        k = np.arange(self.degree + 1)
+        x0 = np.concatenate([guess.x_coeffs * tf**k, guess.y_coeffs * tf**k])
+        p = np.concatenate([start, acceleration, goal, [tf], np.asarray(obstacles, dtype=float).ravel()])
+        solution = self.solver(x0=x0, p=p, lbg=self.lbg, ubg=self.ubg, lam_g0=self.lam_g)
+        stats = self.solver.stats()
+        self.lam_g = np.asarray(solution["lam_g"]).ravel()
+        c = np.asarray(solution["x"]).ravel()
+        m = self.degree + 1
+        trajectory = omnitraj.Trajectory(c[:m] / tf**k, c[m:] / tf**k, tf)
+        status = "solved" if stats.get("success") else str(stats.get("return_status", "failed"))
+        return Outcome(status, trajectory, float(solution["f"]), stats.get("iter_count"))

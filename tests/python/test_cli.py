@@ -16,6 +16,17 @@ EXAMPLES = pathlib.Path(__file__).resolve().parents[2] / "examples"
 PAPER_1 = str(EXAMPLES / "paper_scenario_1.json")
 # 10 m in 1 s at 0.1 m/s: no trajectory can make it (eq. 6), so the solve ends infeasible.
 INFEASIBLE = {"name": "too far", "goal": [10, 0], "tf": 1, "vmax": 0.1}
+# A changing world: an obstacle crosses the straight path at 1 m/s, under a wall, all in bounds.
+WORLD = {
+    "name": "crossing",
+    "goal": [3, 0],
+    "tf": 2,
+    "vmax": 3,
+    "robot_radius": 0.1,
+    "obstacles": [[1.5, -1.2, 0.3, 0, 1.0]],
+    "walls": [[1, 0.8, 2, 0.8, 0.1]],
+    "bounds": [-0.5, -1.5, 3.5, 1.5],
+}
 
 
 def run(capsys, *argv):
@@ -174,9 +185,10 @@ def test_global_search(capsys):
     assert cost <= local.cost + 1e-6
 
 
-def test_missing_matplotlib_exits_2_before_solving(capsys, monkeypatch, tmp_path):
+@pytest.mark.parametrize(("flag", "name"), [("--plot", "path.png"), ("--animate", "path.gif")])
+def test_missing_matplotlib_exits_2_before_solving(capsys, monkeypatch, tmp_path, flag, name):
     monkeypatch.setitem(sys.modules, "matplotlib", None)  # makes `import matplotlib` raise ImportError
-    code, out, err = run(capsys, "solve", PAPER_1, "--plot", str(tmp_path / "path.png"))
+    code, out, err = run(capsys, "solve", PAPER_1, flag, str(tmp_path / name))
     assert code == 2
     assert "pip install 'omnitraj[plot]'" in err
     assert out == ""
@@ -188,3 +200,44 @@ def test_plot_writes_a_png(capsys, tmp_path):
     code, _, _ = run(capsys, "solve", PAPER_1, "--plot", str(out_path))
     assert code == 0
     assert out_path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_world_scenario_prints_the_walls_and_bounds_margins(capsys, tmp_path):
+    code, out, err = run(capsys, "solve", write(tmp_path, WORLD))
+    assert code == 0, err
+    assert "obstacles: 1, walls: 1" in out
+    lines = {line.split()[0] + " " + line.split()[1]: line for line in out.splitlines() if "  ok" in line}
+    assert lines.keys() >= {"obstacle 0", "wall 0", "bound xmin", "bound ymax"}
+    assert lines["wall 0"].split()[3] == "m^2"
+    assert lines["bound xmin"].split()[3] == "m"
+
+
+def test_plot_of_a_changing_world_writes_a_png(capsys, tmp_path):
+    pytest.importorskip("matplotlib")
+    out_path = tmp_path / "world.png"
+    code, _, err = run(capsys, "solve", write(tmp_path, WORLD), "--plot", str(out_path))
+    assert code == 0, err
+    assert out_path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_animate_writes_a_gif_of_a_changing_world(capsys, monkeypatch, tmp_path):
+    pytest.importorskip("matplotlib")
+    from PIL import Image
+
+    monkeypatch.setattr(cli, "ANIMATION_FPS", 5)  # the 2 s plan in 11 frames, to keep the test short
+    out_path = tmp_path / "world.gif"
+    code, _, err = run(capsys, "solve", write(tmp_path, WORLD), "--animate", str(out_path))
+    assert code == 0, err
+    assert f"wrote {out_path}" in err
+    assert out_path.read_bytes()[:4] == b"GIF8"
+    with Image.open(out_path) as gif:
+        assert gif.n_frames == 11
+
+
+def test_animate_of_an_unsolved_scenario_writes_the_least_violating_trajectory(capsys, monkeypatch, tmp_path):
+    pytest.importorskip("matplotlib")
+    monkeypatch.setattr(cli, "ANIMATION_FPS", 5)
+    out_path = tmp_path / "infeasible.gif"
+    code, _, _ = run(capsys, "solve", write(tmp_path, INFEASIBLE), "--animate", str(out_path))
+    assert code == 1
+    assert out_path.read_bytes()[:4] == b"GIF8"
