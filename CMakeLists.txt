@@ -56,15 +56,18 @@ if(OMNITRAJ_BUILD_SOLVER)
   find_package(LAPACK REQUIRED)
   add_library(omnitraj STATIC
     cpp/src/solver/dense_ma27.cpp
+    cpp/src/solver/dense_qp.cpp
     cpp/src/solver/diagnosis.cpp
     cpp/src/solver/global_search.cpp
     cpp/src/solver/hint.cpp
     cpp/src/solver/ipopt_adapter.cpp
     cpp/src/solver/local_solve.cpp
     cpp/src/solver/minimum_time.cpp
+    cpp/src/solver/planner.cpp
     cpp/src/solver/proofs.cpp
     cpp/src/solver/reduced_nlp.cpp
     cpp/src/solver/solver.cpp
+    cpp/src/solver/sqp.cpp
     cpp/src/solver/starting_points.cpp
     cpp/src/solver/status.cpp)
   target_include_directories(omnitraj PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)
@@ -91,7 +94,7 @@ if(OMNITRAJ_BUILD_PYTHON)
   find_package(Python 3.9 COMPONENTS Interpreter Development.Module REQUIRED)
   find_package(nanobind CONFIG REQUIRED)
   nanobind_add_module(_core NB_STATIC python/bindings/core.cpp python/bindings/functions.cpp
-    python/bindings/options.cpp python/bindings/problem.cpp python/bindings/results.cpp)
+    python/bindings/options.cpp python/bindings/planner.cpp python/bindings/problem.cpp python/bindings/results.cpp)
   target_link_libraries(_core PRIVATE omnitraj)
   install(TARGETS _core LIBRARY DESTINATION omnitraj)
   # Type stubs for the wheel, generated from the module just built, imported as the top-level

@@ -9,5 +9,6 @@ void bind_problem(nanobind::module_& m);    // Obstacle, Problem
 void bind_options(nanobind::module_& m);    // LinearSolver, Search, Options
 void bind_results(nanobind::module_& m);    // Trajectory, the certificate, hints, Result
 void bind_functions(nanobind::module_& m);  // solve, solve_many, minimum_time, certify, ...
+void bind_planner(nanobind::module_& m);    // Planner
 
 }  // namespace omnitraj::python

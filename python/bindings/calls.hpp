@@ -80,10 +80,11 @@ inline std::vector<nb::object> resolve(const std::string& function, const std::v
     if (!values[i].is(detail::missing())) type_error(parameters[i].name, "given twice");
     values[i] = nb::borrow(value);
   };
-  if (args.size() > positional)
-    type_error(parameters[positional].name, "must be given by keyword: " + function + "() takes " +
-                                                (positional ? std::to_string(positional) : std::string("no")) +
-                                                " positional arguments, got " + std::to_string(args.size()));
+  const std::string takes = function + "() takes " + (positional ? std::to_string(positional) : std::string("no")) +
+                            " positional arguments, got " + std::to_string(args.size());
+  if (args.size() > positional && positional < parameters.size())
+    type_error(parameters[positional].name, "must be given by keyword: " + takes);
+  if (args.size() > positional) type_error(function, "too many arguments: " + takes);
   for (std::size_t i = 0; i < args.size(); ++i) put(i, args[i]);
   for (const auto& [key, value] : kwargs) {
     const std::string name = nb::cast<std::string>(key);
@@ -127,6 +128,14 @@ auto init_entry(std::index_sequence<I...>, Body body) {
   };
 }
 
+template <class C, std::size_t... I, class Body>
+auto method_entry(std::index_sequence<I...>, Body body) {
+  return [body](C& self, nb::args args, decltype((void)I, nb::handle())... given, nb::kwargs kwargs) {
+    const nb::handle values[] = {given...};
+    return body(self, args, kwargs, values);
+  };
+}
+
 template <class Target, class Entry, std::size_t... I, class... Extra>
 void def_entry(Target& target, const char* name, Entry&& entry, std::index_sequence<I...>,
                const std::vector<Parameter>& parameters, const Extra&... extra) {
@@ -164,6 +173,20 @@ void def_init(nb::class_<C>& cls, std::vector<Parameter> parameters, std::size_t
         build(self, resolve(function, *kept, positional, args, kwargs, given, aliases));
       });
   detail::def_entry(cls, "__init__", entry, std::make_index_sequence<N>{}, *kept, nb::sig(text->c_str()));
+}
+
+/// Defines method `name` of C from N parameters; body(self, values) receives resolve()'s values.
+template <class C, std::size_t N, class Body>
+void def_method(nb::class_<C>& cls, const char* name, std::vector<Parameter> parameters, std::size_t positional,
+                const std::string& returns, const char* doc, Body body) {
+  const auto* kept = new std::vector<Parameter>(std::move(parameters));  // kept as in def_function
+  const auto* text = new std::string(signature(name, true, *kept, positional, returns));
+  const std::string function = nb::cast<std::string>(cls.attr("__name__")) + "." + name;
+  const auto entry = detail::method_entry<C>(
+      std::make_index_sequence<N>{}, [=](C& self, const nb::args& args, const nb::kwargs& kwargs, const nb::handle* given) {
+        return body(self, resolve(function, *kept, positional, args, kwargs, given));
+      });
+  detail::def_entry(cls, name, entry, std::make_index_sequence<N>{}, *kept, nb::sig(text->c_str()), doc);
 }
 
 }  // namespace omnitraj::python

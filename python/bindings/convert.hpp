@@ -220,7 +220,7 @@ void named(nb::enum_<E>& e) {
   e.def("__str__", [name](nb::handle self) { return name(self); });
   e.def("__eq__", [name](nb::handle self, nb::handle other) {
     return PyUnicode_Check(other.ptr()) ? name(self) == nb::cast<std::string>(other) : self.is(other);
-  });
+  }, nb::arg("other").none());
 }
 
 /// (x, y) as floats, or None for none (a boundary acceleration that is left free).

@@ -33,4 +33,5 @@ NB_MODULE(_core, m) {
   omnitraj::python::bind_options(m);
   omnitraj::python::bind_results(m);
   omnitraj::python::bind_functions(m);
+  omnitraj::python::bind_planner(m);
 }

@@ -274,7 +274,7 @@ void def_fields(nb::class_<C>& cls, bool frozen, std::size_t positional = 0, voi
   // Equal when every field is (arrays by value); only a frozen class, which cannot change, hashes.
   cls.def("__eq__", [](nb::handle self, nb::handle other) {
     return nb::isinstance<C>(other) && detail::state_of<C>(self).equal(detail::state_of<C>(other));
-  });
+  }, nb::arg("other").none());
   if (frozen)
     cls.def("__hash__", [](nb::handle self) { return nb::hash(detail::state_of<C>(self)); });
   else

@@ -97,6 +97,12 @@ void bind_results(nb::module_& m) {
       nb::arg("t").none(), nb::arg("k").none(),
       nb::sig("def derivative(self, t: numpy.typing.ArrayLike, k: int) -> numpy.typing.NDArray[numpy.float64]"),
       "The k-th time derivative of (x, y) [m/s^k] at t [s] (a float or a 1-D array); zero for k > degree.");
+  trajectory.def("state", [](const Trajectory& t, nb::handle time) { return t.state(to_float(time, "t")); }, nb::arg("t").none(),
+                 nb::sig("def state(self, t: float) -> numpy.typing.NDArray[numpy.float64]"),
+                 "(x, y, vx, vy) [m, m/s] at t [s]: the state a replan starts from.");
+  trajectory.def("tail", [](const Trajectory& t, nb::handle t0) { return t.tail(to_float(t0, "t0")); }, nb::arg("t0").none(),
+                 nb::sig("def tail(self, t0: float) -> Trajectory"),
+                 "The part from t0 [s] to the end as a trajectory whose t = 0 is t0 (exact re-expansion); t0 in [0, tf).");
   trajectory.def("__repr__", [](const Trajectory& t) {
     return "Trajectory(degree=" + std::to_string(t.degree()) + ", tf=" + nb::cast<std::string>(nb::repr(nb::float_(t.duration()))) + ")";
   });
@@ -112,7 +118,7 @@ void bind_results(nb::module_& m) {
     if (!nb::isinstance<Trajectory>(other)) return false;
     const Trajectory& b = nb::cast<const Trajectory&>(other);
     return a.duration() == b.duration() && a.x_chebyshev() == b.x_chebyshev() && a.y_chebyshev() == b.y_chebyshev();
-  });
+  }, nb::arg("other").none());
   // Immutable from Python, so it hashes (an Obstacle that follows it does too).
   trajectory.def("__hash__", [](const Trajectory& t) {
     std::size_t h = std::hash<double>()(t.duration());

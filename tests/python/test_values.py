@@ -90,6 +90,15 @@ def test_repr_shows_the_fields_that_differ_and_evaluates_back():
     assert repr(ot.Options(search="global")) == "Options(search=Search.global_)"
 
 
+def test_equality_with_anything_is_false_not_an_error():
+    trajectory = ot.Trajectory([0, 1, 0, 0, 0], [0, 0, 0, 0, 0], 1.0)
+    follower = ot.Obstacle.following(trajectory, 0.3)
+    assert "path=Trajectory(degree=4, tf=1.0)" in repr(follower)
+    for value in (trajectory, follower, ot.Options(), ot.Problem(goal=(1, 0), tf=1.0), ot.Status.solved):
+        assert value != None  # the comparison itself is what is tested
+        assert value != 3
+
+
 def test_results_pickle_and_copy_whole():
     result = ot.solve(ot.paper_scenario(1).problem, search="global")
     for again in (pickle.loads(pickle.dumps(result)), copy.deepcopy(result), copy.copy(result)):

@@ -7,6 +7,7 @@
 
 #include <omnitraj/solver/hint.hpp>
 #include <omnitraj/solver/options.hpp>
+#include <omnitraj/solver/planner.hpp>
 #include <omnitraj/solver/result.hpp>
 #include <omnitraj/solver/solver.hpp>
 #include <omnitraj/solver/status.hpp>

@@ -115,10 +115,11 @@ bool IpoptAdapter::eval_h(Index n, const Number* x, bool, Number obj_factor, Ind
   return true;
 }
 
-void IpoptAdapter::finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*, Index,
-                                     const Number*, const Number*, Number, const Ipopt::IpoptData*,
+void IpoptAdapter::finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*, Index m,
+                                     const Number*, const Number* lambda, Number, const Ipopt::IpoptData*,
                                      Ipopt::IpoptCalculatedQuantities*) {
   solution_ = Eigen::Map<const Eigen::VectorXd>(x, n);
+  multipliers_ = lambda ? Eigen::VectorXd(-Eigen::Map<const Eigen::VectorXd>(lambda, m)) : Eigen::VectorXd::Zero(m);
 }
 
 bool IpoptAdapter::intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number, Number,

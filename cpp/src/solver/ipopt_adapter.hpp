@@ -19,6 +19,8 @@ class IpoptAdapter : public Ipopt::TNLP {
 
   /// The last point Ipopt reported in finalize_solution.
   const Eigen::VectorXd& solution() const { return solution_; }
+  /// The slots' multipliers there, lambda >= 0 of the Lagrangian f - lambda'c (Ipopt's, negated).
+  const Eigen::VectorXd& multipliers() const { return multipliers_; }
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override;
@@ -51,7 +53,7 @@ class IpoptAdapter : public Ipopt::TNLP {
   bool ensure(const Ipopt::Number* x);
 
   ReducedNlp& nlp_;
-  Eigen::VectorXd start_, solution_, last_x_;
+  Eigen::VectorXd start_, solution_, multipliers_, last_x_;
   std::chrono::steady_clock::time_point deadline_;
   bool evaluated_ = false;
   Eigen::MatrixXd hessian_;

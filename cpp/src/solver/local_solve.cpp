@@ -103,7 +103,7 @@ LocalSolve solve_from(const Options& options, ReducedNlp& nlp, const Eigen::Vect
   result.certificate = certify(nlp.problem(), result.trajectory);
   result.status = status_of(ipopt, result.certificate);
   result.message = message_of(ipopt);
-  return {std::move(result), z};
+  return {std::move(result), z, adapter->multipliers()};
 }
 
 }  // namespace

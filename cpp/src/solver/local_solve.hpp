@@ -18,10 +18,12 @@ using Deadline = std::chrono::steady_clock::time_point;
 /// The deadline max_time [s] after start; Deadline::max() for no limit.
 Deadline deadline_after(double max_time, Deadline start);
 
-/// A local solve's result with the point it ended at, for warm starts in the same z-space.
+/// A local solve's result with the point it ended at and the slots' multipliers there (lambda >= 0
+/// of the Lagrangian f - lambda'c), for warm starts in the same z-space.
 struct LocalSolve {
   Result result;
   Eigen::VectorXd z;
+  Eigen::VectorXd multipliers;
 };
 
 /// Ipopt from each start in turn until one solves; the best attempt (better()) is returned, with

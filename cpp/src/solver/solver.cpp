@@ -4,6 +4,7 @@
 #include "diagnosis.hpp"
 #include "global_search.hpp"
 #include "local_solve.hpp"
+#include "solve.hpp"
 #include "parallel.hpp"
 #include "proofs.hpp"
 #include "starting_points.hpp"
@@ -127,32 +128,41 @@ detail::LocalSolve proven_infeasible(detail::ReducedNlp& nlp, std::vector<Hint> 
   return s;
 }
 
-// solve() from the given starting points, or from the default ones where there are none.
+// solve() after validation and the guess's, with the problem's own deadline.
 Result solve_from(const Problem& problem, const Options& options, const Trajectory* guess) {
   const auto started = std::chrono::steady_clock::now();
   validate(problem);
   validate(options, problem);
   if (guess) validate_guess(guess->x_coeffs(), guess->y_coeffs(), problem);
-  const detail::Deadline deadline = detail::deadline_after(options.max_time, started);
-  detail::ReducedNlp nlp(problem, options.minima_per_constraint);
-  detail::LocalSolve s;
-  if (std::vector<Hint> proofs = detail::infeasibility_proofs(problem); !proofs.empty()) {
+  return detail::solve_validated(problem, options, guess, started).result;
+}
+
+}  // namespace
+
+namespace detail {
+
+LocalSolve solve_validated(const Problem& problem, const Options& options, const Trajectory* guess,
+                           std::chrono::steady_clock::time_point started) {
+  const Deadline deadline = deadline_after(options.max_time, started);
+  ReducedNlp nlp(problem, options.minima_per_constraint);
+  LocalSolve s;
+  if (std::vector<Hint> proofs = infeasibility_proofs(problem); !proofs.empty()) {
     s = proven_infeasible(nlp, std::move(proofs), guess);
   } else {
     // A user's guess is honoured alone; without one, further starting points are tried only while
     // none has solved, so the first success (usually the first try) returns at once.
     const std::vector<Eigen::VectorXd> starts =
-        guess ? std::vector<Eigen::VectorXd>{nlp.from_trajectory(*guess)} : detail::starting_points(nlp);
-    s = options.search == Search::global ? detail::global_search(nlp, options, starts, deadline)
-                                         : detail::solve_local(options, nlp, starts, deadline);
+        guess ? std::vector<Eigen::VectorXd>{nlp.from_trajectory(*guess)} : starting_points(nlp);
+    s = options.search == Search::global ? global_search(nlp, options, starts, deadline)
+                                         : solve_local(options, nlp, starts, deadline);
     if (options.auto_degree) s = auto_degree(problem, options, std::move(s), deadline);
-    if (options.diagnose && !s.result.success()) s.result.hints = detail::diagnose(problem, options, s.result, deadline);
+    if (options.diagnose && !s.result.success()) s.result.hints = diagnose(problem, options, s.result, deadline);
   }
   s.result.solve_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  return std::move(s.result);
+  return s;
 }
 
-}  // namespace
+}  // namespace detail
 
 Result solve(const Problem& problem, const Options& options) { return solve_from(problem, options, nullptr); }
 

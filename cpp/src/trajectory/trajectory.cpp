@@ -71,6 +71,30 @@ Eigen::Vector2d Trajectory::derivative(double t, int k) const {
   return {chain * cheb::evaluate(x_derivatives_.col(k), tau), chain * cheb::evaluate(y_derivatives_.col(k), tau)};
 }
 
+Eigen::Vector4d Trajectory::state(double t) const {
+  Eigen::Vector4d s;
+  s << derivative(t, 0), derivative(t, 1);
+  return s;
+}
+
+Trajectory Trajectory::tail(double t0) const {
+  if (!(t0 >= 0.0 && t0 < tf_))
+    throw InvalidInput("t0", "must be in [0, tf) = [0, " + std::to_string(tf_) + ") s (got " + std::to_string(t0) + ")");
+  const Eigen::MatrixXd restrict = cheb::restriction(x_.size(), t0 / tf_, 1.0);
+  Trajectory out = from_chebyshev(restrict * x_derivatives_.col(0), restrict * y_derivatives_.col(0), tf_ - t0);
+  // Each derivative restricted from this trajectory's own series (d/dsigma = span d/dtau), not
+  // differentiated from the restricted position: on a short tail that would amplify the position's
+  // rounding by span^-k.
+  const double span = 1.0 - t0 / tf_;
+  double power = 1.0;
+  for (Eigen::Index k = 1; k < x_derivatives_.cols(); ++k) {
+    power *= span;
+    out.x_derivatives_.col(k) = power * (restrict * x_derivatives_.col(k));
+    out.y_derivatives_.col(k) = power * (restrict * y_derivatives_.col(k));
+  }
+  return out;
+}
+
 Eigen::MatrixX2d Trajectory::derivative(const Eigen::Ref<const Eigen::VectorXd>& t, int k) const {
   Eigen::MatrixX2d out(t.size(), 2);
   for (Eigen::Index i = 0; i < t.size(); ++i) out.row(i) = derivative(t(i), k).transpose();

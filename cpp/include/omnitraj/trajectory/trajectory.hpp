@@ -47,6 +47,13 @@ class Trajectory {
   /// k >= 2 outside [0, tf] (see position).
   Eigen::Vector2d derivative(double t, int k) const;
 
+  /// (x, y, vx, vy) at time t [s] -> [m, m/s]: the state a planner starts from.
+  Eigen::Vector4d state(double t) const;
+  /// The part from t0 to the end as a trajectory of its own, its t = 0 at the old t0 [s]: the same
+  /// polynomial re-expanded on [t0, tf] (exact to rounding), duration tf - t0. t0 in [0, tf)
+  /// (InvalidInput otherwise); allocates.
+  Trajectory tail(double t0) const;
+
   /// Rows (x, y) at each of the times t [s]; allocates the returned matrix.
   Eigen::MatrixX2d position(const Eigen::Ref<const Eigen::VectorXd>& t) const { return derivative(t, 0); }
   Eigen::MatrixX2d velocity(const Eigen::Ref<const Eigen::VectorXd>& t) const { return derivative(t, 1); }

@@ -1,0 +1,20 @@
+#pragma once
+
+#include "local_solve.hpp"
+
+#include <omnitraj/solver/options.hpp>
+#include <omnitraj/trajectory/problem.hpp>
+#include <omnitraj/trajectory/trajectory.hpp>
+
+#include <chrono>
+
+namespace omnitraj::detail {
+
+/// solve() (solver.hpp) of a problem, options and guess already validated, for a call started at
+/// `started` (Options::max_time counts from it): the proofs of infeasibility, then the local or
+/// global search from the guess (null: the default starting points), the degree continuation and
+/// the diagnosis; with the point and multipliers it ended at, for warm starts.
+LocalSolve solve_validated(const Problem& problem, const Options& options, const Trajectory* guess,
+                           std::chrono::steady_clock::time_point started);
+
+}  // namespace omnitraj::detail

@@ -1,0 +1,243 @@
+"""Replanning: Trajectory.tail and .state against direct evaluation, Planner's warm plans against cold
+solves of the same problems, a loop over a moving scene whose every executed piece is certified, and
+last_success through a failing step; the Planner's interface and its misuse."""
+
+import math
+import pickle
+
+import numpy as np
+import omnitraj as ot
+import pytest
+from conftest import derivative
+
+PERIOD = 0.02
+
+
+def random_trajectory(rng):
+    degree = int(rng.integers(4, 16))
+    tf = float(rng.uniform(0.2, 20.0))
+    # Coefficients scaled so that every power contributes over [0, tf].
+    x, y = (rng.normal(size=degree + 1) / tf ** np.arange(degree + 1) for _ in range(2))
+    return ot.Trajectory(x, y, tf)
+
+
+@pytest.mark.parametrize("seed", range(40))
+def test_tail_agrees_with_direct_evaluation(seed):
+    rng = np.random.default_rng(seed)
+    whole = random_trajectory(rng)
+    tf = whole.duration
+    for t0 in [0.0, float(rng.uniform(0.0, tf)), 0.999 * tf]:
+        tail = whole.tail(t0)
+        assert tail.degree == whole.degree
+        assert tail.duration == pytest.approx(tf - t0, rel=1e-12)
+        state = whole.state(t0)
+        np.testing.assert_allclose(tail.state(0.0), state, rtol=1e-9, atol=1e-9 * np.abs(state).max())
+        t = np.linspace(0.0, tf - t0, 31)
+        for k in range(4):
+            expected = np.column_stack([derivative(whole.x_coeffs, t0 + t, k), derivative(whole.y_coeffs, t0 + t, k)])
+            size = np.abs(expected).max()
+            np.testing.assert_allclose(tail.derivative(t, k), expected, rtol=0, atol=1e-9 * size)
+
+
+def test_state_is_position_and_velocity():
+    trajectory = random_trajectory(np.random.default_rng(3))
+    for t in [0.0, 0.3 * trajectory.duration, trajectory.duration, 2 * trajectory.duration]:
+        np.testing.assert_array_equal(trajectory.state(t), np.concatenate([trajectory.position(t), trajectory.velocity(t)]))
+
+
+@pytest.mark.parametrize("t0", [-1e-3, 1.0, 2.0, math.nan, math.inf])
+def test_tail_outside_the_trajectory_names_t0(t0):
+    trajectory = ot.Trajectory([0, 1, 0, 0, 0], [0, 0, 0, 0, 0], 1.0)
+    with pytest.raises(ot.InvalidInput) as error:
+        trajectory.tail(t0)
+    assert error.value.field == "t0"
+
+
+# ---------------------------------------------------------------------------------------------------
+# A moving scene: three robots crossing the route; the robot replans every 20 ms from its last plan.
+
+OTHERS = [(2.0, -1.0, 0.1, 0.6), (3.5, 3.5, -0.2, -0.7), (5.0, -0.5, -0.3, 0.5)]
+
+
+def scene(state, acceleration, t, tf=6.0, degree=7, others=OTHERS):
+    obstacles = [ot.Obstacle(x + vx * t, y + vy * t, 0.2, vx, vy) for x, y, vx, vy in others]
+    return ot.Problem(start=state, goal=[6.0, 2.0, 0.0, 0.0], tf=tf - t, degree=degree, vmax=2.0, amax=2.5,
+                      obstacles=obstacles, robot_radius=0.15, Q=np.diag([0.0, 0.0, 1.0, 1.0]),
+                      start_acceleration=acceleration)
+
+
+def piece(p, result, dt):
+    """The plan's first dt seconds as a problem and trajectory of their own, to certify."""
+    cut = ot.Trajectory(result.trajectory.x_coeffs, result.trajectory.y_coeffs, dt)
+    return ot.Problem(start=cut.state(0.0), goal=cut.state(dt), tf=dt, degree=p.degree, vmax=p.vmax, amax=p.amax,
+                      obstacles=p.obstacles, robot_radius=p.robot_radius), cut
+
+
+def same(a, b):
+    """Two results of the same plan: equal coefficients and cost."""
+    return (a.cost == b.cost and np.array_equal(a.x_coeffs, b.x_coeffs) and np.array_equal(a.y_coeffs, b.y_coeffs))
+
+
+def run(planner, steps, degree=7):
+    """The loop: (problem, warm result) per step; the robot follows each plan for one period."""
+    state, acceleration, out = np.zeros(4), np.zeros(2), []
+    for step in range(steps):
+        p = scene(state, acceleration, step * PERIOD, degree=degree)
+        result = planner.plan(p, None if step == 0 else PERIOD)
+        if result.success:  # last_success is the result just returned
+            assert same(planner.last_success, result)
+        out.append((p, result))
+        plan = planner.last_success.trajectory
+        state, acceleration = plan.state(planner.age + PERIOD), plan.acceleration(planner.age + PERIOD)
+    return out
+
+
+def sides(problem, trajectory):
+    """Per obstacle, the side the robot passes it on, in the obstacle's frame: the sign of the cross
+    product of the relative velocity and the offset at the closest approach."""
+    t = np.linspace(0.0, problem.tf, 4001)
+    p, v = trajectory.position(t), trajectory.velocity(t)
+    out = []
+    for o in problem.obstacles:
+        offset = np.column_stack([o.x + o.vx * t, o.y + o.vy * t]) - p
+        relative = v - [o.vx, o.vy]
+        i = int(np.argmin((offset**2).sum(axis=1)))
+        out.append(int(np.sign(relative[i, 0] * offset[i, 1] - relative[i, 1] * offset[i, 0])))
+    return out
+
+
+@pytest.mark.parametrize("degree", [6, 8])
+def test_warm_plans_equal_cold_solves(degree):
+    # Where the warm plan and the cold solve pass the others on the same sides they are the same local
+    # optimum: the same cost and path. Where a cold solve lands in another class, the warm plans keep
+    # to theirs: the robot does not flip between ways round while the scene goes as predicted.
+    planner, compared, classes = ot.Planner(), 0, set()
+    for p, warm in run(planner, 40, degree):
+        cold = ot.solve(p, options=ot.Planner.default_options())
+        assert warm.status == ot.Status.solved and cold.status == ot.Status.solved
+        classes.add(tuple(sides(p, warm.trajectory)))
+        if sides(p, warm.trajectory) != sides(p, cold.trajectory):
+            continue
+        compared += 1
+        assert warm.cost == pytest.approx(cold.cost, rel=1e-6)
+        t = np.linspace(0.0, p.tf, 101)
+        np.testing.assert_allclose(warm.trajectory.position(t), cold.trajectory.position(t), atol=1e-5)
+    assert len(classes) == 1 and compared >= 20
+
+
+def test_every_executed_piece_is_certified():
+    planner = ot.Planner()
+    results = run(planner, 60)
+    by_sqp = 0
+    for p, result in results:
+        assert result.success and result.certificate.feasible()
+        piece_problem, cut = piece(p, result, PERIOD)
+        certificate = ot.certify(piece_problem, cut)
+        assert certificate.feasible(), certificate.worst()
+        by_sqp += result.message.startswith("SQP")
+    # The warm start is what serves the loop: most replans converge in its few Newton steps.
+    assert by_sqp >= 50
+
+
+def test_start_acceleration_is_filled_in_from_the_last_plan():
+    planner = ot.Planner()
+    first = planner.plan(scene(np.zeros(4), None, 0.0))
+    state = first.trajectory.state(PERIOD)
+    second = planner.plan(scene(state, None, PERIOD), PERIOD)
+    assert second.success
+    np.testing.assert_allclose(second.trajectory.acceleration(0.0), first.trajectory.acceleration(PERIOD), atol=1e-9)
+
+
+def test_last_success_survives_a_failing_step():
+    planner = ot.Planner()
+    (_, first), = run(planner, 1)
+    assert same(planner.last_success, first)
+    # The goal inside an obstacle at the arrival: proven infeasible, twice in a row.
+    state = first.trajectory.state(PERIOD)
+    blocked = ot.Problem(**{**{f[0]: getattr(scene(state, None, PERIOD), f[0]) for f in ot.Problem._fields},
+                            "obstacles": [ot.Obstacle(6.0, 2.0, 0.3)]})
+    for k in (1, 2):
+        failed = planner.plan(blocked, PERIOD)
+        assert failed.status == ot.Status.infeasible
+        assert same(planner.last_success, first)
+        assert planner.age == pytest.approx(k * PERIOD, abs=1e-15)
+    # The next plan starts from last_success advanced by all three periods.
+    t = 3 * PERIOD
+    p = scene(first.trajectory.state(t), first.trajectory.acceleration(t), t)
+    again = planner.plan(p, PERIOD)
+    assert again.success and planner.age == 0.0
+    cold = ot.solve(p, options=ot.Planner.default_options())
+    assert again.cost == pytest.approx(cold.cost, rel=1e-6)
+
+
+def test_receding_horizon():
+    # tf constant: the goal recedes in time; every plan certified.
+    planner = ot.Planner()
+    state, acceleration = np.zeros(4), np.zeros(2)
+    for step in range(20):
+        p = scene(state, acceleration, step * PERIOD, tf=6.0 + step * PERIOD)
+        result = planner.plan(p, None if step == 0 else PERIOD)
+        assert result.success and p.tf == pytest.approx(6.0)
+        state, acceleration = result.trajectory.state(PERIOD), result.trajectory.acceleration(PERIOD)
+
+
+# ---------------------------------------------------------------------------------------------------
+# Interface
+
+
+def test_options_positional_or_keyword_and_defaults():
+    options = ot.Options(max_time=0.01, diagnose=False)
+    assert ot.Planner(options).options == options
+    assert ot.Planner(options=options).options == options
+    assert ot.Planner().options == ot.Planner.default_options()
+    assert ot.Planner.default_options().max_time == 0.05 and not ot.Planner.default_options().diagnose
+    planner = ot.Planner()
+    planner.options = options
+    assert planner.options == options
+
+
+def test_reset_forgets_the_last_plan():
+    planner = ot.Planner()
+    run(planner, 2)
+    assert planner.last_success is not None
+    planner.reset()
+    assert planner.last_success is None and planner.age == 0.0
+
+
+@pytest.mark.parametrize("elapsed", [-0.01, math.nan, math.inf])
+def test_bad_elapsed_names_the_field(elapsed):
+    planner = ot.Planner()
+    with pytest.raises(ot.InvalidInput) as error:
+        planner.plan(scene(np.zeros(4), None, 0.0), elapsed)
+    assert error.value.field == "elapsed"
+
+
+@pytest.mark.parametrize(("call", "field"), [
+    (lambda: ot.Planner(3), "options"),
+    (lambda: ot.Planner(options="fast"), "options"),
+    (lambda: ot.Planner(ot.Options(), 2), "Planner"),
+    (lambda: ot.Planner().plan("problem"), "problem"),
+    (lambda: ot.Planner().plan(scene(np.zeros(4), None, 0.0), "soon"), "elapsed"),
+    (lambda: ot.Planner().plan(problem=None), "problem"),
+    (lambda: ot.Planner().plan(scene(np.zeros(4), None, 0.0), elapsed=0.1, when=1), "when"),
+])
+def test_misuse_names_the_argument(call, field):
+    with pytest.raises((TypeError, ValueError)) as error:
+        call()
+    assert str(error.value).startswith(field) or getattr(error.value, "field", None) == field
+
+
+def test_solve_takes_a_trajectory_or_a_result_as_guess():
+    p = scene(np.zeros(4), np.zeros(2), 0.0)
+    result = ot.solve(p)
+    for guess in (result, result.trajectory):
+        again = ot.solve(p, initial_guess=guess)
+        assert again.success and again.cost == pytest.approx(result.cost, rel=1e-9)
+
+
+def test_results_pickle_but_planners_are_local():
+    planner = ot.Planner()
+    (_, result), = run(planner, 1)
+    assert same(pickle.loads(pickle.dumps(planner.last_success)), result)
+    with pytest.raises(TypeError):
+        pickle.dumps(planner)
