@@ -24,7 +24,8 @@ or, where it failed, the last certified one (Planner.last_success). Replanning s
 
 Columns. Warm: Planner.plan (Planner.default_options(): no diagnosis, max_time = 50 ms) after the
 scene's first plan (made at rest before the robot starts, with max_time = 1 s); cold: omnitraj.solve of the same problem with the same options, timed from
-Python. Certified: plans returned solved (each has passed the exact certificate). Cost: the median
+Python. Ipopt from the tail: omnitraj.solve of the same problem from the tail the Planner starts
+from (initial_guess), Ipopt's own warm start of the primal point. Certified: plans returned solved (each has passed the exact certificate). Cost: the median
 over the plans both solved of (warm J - cold J) / cold J. Executed clearance: the exact minimum over
 every executed 20 ms piece of the distance to the others' true motion less the radii, from
 omnitraj.certify of the piece (>= 0: no collision); "stale" counts the pieces followed from a plan
@@ -181,6 +182,8 @@ def omnitraj_loop(seed, degree, options):
     plans, pieces = [], []
     while True:
         p = problem(state, acceleration, TF - t, scene.obstacles(), degree)
+        # Ipopt's own warm start for comparison: from the same tail the Planner starts from.
+        tail = planner.last_success.trajectory.tail(planner.age + PERIOD) if elapsed is not None else None
         begin = time.perf_counter()
         warm = planner.plan(p, elapsed)
         warm_time = time.perf_counter() - begin
@@ -188,8 +191,12 @@ def omnitraj_loop(seed, degree, options):
         begin = time.perf_counter()
         cold = omnitraj.solve(p, options=options if elapsed is not None else first)
         cold_time = time.perf_counter() - begin
-        plans.append({"first": elapsed is None, "warm": warm, "warm_time": warm_time, "cold": cold,
-                      "cold_time": cold_time})
+        record = {"first": elapsed is None, "warm": warm, "warm_time": warm_time, "cold": cold, "cold_time": cold_time}
+        if tail is not None:
+            begin = time.perf_counter()
+            record["ipopt"] = omnitraj.solve(p, options=options, initial_guess=tail)
+            record["ipopt_time"] = time.perf_counter() - begin
+        plans.append(record)
         plan = planner.last_success
         if plan is None:
             return plans, pieces, False
@@ -198,7 +205,8 @@ def omnitraj_loop(seed, degree, options):
         dt = plan.trajectory.duration - age if last else PERIOD
         piece = piece_of(plan.trajectory, age, dt)
         clearance, rest = executed(piece, scene)
-        pieces.append({"clearance": clearance, "rest": rest, "stale": not warm.success})
+        pieces.append({"clearance": clearance, "rest": rest, "stale": not warm.success, "path": piece,
+                       "others": scene.state.copy()})
         state, acceleration = piece.state(dt), piece.acceleration(dt)
         scene.advance(dt)
         t += dt
@@ -281,6 +289,7 @@ def omnitraj_row(degree, scenes):
     return ("| " + " | ".join([
         str(degree), str(len(plans)), ms(median(warm)), ms(p99(warm)), ms(median(cold)), ms(p99(cold)),
         f"{median(warm) / median(cold):.2f}",
+        f"{ms(median([p['ipopt_time'] for p in plans]))} ({median([p['ipopt'].iterations for p in plans]):g})",
         f"{median([p['warm'].iterations for p in plans]):g} / {median([p['cold'].iterations for p in plans]):g}",
         f"{sum(p['warm'].success for p in plans)} / {sum(p['cold'].success for p in plans)}",
         f"{median(costs):+.1e} (largest {max(costs, key=abs, default=math.nan):+.1e})", arrived,
@@ -327,9 +336,9 @@ def main():
           f"scenes 0-{args.scenes - 1} (CasADi: 0-{args.casadi_scenes - 1}), a plan every {1e3 * PERIOD:.0f} ms; "
           f"{time.perf_counter() - begin:.0f} s in all\n")
     print("| degree | replans | warm median [ms] | warm p99 [ms] | cold median [ms] | cold p99 [ms] | warm / cold "
-          "| iterations warm / cold (median) | certified warm / cold | cost warm vs cold (median) | arrived "
-          "| executed clearance [m] | pieces over a limit |")
-    print("|" + "---|" * 13)
+          "| Ipopt from the tail [ms] (iterations) | iterations warm / cold (median) | certified warm / cold "
+          "| cost warm vs cold (median) | arrived | executed clearance [m] | pieces over a limit |")
+    print("|" + "---|" * 14)
     for degree in args.degrees:
         print(omnitraj_row(degree, mine[degree]))
     if theirs:
