@@ -66,6 +66,7 @@ if(OMNITRAJ_BUILD_SOLVER)
     cpp/src/solver/planner.cpp
     cpp/src/solver/proofs.cpp
     cpp/src/solver/reduced_nlp.cpp
+    cpp/src/solver/roadmap.cpp
     cpp/src/solver/solver.cpp
     cpp/src/solver/sqp.cpp
     cpp/src/solver/starting_points.cpp

@@ -126,3 +126,59 @@ def world_problem(rng, kind):
             obstacles.append({"x": 2.0, "y": 0.0, "radius": 0.12})
     return ot.Problem(start=start, goal=goal, tf=tf, obstacles=obstacles, walls=walls, bounds=bounds, vmax=2.0, amax=2.0,
                       degree=8)
+
+
+def planted_path(rng, degree, tf=3.0, wiggle=0.15):
+    """A random polynomial path of the degree from (0, 0) to (1, 1), at rest at both ends: through
+    degree - 3 waypoints scattered `wiggle` m about the chord, the boundary states exact (a least
+    squares fit under the four end conditions per axis)."""
+    n = degree
+    tau = np.linspace(0.0, 1.0, n - 1)[1:-1]  # interior waypoint times, normalized
+    powers = np.arange(n + 1)
+    V = tau[:, None] ** powers  # x(tau) = sum c_k tau^k
+    ends = np.array([[1.0] + [0.0] * n,                              # x(0)
+                     [0.0, 1.0] + [0.0] * (n - 1),                   # x'(0)
+                     np.ones(n + 1),                                 # x(1)
+                     powers.astype(float)])                          # x'(1)
+    coefficients = []
+    for axis in range(2):
+        target = tau + rng.normal(scale=wiggle, size=tau.size) * np.sin(np.pi * tau)
+        # min |V c - target|^2 subject to ends c = (0, 0, 1, 0): the KKT system.
+        K = np.block([[2 * V.T @ V, ends.T], [ends, np.zeros((4, 4))]])
+        c = np.linalg.solve(K, np.concatenate([2 * V.T @ target, [0.0, 0.0, 1.0, 0.0]]))[: n + 1]
+        coefficients.append(c / tf ** powers)
+    return ot.Trajectory(coefficients[0], coefficients[1], tf)
+
+
+def planted_problem(seed, obstacles, degree, walls=0, bounded=False, radius=(0.02, 0.08), gap=0.01, headroom=1.2):
+    """A problem built to be feasible: the path of planted_path first, then `obstacles` circles of
+    radii in `radius` and `walls` segments 5-20 cm long scattered over the path's surroundings,
+    each kept only where the exact certificate shows the path clears it by `gap` [m], bounds (if
+    `bounded`) 5 cm outside the path's extent, and limits `headroom` times the path's peaks.
+    Returns (problem, path); certify(problem, path) is feasible, so `infeasible` is never true."""
+    rng = np.random.default_rng([seed, obstacles, degree, walls, bounded])
+    path = planted_path(rng, degree)
+    tf = path.duration
+
+    def clears(**shape):
+        probe = ot.Problem(goal=(1, 1), tf=tf, degree=degree, **shape)
+        return ot.certify(probe, path)[0].margin >= 0.0
+
+    kept, segments = [], []
+    while len(kept) < obstacles:
+        x, y, r = *rng.uniform(-0.15, 1.15, 2), rng.uniform(*radius)
+        if clears(obstacles=[(x, y, r + gap)]):  # d^2 - (r + gap)^2 >= 0: the path clears it by gap
+            kept.append((x, y, r))
+    while len(segments) < walls:
+        (x, y), length, angle = rng.uniform(-0.15, 1.15, 2), rng.uniform(0.05, 0.2), rng.uniform(0, np.pi)
+        wall = ot.Wall(x, y, x + length * np.cos(angle), y + length * np.sin(angle), 0.01)
+        if clears(walls=[ot.Wall(wall.x1, wall.y1, wall.x2, wall.y2, wall.clearance + gap)]):
+            segments.append(wall)
+    bounds = None
+    if bounded:
+        xy = path.position(np.linspace(0.0, tf, 2001))
+        bounds = (*(xy.min(axis=0) - 0.05), *(xy.max(axis=0) + 0.05))
+    problem = ot.Problem(goal=(1, 1), tf=tf, degree=degree, obstacles=kept, walls=segments, bounds=bounds,
+                         vmax=headroom * ot.peak_norm(path, 1), amax=headroom * ot.peak_norm(path, 2))
+    assert ot.certify(problem, path).feasible()
+    return problem, path

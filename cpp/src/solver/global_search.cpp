@@ -1,6 +1,7 @@
 #include "global_search.hpp"
 
 #include "parallel.hpp"
+#include "roadmap.hpp"
 #include "starting_points.hpp"
 
 #include <algorithm>
@@ -42,9 +43,50 @@ std::vector<int> passing_sides(const Problem& problem, const Trajectory& traject
   return sides;
 }
 
+namespace {
+
+// The global search in clutter, where the side assignments are too many to enumerate: the local
+// solve from `starts` (which begin with the first ways of roadmap_ways), then local solves from the
+// further ways in parallel, each given as long as that first solve took; the cheapest certified kept.
+LocalSolve roadmap_search(ReducedNlp& nlp, const Options& options, const std::vector<Eigen::VectorXd>& starts,
+                          Deadline deadline) {
+  const Problem& problem = nlp.problem();
+  const auto begin = std::chrono::steady_clock::now();
+  std::vector<LocalSolve> solved(1);
+  solved[0] = solve_local(options, nlp, starts, deadline);
+  const std::vector<std::vector<Eigen::Vector2d>> ways = roadmap_ways(problem, clutter_ways);
+  const Deadline budget = std::min(deadline, std::chrono::steady_clock::now() + (std::chrono::steady_clock::now() - begin));
+  solved.resize(std::max<std::size_t>(1, ways.size()));
+  parallel_for(solved.size() - 1, options.search_threads, [&](std::size_t i) {
+    ReducedNlp own(problem, options.minima_per_constraint);  // an NLP per thread: evaluate() writes to it
+    solved[i + 1] = solve_local(options, own, {along_way(own, ways[i + 1])}, budget);
+  });
+  std::vector<LocalOptimum> optima;
+  std::size_t best = 0;
+  int iterations = 0;
+  for (std::size_t i = 0; i < solved.size(); ++i) {
+    const Result& r = solved[i].result;
+    iterations += r.iterations;
+    if (!r.success()) continue;
+    LocalOptimum optimum{r.cost, r.trajectory, passing_sides(problem, r.trajectory)};
+    if (std::none_of(optima.begin(), optima.end(), [&](const LocalOptimum& o) { return same_optimum(o, optimum); }))
+      optima.push_back(std::move(optimum));
+    if (!solved[best].result.success() || r.cost < solved[best].result.cost) best = i;
+  }
+  LocalSolve out = std::move(solved[best]);
+  std::sort(optima.begin(), optima.end(), [](const LocalOptimum& a, const LocalOptimum& b) { return a.cost < b.cost; });
+  out.result.optima = std::move(optima);
+  out.result.iterations = iterations;
+  return out;
+}
+
+}  // namespace
+
 LocalSolve global_search(ReducedNlp& nlp, const Options& options, const std::vector<Eigen::VectorXd>& starts,
                          Deadline deadline) {
   const Problem& problem = nlp.problem();
+  if (static_cast<int>(problem.obstacles.size() + problem.walls.size()) >= clutter && !starts.empty())
+    return roadmap_search(nlp, options, starts, deadline);
   const Trajectory path = nlp.trajectory(nlp.unconstrained_optimum());
   const std::vector<Closest> approaches = closest_approaches(path, problem);
   std::vector<int> crossed, cleared;

@@ -15,11 +15,15 @@ namespace omnitraj::detail {
 /// Search::global (documented at solve() in solver.hpp): the best certified local optimum over the
 /// side assignments of the obstacles and walls the unconstrained optimum crosses, with every distinct one
 /// in Result::optima; the local solve from `starts` is one more candidate. At most
-/// max_global_solves local solves.
+/// max_global_solves local solves. In clutter (starting_points.hpp) the candidates are instead
+/// the local solve from `starts` and local solves from further ways through the field found on a
+/// grid (roadmap.hpp, clutter_ways in all), each given as long as the first took, so that the
+/// search costs about two local solves however many obstacles there are.
 LocalSolve global_search(ReducedNlp& nlp, const Options& options, const std::vector<Eigen::VectorXd>& starts,
                          Deadline deadline);
 
 inline constexpr int max_global_solves = 512;
+inline constexpr int clutter_ways = 3;
 
 /// Per obstacle, then per wall: +1 if it lies to the left of the motion at the closest approach (a
 /// wall's nearest point then), -1 if to the right.

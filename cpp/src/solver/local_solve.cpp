@@ -2,6 +2,7 @@
 
 #include "dense_ma27.hpp"
 #include "ipopt_adapter.hpp"
+#include "starting_points.hpp"
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
@@ -106,6 +107,46 @@ LocalSolve solve_from(const Options& options, ReducedNlp& nlp, const Eigen::Vect
   return {std::move(result), z, adapter->multipliers()};
 }
 
+// In clutter only the obstacles near the path are in the NLP (the exchange of an active-set
+// method): those within exchange_reach of the start, then after each solve those the certificate
+// of the whole problem finds within exchange_reach / 2 of the new path (every violated one among
+// them), the solve resumed from where it ended, until none is added. The result is certified
+// against every obstacle, so solved keeps its meaning.
+LocalSolve solve_exchanging(const Options& options, const ReducedNlp& nlp, const Eigen::VectorXd& z0, Deadline deadline) {
+  const Problem& problem = nlp.problem();
+  double largest = 0.0;
+  for (const Obstacle& o : problem.obstacles) largest = std::max(largest, o.radius + o.growth * problem.tf);
+  const double reach = exchange_reach * (largest + problem.robot_radius);
+  std::vector<char> kept(problem.obstacles.size(), 0);
+  LocalSolve s;
+  s.z = z0;
+  int iterations = 0;
+  for (int round = 0;; ++round) {
+    bool added = false;
+    for (const Closest& c : closest_approaches(nlp.trajectory(s.z), problem))
+      if (c.kind == ConstraintKind::obstacle && !kept[c.index] && c.distance - c.radius < (round ? 0.5 : 1.0) * reach) {
+        kept[c.index] = 1;
+        added = true;
+      }
+    if (round > 0 && !added) break;
+    Problem near = problem;
+    near.obstacles.clear();
+    for (std::size_t i = 0; i < kept.size(); ++i)
+      if (kept[i]) near.obstacles.push_back(problem.obstacles[i]);
+    ReducedNlp sub(std::move(near), options.minima_per_constraint);
+    s = solve_from(options, sub, s.z, deadline);
+    iterations += s.result.iterations;
+    // Converged on its part of the field: judged against the whole, and resumed if it falls short.
+    const bool converged = s.result.status == Status::solved || s.result.status == Status::uncertified;
+    s.result.certificate = certify(problem, s.result.trajectory);
+    if (converged) s.result.status = s.result.certificate.feasible() ? Status::solved : Status::uncertified;
+    if (!converged || s.result.status == Status::solved || std::chrono::steady_clock::now() >= deadline) break;
+  }
+  s.result.iterations = iterations;
+  s.multipliers.resize(0);  // of the last subproblem's slots, not of nlp's
+  return s;
+}
+
 }  // namespace
 
 bool better(const Result& a, const Result& b) {
@@ -126,7 +167,9 @@ LocalSolve solve_local(const Options& options, ReducedNlp& nlp, const std::vecto
   int iterations = 0;
   for (std::size_t i = 0; i < starts.size(); ++i) {
     if (i > 0 && std::chrono::steady_clock::now() >= deadline) break;
-    LocalSolve attempt = solve_from(options, nlp, starts[i], deadline);
+    LocalSolve attempt = static_cast<int>(nlp.problem().obstacles.size()) >= exchange_from
+                             ? solve_exchanging(options, nlp, starts[i], deadline)
+                             : solve_from(options, nlp, starts[i], deadline);
     iterations += attempt.result.iterations;
     if (i == 0 || better(attempt.result, best.result)) best = std::move(attempt);
     if (best.result.success()) break;

@@ -26,6 +26,12 @@ struct LocalSolve {
   Eigen::VectorXd multipliers;
 };
 
+/// From this many obstacles on, a local solve keeps only those near the path in its NLP and
+/// exchanges them as the path moves; exchange_reach: how near, in the largest radius (the robot's
+/// included).
+inline constexpr int exchange_from = 32;
+inline constexpr double exchange_reach = 3.0;
+
 /// Ipopt from each start in turn until one solves; the best attempt (better()) is returned, with
 /// the iterations of all of them. No validation, no timing, no hints: the callers add those.
 LocalSolve solve_local(const Options& options, ReducedNlp& nlp, const std::vector<Eigen::VectorXd>& starts,

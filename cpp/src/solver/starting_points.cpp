@@ -1,5 +1,7 @@
 #include "starting_points.hpp"
 
+#include "roadmap.hpp"
+
 #include <omnitraj/trajectory/certificate.hpp>
 #include <omnitraj/trajectory/constraint.hpp>
 #include <omnitraj/trajectory/extrema.hpp>
@@ -121,6 +123,10 @@ std::vector<Eigen::VectorXd> starting_points(const ReducedNlp& nlp) {
   }
   for (int side = 0; side < 2; ++side)
     if (height[side] > 0.0) points.push_back(nlp.bend(straight, (side == 0 ? 1.0 : -1.0) * height[side] * normal));
+  // In clutter, where pushing and bending a straight path seldom finds the passages: the ways a
+  // grid search finds through the field.
+  if (static_cast<int>(problem.obstacles.size() + problem.walls.size()) >= clutter)
+    for (const std::vector<Eigen::Vector2d>& way : roadmap_ways(problem, 3)) points.push_back(along_way(nlp, way));
   // Least violation first: Ipopt converges in a few iterations from a nearly feasible point, but
   // from deep inside an obstacle its linearized constraints conflict and it needs many.
   std::vector<std::pair<double, int>> order;

@@ -42,10 +42,14 @@ std::vector<Closest> closest_approaches(const Trajectory& path, const Problem& p
 /// The problem with only the listed obstacles and walls (bounds and limits kept), in that order.
 Problem with_items(const Problem& problem, const std::vector<Closest>& items);
 
+/// From this many obstacles and walls on, a field is clutter: the starting points include the
+/// ways of roadmap_ways.
+inline constexpr int clutter = 16;
+
 /// Starting points for a solve without a user's guess, least violating first: the unconstrained
-/// optimum, that path pushed out of the obstacles it crosses (if any), and that path bent to
-/// each side of the motion (ReducedNlp::bend), just far enough to clear every obstacle it crosses
-/// on that side.
+/// optimum, that path pushed out of the obstacles it crosses (if any), that path bent to each side
+/// of the motion (ReducedNlp::bend), just far enough to clear every obstacle it crosses on that
+/// side, and in clutter three ways through the field found on a grid (roadmap.hpp).
 std::vector<Eigen::VectorXd> starting_points(const ReducedNlp& nlp);
 
 }  // namespace omnitraj::detail

@@ -28,7 +28,7 @@ struct Obstacle {
   /// How fast the radius grows [m/s], >= 0: an uncertain prediction widens.
   double growth = 0.0;
   /// The centre's path, for an obstacle that follows one (another robot's plan); null otherwise.
-  std::shared_ptr<const Trajectory> path;
+  std::shared_ptr<const Trajectory> path = nullptr;
 
   /// An obstacle of a radius [m] whose centre follows a trajectory (x, y: its start).
   static Obstacle following(const Trajectory& path, double radius);

@@ -1,0 +1,206 @@
+#include "roadmap.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <utility>
+
+namespace omnitraj::detail {
+namespace {
+
+// Cells per side of the grid at most: Dijkstra over 200^2 cells takes a few milliseconds.
+constexpr int max_cells = 200;
+// Within `band` cells of a shape a step costs up to (1 + near_weight) times its length, so that a
+// way keeps to the middle of a passage where it can; a way used before costs `used_weight` times
+// more within its corridor, which sends the next one round another way.
+constexpr double band = 4.0, near_weight = 2.0, used_weight = 20.0;
+
+double segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d d = b - a;
+  const double s = d.squaredNorm() > 0.0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+  return (p - a - s * d).norm();
+}
+
+// The grid: cell (i, j) centred at origin + h (i + 1/2, j + 1/2); clearance [m] of each centre to
+// the nearest shape (negative inside), capped at band cells.
+struct Grid {
+  Eigen::Vector2d origin;
+  double h = 1.0;
+  int nx = 0, ny = 0;
+  std::vector<double> clearance;
+
+  int index(int i, int j) const { return j * nx + i; }
+  Eigen::Vector2d centre(int k) const { return origin + h * Eigen::Vector2d(k % nx + 0.5, k / nx + 0.5); }
+  int cell_of(const Eigen::Vector2d& p) const {
+    const int i = std::clamp(static_cast<int>(std::floor((p(0) - origin(0)) / h)), 0, nx - 1);
+    const int j = std::clamp(static_cast<int>(std::floor((p(1) - origin(1)) / h)), 0, ny - 1);
+    return index(i, j);
+  }
+  // Lowers the clearance of the cells near the box [lo, hi] to distance(centre).
+  void mark(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, const std::function<double(const Eigen::Vector2d&)>& distance) {
+    const double reach = band * h;
+    const int i0 = std::max(0, static_cast<int>(std::floor((lo(0) - reach - origin(0)) / h)));
+    const int i1 = std::min(nx - 1, static_cast<int>(std::ceil((hi(0) + reach - origin(0)) / h)));
+    const int j0 = std::max(0, static_cast<int>(std::floor((lo(1) - reach - origin(1)) / h)));
+    const int j1 = std::min(ny - 1, static_cast<int>(std::ceil((hi(1) + reach - origin(1)) / h)));
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i) {
+        double& c = clearance[index(i, j)];
+        c = std::min(c, distance(centre(index(i, j))));
+      }
+  }
+};
+
+Grid grid_of(const Problem& p) {
+  const Eigen::Vector2d start = p.start.head<2>(), goal = p.goal.head<2>();
+  Eigen::Vector2d lo = start.cwiseMin(goal), hi = start.cwiseMax(goal);
+  for (const Obstacle& o : p.obstacles) {
+    if (o.moves()) continue;  // the grid is of the static shapes; the NLP keeps the moving ones
+    lo = lo.cwiseMin(Eigen::Vector2d(o.x - o.radius, o.y - o.radius));
+    hi = hi.cwiseMax(Eigen::Vector2d(o.x + o.radius, o.y + o.radius));
+  }
+  for (const Wall& w : p.walls) {
+    lo = lo.cwiseMin(Eigen::Vector2d(std::min(w.x1, w.x2), std::min(w.y1, w.y2)));
+    hi = hi.cwiseMax(Eigen::Vector2d(std::max(w.x1, w.x2), std::max(w.y1, w.y2)));
+  }
+  const double pad = 0.1 * (hi - lo).norm() + 1e-9;
+  lo.array() -= pad;
+  hi.array() += pad;
+  if (p.bounds) {
+    const Eigen::Vector4d& b = *p.bounds;
+    lo = lo.cwiseMax(Eigen::Vector2d(b(0), b(1)));
+    hi = hi.cwiseMin(Eigen::Vector2d(b(2), b(3)));
+  }
+  Grid g;
+  g.origin = lo;
+  g.h = std::max(hi(0) - lo(0), hi(1) - lo(1)) / max_cells;
+  g.nx = std::max(1, static_cast<int>(std::ceil((hi(0) - lo(0)) / g.h)));
+  g.ny = std::max(1, static_cast<int>(std::ceil((hi(1) - lo(1)) / g.h)));
+  g.clearance.assign(static_cast<std::size_t>(g.nx) * g.ny, band * g.h);
+  const double r0 = p.robot_radius;
+  for (const Obstacle& o : p.obstacles) {
+    if (o.moves()) continue;
+    const Eigen::Vector2d c(o.x, o.y), extent(o.radius, o.radius);
+    g.mark(c - extent, c + extent, [&](const Eigen::Vector2d& q) { return (q - c).norm() - o.radius - r0; });
+  }
+  for (const Wall& w : p.walls) {
+    const Eigen::Vector2d a(w.x1, w.y1), b(w.x2, w.y2), extent(w.clearance, w.clearance);
+    g.mark(a.cwiseMin(b) - extent, a.cwiseMax(b) + extent,
+           [&](const Eigen::Vector2d& q) { return segment_distance(q, a, b) - w.clearance - r0; });
+  }
+  if (p.bounds) {
+    const Eigen::Vector4d& b = *p.bounds;
+    for (int k = 0; k < g.nx * g.ny; ++k) {
+      const Eigen::Vector2d q = g.centre(k);
+      const double inside = std::min({q(0) - b(0), b(2) - q(0), q(1) - b(1), b(3) - q(1)}) - r0;
+      g.clearance[k] = std::min(g.clearance[k], inside);
+    }
+  }
+  return g;
+}
+
+// A* from start to goal over the free cells (8 neighbours), each step's length weighted by
+// nearness and by `extra` (the corridors of earlier ways); the cells of the way, goal first.
+std::vector<int> shortest(const Grid& g, int from, int to, const std::vector<double>& extra) {
+  const int cells = g.nx * g.ny;
+  std::vector<double> cost(cells, std::numeric_limits<double>::infinity());
+  std::vector<int> parent(cells, -1);
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  const Eigen::Vector2d target = g.centre(to);
+  const auto weight = [&](int k) {
+    const double c = g.clearance[k];
+    return 1.0 + near_weight * std::max(0.0, 1.0 - c / (band * g.h)) + extra[k];
+  };
+  cost[from] = 0.0;
+  open.emplace((g.centre(from) - target).norm(), from);
+  while (!open.empty()) {
+    const auto [estimate, k] = open.top();
+    open.pop();
+    if (k == to) break;
+    if (estimate - (g.centre(k) - target).norm() > cost[k] + 1e-12) continue;  // a stale entry
+    const int i = k % g.nx, j = k / g.nx;
+    for (int dj = -1; dj <= 1; ++dj)
+      for (int di = -1; di <= 1; ++di) {
+        const int ni = i + di, nj = j + dj;
+        if ((di == 0 && dj == 0) || ni < 0 || nj < 0 || ni >= g.nx || nj >= g.ny) continue;
+        const int n = g.index(ni, nj);
+        if (g.clearance[n] < 0.0 && n != to) continue;
+        const double step = g.h * std::hypot(di, dj) * 0.5 * (weight(k) + weight(n));
+        if (cost[k] + step < cost[n]) {
+          cost[n] = cost[k] + step;
+          parent[n] = k;
+          open.emplace(cost[n] + (g.centre(n) - target).norm(), n);
+        }
+      }
+  }
+  std::vector<int> way;
+  if (parent[to] < 0 && to != from) return way;
+  for (int k = to; k >= 0; k = parent[k]) way.push_back(k);
+  return way;
+}
+
+}  // namespace
+
+std::vector<std::vector<Eigen::Vector2d>> roadmap_ways(const Problem& problem, int count) {
+  Grid g = grid_of(problem);
+  const Eigen::Vector2d start = problem.start.head<2>(), goal = problem.goal.head<2>();
+  const int from = g.cell_of(start), to = g.cell_of(goal);
+  // The robot starts and ends where it is, whatever the grid's rounding says of those cells.
+  g.clearance[from] = std::max(g.clearance[from], 0.0);
+  g.clearance[to] = std::max(g.clearance[to], 0.0);
+  std::vector<double> extra(g.clearance.size(), 0.0);
+  std::vector<std::vector<Eigen::Vector2d>> ways;
+  for (int w = 0; w < count; ++w) {
+    const std::vector<int> cells = shortest(g, from, to, extra);
+    if (cells.empty()) break;
+    std::vector<Eigen::Vector2d> way{start};
+    for (auto k = cells.rbegin() + 1; k + 1 < cells.rend(); ++k) way.push_back(g.centre(*k));
+    way.push_back(goal);
+    ways.push_back(std::move(way));
+    // The corridor of this way: its cells and their neighbours out to the band.
+    const int reach = static_cast<int>(band);
+    for (int k : cells)
+      for (int dj = -reach; dj <= reach; ++dj)
+        for (int di = -reach; di <= reach; ++di) {
+          const int i = k % g.nx + di, j = k / g.nx + dj;
+          if (i >= 0 && j >= 0 && i < g.nx && j < g.ny) extra[g.index(i, j)] = used_weight;
+        }
+    extra[from] = extra[to] = 0.0;
+  }
+  return ways;
+}
+
+Eigen::VectorXd along_way(const ReducedNlp& nlp, const std::vector<Eigen::Vector2d>& way) {
+  const Problem& p = nlp.problem();
+  // The unconstrained optimum's progress along the chord, made monotone: the clock of the way.
+  const Trajectory free = nlp.trajectory(nlp.unconstrained_optimum());
+  const Eigen::Vector2d start = p.start.head<2>(), chord = p.goal.head<2>() - start;
+  constexpr int samples = 200;
+  std::vector<double> progress(samples + 1, 0.0);
+  for (int i = 1; i <= samples; ++i) {
+    const double s = chord.squaredNorm() > 0.0 ? (free.position(p.tf * i / samples) - start).dot(chord) / chord.squaredNorm()
+                                               : static_cast<double>(i) / samples;
+    progress[i] = std::max(progress[i - 1], s);
+  }
+  const double last = progress.back() > 0.0 ? progress.back() : 1.0;
+  // Points every few percent of the way's length, each at the time of the same progress.
+  std::vector<double> length(way.size(), 0.0);
+  for (std::size_t i = 1; i < way.size(); ++i) length[i] = length[i - 1] + (way[i] - way[i - 1]).norm();
+  std::vector<Anchor> anchors;
+  const int points = std::max(8, 4 * (p.degree - 3));
+  for (int k = 1; k < points && length.back() > 0.0; ++k) {
+    const double sigma = static_cast<double>(k) / points, at = sigma * length.back();
+    const std::size_t i = std::upper_bound(length.begin(), length.end(), at) - length.begin();
+    const std::size_t a = std::min(i, way.size() - 1) - 1;
+    const double piece = length[a + 1] - length[a], f = piece > 0.0 ? (at - length[a]) / piece : 0.0;
+    const Eigen::Vector2d point = way[a] + f * (way[a + 1] - way[a]);
+    const std::size_t t = std::lower_bound(progress.begin(), progress.end(), sigma * last) - progress.begin();
+    anchors.emplace_back(static_cast<double>(std::min<std::size_t>(t, samples)) / samples, point);
+  }
+  return nlp.through_points(anchors);
+}
+
+}  // namespace omnitraj::detail
