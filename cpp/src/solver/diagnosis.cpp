@@ -77,8 +77,14 @@ std::vector<Hint> diagnose(const Problem& problem, const Options& options, const
     higher.degree = std::min(Problem::max_degree, problem.degree + 4);
     if (solves(higher, probe, budget))
       hints.push_back({HintCode::higher_degree_solves, "degree " + std::to_string(higher.degree) + " solves", double(higher.degree)});
-    else
-      stopped |= out_of_time();
+    else if (out_of_time())
+      stopped = true;
+    else  // measured: more freedom did not find a way either (a maze one polynomial may not pass)
+      hints.push_back({HintCode::higher_degree_fails,
+                       "degree " + std::to_string(higher.degree) +
+                           " does not solve either: one polynomial path may not pass this field; try a route "
+                           "through waypoints (one plan per leg) or a longer tf",
+                       double(higher.degree)});
   }
   if ((problem.vmax != no_limit || problem.amax != no_limit) && 2.0 * problem.tf <= Problem::max_tf && !out_of_time()) {
     Problem longer = problem;

@@ -17,6 +17,7 @@ std::string to_string(HintCode code) {
     case HintCode::start_out_of_bounds: return "start_out_of_bounds";
     case HintCode::goal_out_of_bounds: return "goal_out_of_bounds";
     case HintCode::higher_degree_solves: return "higher_degree_solves";
+    case HintCode::higher_degree_fails: return "higher_degree_fails";
     case HintCode::longer_tf_solves: return "longer_tf_solves";
     case HintCode::iteration_limit: return "iteration_limit";
     case HintCode::time_limit: return "time_limit";

@@ -163,16 +163,30 @@ Deadline deadline_after(double max_time, Deadline start) {
 
 LocalSolve solve_local(const Options& options, ReducedNlp& nlp, const std::vector<Eigen::VectorXd>& starts,
                        Deadline deadline) {
+  const Problem& problem = nlp.problem();
+  const bool exchanging = static_cast<int>(problem.obstacles.size()) >= exchange_from;
+  // In clutter a good start converges in some ten iterations and a poor one wanders for hundreds:
+  // every start gets a short run first, and the best of them the rest of the iterations.
+  const bool racing = starts.size() > 1 && static_cast<int>(problem.obstacles.size() + problem.walls.size()) >= clutter;
+  Options first = options;
+  if (racing) first.max_iterations = std::min(options.max_iterations, race_iterations);
+  const auto attempt = [&](const Options& o, const Eigen::VectorXd& z0) {
+    return exchanging ? solve_exchanging(o, nlp, z0, deadline) : solve_from(o, nlp, z0, deadline);
+  };
   LocalSolve best;
   int iterations = 0;
   for (std::size_t i = 0; i < starts.size(); ++i) {
     if (i > 0 && std::chrono::steady_clock::now() >= deadline) break;
-    LocalSolve attempt = static_cast<int>(nlp.problem().obstacles.size()) >= exchange_from
-                             ? solve_exchanging(options, nlp, starts[i], deadline)
-                             : solve_from(options, nlp, starts[i], deadline);
-    iterations += attempt.result.iterations;
-    if (i == 0 || better(attempt.result, best.result)) best = std::move(attempt);
+    LocalSolve tried = attempt(first, starts[i]);
+    iterations += tried.result.iterations;
+    if (i == 0 || better(tried.result, best.result)) best = std::move(tried);
     if (best.result.success()) break;
+  }
+  if (racing && !best.result.success() && best.result.status == Status::max_iterations &&
+      std::chrono::steady_clock::now() < deadline) {
+    LocalSolve resumed = attempt(options, best.z);
+    iterations += resumed.result.iterations;
+    best = std::move(resumed);
   }
   best.result.iterations = iterations;
   return best;

@@ -30,10 +30,15 @@ struct LocalSolve {
 /// exchanges them as the path moves; exchange_reach: how near, in the largest radius (the robot's
 /// included).
 inline constexpr int exchange_from = 32;
-inline constexpr double exchange_reach = 3.0;
+inline constexpr double exchange_reach = 1.5;
+
+/// In clutter (starting_points.hpp) each start first gets this many iterations.
+inline constexpr int race_iterations = 40;
 
 /// Ipopt from each start in turn until one solves; the best attempt (better()) is returned, with
-/// the iterations of all of them. No validation, no timing, no hints: the callers add those.
+/// the iterations of all of them. In clutter each start gets race_iterations first and the best
+/// of them, where none solved, the rest of max_iterations. No validation, no timing, no hints:
+/// the callers add those.
 LocalSolve solve_local(const Options& options, ReducedNlp& nlp, const std::vector<Eigen::VectorXd>& starts,
                        Deadline deadline);
 

@@ -55,6 +55,11 @@ LocalSolve solve_sqp(const Options& options, ReducedNlp& nlp, const Eigen::Vecto
   Eigen::VectorXd q(n), b(m + 2 * n), c(m), trial(n);
   A.bottomRows(2 * n) << Eigen::MatrixXd::Identity(n, n), -Eigen::MatrixXd::Identity(n, n);
   const auto J = A.topRows(m);
+  // The linearized slots' right-hand side for slot values v: J d >= -v, except where no step moves
+  // a slot (fixed by the boundary states), left out as J d >= -1.
+  const auto linearize = [&](const Eigen::VectorXd& v) {
+    for (Eigen::Index i = 0; i < m; ++i) b(i) = J.row(i).squaredNorm() > 0.0 ? -v(i) : -1.0;
+  };
   double rho = 1.0, radius = initial_radius, cost = 0.0;
   int iterations = 0;
   bool converged = false, failed = false, evaluated = false;
@@ -80,8 +85,7 @@ LocalSolve solve_sqp(const Options& options, ReducedNlp& nlp, const Eigen::Vecto
         W.diagonal().array() += next - shift;
         shift = next;
       }
-      // A slot no step moves (fixed by the boundary states) is left out: J d >= -1.
-      for (Eigen::Index i = 0; i < m; ++i) b(i) = J.row(i).squaredNorm() > 0.0 ? -c(i) : -1.0;
+      linearize(c);
       evaluated = true;
     }
     b.tail(2 * n).setConstant(-radius);
@@ -114,13 +118,9 @@ LocalSolve solve_sqp(const Options& options, ReducedNlp& nlp, const Eigen::Vecto
     if (ok && predicted > 0.0 && actual < 0.1 * predicted) {
       // The Maratos effect: the slots' curvature makes a good step look bad in the merit. A second
       // order correction: the same QP with the slots' error at the trial point, J d' >= -(c(z + d) - J d).
-      b.head(m) = -(nlp.slot_values() - J * d);
-      for (Eigen::Index i = 0; i < m; ++i)
-        if (J.row(i).squaredNorm() == 0.0) b(i) = -1.0;
+      linearize(nlp.slot_values() - J * d);
       const QpSolution correction = solve_dense_qp(W, q, A, b, 1e-9);
-      b.head(m) = -c;
-      for (Eigen::Index i = 0; i < m; ++i)
-        if (J.row(i).squaredNorm() == 0.0) b(i) = -1.0;
+      linearize(c);
       if (correction.converged) {
         trial = out.z + L * correction.d;
         ok = nlp.evaluate(trial);

@@ -21,6 +21,7 @@ enum class HintCode {
   start_out_of_bounds,                 ///< proof: the start lies outside the bounds (value: how far [m])
   goal_out_of_bounds,                  ///< proof: the goal lies outside the bounds (value: how far [m])
   higher_degree_solves,                ///< a probe at a higher degree solves (value: the degree)
+  higher_degree_fails,                 ///< a probe at a higher degree concluded without solving either (value: the degree)
   longer_tf_solves,                    ///< a probe with a longer tf solves (value: the smallest tf found [s])
   iteration_limit,                     ///< Options::max_iterations stopped a local solve
   time_limit,                          ///< Options::max_time stopped the call
