@@ -10,8 +10,8 @@
 namespace omnitraj::detail {
 namespace {
 
-// Cells per side of the grid at most: Dijkstra over 200^2 cells takes a few milliseconds.
-constexpr int max_cells = 200;
+// Cells per side of the grid at most: A* over 160^2 cells takes a few milliseconds.
+constexpr int max_cells = 160;
 // Within `band` cells of a shape a step costs up to (1 + near_weight) times its length, so that a
 // way keeps to the middle of a passage where it can; a way used before costs `used_weight` times
 // more within its corridor, which sends the next one round another way.
@@ -110,10 +110,8 @@ std::vector<int> shortest(const Grid& g, int from, int to, const std::vector<dou
   using Entry = std::pair<double, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
   const Eigen::Vector2d target = g.centre(to);
-  const auto weight = [&](int k) {
-    const double c = g.clearance[k];
-    return 1.0 + near_weight * std::max(0.0, 1.0 - c / (band * g.h)) + extra[k];
-  };
+  std::vector<double> weight(cells);
+  for (int k = 0; k < cells; ++k) weight[k] = 1.0 + near_weight * std::max(0.0, 1.0 - g.clearance[k] / (band * g.h)) + extra[k];
   cost[from] = 0.0;
   open.emplace((g.centre(from) - target).norm(), from);
   while (!open.empty()) {
@@ -128,7 +126,7 @@ std::vector<int> shortest(const Grid& g, int from, int to, const std::vector<dou
         if ((di == 0 && dj == 0) || ni < 0 || nj < 0 || ni >= g.nx || nj >= g.ny) continue;
         const int n = g.index(ni, nj);
         if (g.clearance[n] < 0.0 && n != to) continue;
-        const double step = g.h * std::hypot(di, dj) * 0.5 * (weight(k) + weight(n));
+        const double step = g.h * (di != 0 && dj != 0 ? std::sqrt(2.0) : 1.0) * 0.5 * (weight[k] + weight[n]);
         if (cost[k] + step < cost[n]) {
           cost[n] = cost[k] + step;
           parent[n] = k;

@@ -123,19 +123,24 @@ std::vector<Eigen::VectorXd> starting_points(const ReducedNlp& nlp) {
   }
   for (int side = 0; side < 2; ++side)
     if (height[side] > 0.0) points.push_back(nlp.bend(straight, (side == 0 ? 1.0 : -1.0) * height[side] * normal));
-  // In clutter, where pushing and bending a straight path seldom finds the passages: the ways a
-  // grid search finds through the field.
-  if (static_cast<int>(problem.obstacles.size() + problem.walls.size()) >= clutter)
-    for (const std::vector<Eigen::Vector2d>& way : roadmap_ways(problem, 3)) points.push_back(along_way(nlp, way));
+  const auto violation_of = [&](const Eigen::VectorXd& z) {
+    double violation = 0.0;
+    for (const ConstraintMargin& c : certify(problem, nlp.trajectory(z)).constraints)
+      violation += std::max(0.0, -c.relative_margin());
+    return violation;
+  };
+  std::vector<std::pair<double, int>> order;
+  for (std::size_t i = 0; i < points.size(); ++i) order.emplace_back(violation_of(points[i]), static_cast<int>(i));
+  // In clutter, where pushing and bending a straight path seldom finds the passages (none of
+  // those starts is feasible): the ways a grid search finds through the field.
+  const bool feasible_start = std::any_of(order.begin(), order.end(), [](const auto& o) { return o.first == 0.0; });
+  if (static_cast<int>(problem.obstacles.size() + problem.walls.size()) >= clutter && !feasible_start)
+    for (const std::vector<Eigen::Vector2d>& way : roadmap_ways(problem, 3)) {
+      points.push_back(along_way(nlp, way));
+      order.emplace_back(violation_of(points.back()), static_cast<int>(points.size() - 1));
+    }
   // Least violation first: Ipopt converges in a few iterations from a nearly feasible point, but
   // from deep inside an obstacle its linearized constraints conflict and it needs many.
-  std::vector<std::pair<double, int>> order;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    double violation = 0.0;
-    for (const ConstraintMargin& c : certify(problem, nlp.trajectory(points[i])).constraints)
-      violation += std::max(0.0, -c.relative_margin());
-    order.emplace_back(violation, static_cast<int>(i));
-  }
   std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<Eigen::VectorXd> sorted;
   for (const auto& [violation, i] : order) sorted.push_back(points[i]);

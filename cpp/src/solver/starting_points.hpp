@@ -44,12 +44,13 @@ Problem with_items(const Problem& problem, const std::vector<Closest>& items);
 
 /// From this many obstacles and walls on, a field is clutter: the starting points include the
 /// ways of roadmap_ways.
-inline constexpr int clutter = 16;
+inline constexpr int clutter = 32;
 
 /// Starting points for a solve without a user's guess, least violating first: the unconstrained
 /// optimum, that path pushed out of the obstacles it crosses (if any), that path bent to each side
 /// of the motion (ReducedNlp::bend), just far enough to clear every obstacle it crosses on that
-/// side, and in clutter three ways through the field found on a grid (roadmap.hpp).
+/// side, and in clutter, where none of those is feasible, three ways through the field found on a
+/// grid (roadmap.hpp).
 std::vector<Eigen::VectorXd> starting_points(const ReducedNlp& nlp);
 
 }  // namespace omnitraj::detail
