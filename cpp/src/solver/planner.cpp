@@ -2,8 +2,6 @@
 #include <omnitraj/solver/solver.hpp>
 #include <omnitraj/trajectory/invalid_input.hpp>
 
-#include "diagnosis.hpp"
-#include "local_solve.hpp"
 #include "proofs.hpp"
 #include "solve.hpp"
 #include "sqp.hpp"
@@ -11,12 +9,13 @@
 
 #include <chrono>
 #include <cmath>
+#include <utility>
 
 namespace omnitraj {
 namespace {
 
-// SQP steps before a warm replan falls back to Ipopt: from a plan a control period old, Newton's
-// method needs two or three; more means the world changed more than a warm start can follow.
+// SQP steps before a warm replan falls back to a cold solve: from a plan a control period old,
+// Newton's method needs one to three; more means the world changed more than a warm start follows.
 constexpr int sqp_iterations = 8;
 
 }  // namespace
