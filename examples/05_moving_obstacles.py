@@ -6,7 +6,6 @@ The clearance to a circle moving at constant velocity, (x(t) - xc - vx t)^2 + (y
 """
 
 import numpy as np
-
 import omnitraj
 
 problem = omnitraj.Problem(

@@ -6,7 +6,6 @@ ends, its end circles beyond), so its minimum over [0, tf] is exact too.
 """
 
 import numpy as np
-
 import omnitraj
 
 walls = [  # a 5 m x 4 m room, its door 1 m wide in the right-hand wall at y in [1.5, 2.5]

@@ -4,7 +4,6 @@ closer than the sum of their radii, for all t; sampling both trajectories confir
 """
 
 import numpy as np
-
 import omnitraj
 
 ra, rb = 0.25, 0.2

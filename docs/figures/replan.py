@@ -17,7 +17,7 @@ import omnitraj
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "tests", "benchmarks"))
-import bench_replan as scene  # noqa: E402 (found through the path above)
+import bench_replan as scene
 
 
 def main(out):

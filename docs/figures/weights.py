@@ -10,14 +10,13 @@ import sys
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tests", "python"))
-from generators import room  # noqa: E402
-
-import omnitraj  # noqa: E402
-from omnitraj import plot  # noqa: E402
+import omnitraj
+from generators import room
+from omnitraj import plot
 
 WEIGHTS = {
     "Q = I4, R = I2 (the paper's)": (np.eye(4), np.eye(2)),

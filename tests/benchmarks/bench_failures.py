@@ -18,9 +18,8 @@ import time
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
-from generators import room  # noqa: E402
-
-import omnitraj  # noqa: E402
+import omnitraj
+from generators import room
 
 
 def fields_of(problem):

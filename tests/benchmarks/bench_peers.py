@@ -215,7 +215,7 @@ def run_method(case, name, build, repeats, budget):
         outcome = convert(output)
         row.status, row.cost, row.iterations = outcome.status, outcome.cost, outcome.iterations
         row.verdict = certify(case.problem, outcome.trajectory)
-    except Exception as exc:  # a peer failing must not stop the benchmark
+    except Exception as exc:  # noqa: BLE001 (a peer failing must not stop the benchmark)
         row.status = "error"
         row.error = f"{type(exc).__name__}: {exc}".splitlines()[0][:120]
         traceback.print_exc(file=sys.stderr)
@@ -454,26 +454,26 @@ def machine_header(repeats, budget, seeds_per_count, identity, load_before, star
         "# omnitraj vs CasADi + Ipopt and SciPy SLSQP",
         "",
         f"- date: started {started}, finished {datetime.datetime.now().astimezone().isoformat(timespec='seconds')}",
-        f"- machine: {platform.platform()}, {platform.processor() or platform.machine()}, "
-        f"{os.cpu_count()} CPUs (os.cpu_count); load average (1/5/15 min) at start {load_before}, "
-        f"at end {load_average()}",
+        (f"- machine: {platform.platform()}, {platform.processor() or platform.machine()}, "
+         f"{os.cpu_count()} CPUs (os.cpu_count); load average (1/5/15 min) at start {load_before}, "
+         f"at end {load_average()}"),
         f"- omnitraj build: {identity}",
         f"- OPENBLAS_NUM_THREADS={os.environ.get('OPENBLAS_NUM_THREADS')} (numpy/scipy BLAS threads)",
-        f"- Python {platform.python_version()}, omnitraj {omnitraj.__version__}, casadi {casadi.__version__}, "
-        f"scipy {scipy.__version__}, numpy {np.__version__}",
-        f"- median of up to {repeats} timed solves after one warm-up, fewer once they add up to {budget:g} s "
-        f"(the runs column; 1 may be the warm-up alone when it took longer); wall time from Python; each method on each problem runs in a forked child "
-        f"process, killed after {timeout:g} s (timeout: the time shown is a lower bound)",
-        f"- peers: variables z = (alpha_4..alpha_n, beta_4..beta_n) in normalized time tau = t/tf "
-        f"(alpha_k = a_k tf^k), zero start, exact quadratic cost, constraints at N uniform samples; "
-        f"Ipopt defaults except print_level 0, print_time False, sb yes"
-        f"{'' if IPOPT_MAX_WALL_TIME is None else f', max_wall_time {IPOPT_MAX_WALL_TIME:g}'}; SLSQP defaults",
+        (f"- Python {platform.python_version()}, omnitraj {omnitraj.__version__}, casadi {casadi.__version__}, "
+         f"scipy {scipy.__version__}, numpy {np.__version__}"),
+        (f"- median of up to {repeats} timed solves after one warm-up, fewer once they add up to {budget:g} s "
+         f"(the runs column; 1 may be the warm-up alone when it took longer); wall time from Python; each method on each problem runs in a forked child "
+         f"process, killed after {timeout:g} s (timeout: the time shown is a lower bound)"),
+        (f"- peers: variables z = (alpha_4..alpha_n, beta_4..beta_n) in normalized time tau = t/tf "
+         f"(alpha_k = a_k tf^k), zero start, exact quadratic cost, constraints at N uniform samples; "
+         f"Ipopt defaults except print_level 0, print_time False, sb yes"
+         f"{'' if IPOPT_MAX_WALL_TIME is None else f', max_wall_time {IPOPT_MAX_WALL_TIME:g}'}; SLSQP defaults"),
         "- x omnitraj = the method's median / omnitraj's median on the same problem (> 1: omnitraj is faster)",
-        f"- truly feasible: omnitraj.certify relative margin >= -{FEASIBILITY_TOLERANCE:g} for every constraint "
-        f"over [0, tf]; penetration = max over obstacles of r - min distance [m] (0 if no obstacle is entered; "
-        f"values below ~1e-10 m are within the tolerance)",
-        f"- random problems: seeds {', '.join(str(s) for c in RANDOM_OBSTACLE_COUNTS for s in random_seeds(c, seeds_per_count))} "
-        f"(numpy default_rng(seed)), degree {RANDOM_DEGREE}",
+        (f"- truly feasible: omnitraj.certify relative margin >= -{FEASIBILITY_TOLERANCE:g} for every constraint "
+         f"over [0, tf]; penetration = max over obstacles of r - min distance [m] (0 if no obstacle is entered; "
+         f"values below ~1e-10 m are within the tolerance)"),
+        (f"- random problems: seeds {', '.join(str(s) for c in RANDOM_OBSTACLE_COUNTS for s in random_seeds(c, seeds_per_count))} "
+         f"(numpy default_rng(seed)), degree {RANDOM_DEGREE}"),
     ])
 
 

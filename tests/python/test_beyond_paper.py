@@ -79,12 +79,12 @@ def hint_codes(result):
 @pytest.mark.parametrize(
     "kwargs, code",
     [
-        (dict(goal=(10, 0), tf=1.0, vmax=0.1), "distance_exceeds_vmax_tf"),
-        (dict(start=(0, 0, 2, 0), goal=(1, 0), tf=1.0, vmax=1.0), "endpoint_speed_exceeds_vmax"),
-        (dict(goal=(1, 0), tf=1.0, amax=1.0), "rest_to_rest_exceeds_amax"),
+        ({"goal": (10, 0), "tf": 1.0, "vmax": 0.1}, "distance_exceeds_vmax_tf"),
+        ({"start": (0, 0, 2, 0), "goal": (1, 0), "tf": 1.0, "vmax": 1.0}, "endpoint_speed_exceeds_vmax"),
+        ({"goal": (1, 0), "tf": 1.0, "amax": 1.0}, "rest_to_rest_exceeds_amax"),
         # Not provable (1 m from rest to rest with |a| <= 3 needs 1.15 s), but degree 4 peaks at
         # 6 d / tf^2 = 4.2 m/s^2: no solve, and a longer tf solves.
-        (dict(goal=(1, 0), tf=1.2, amax=3.0), "longer_tf_solves"),
+        ({"goal": (1, 0), "tf": 1.2, "amax": 3.0}, "longer_tf_solves"),
     ],
     ids=["distance", "endpoint-speed", "rest-to-rest", "longer-tf"],
 )

@@ -10,8 +10,15 @@ import mpmath
 import numpy as np
 import omnitraj as ot
 import pytest
-from conftest import assert_certificate_matches_dense, assert_dense_feasible, centre_of, derivative, dense_minimum
-from conftest import relative_constraints, segment_distance
+from conftest import (
+    assert_certificate_matches_dense,
+    assert_dense_feasible,
+    centre_of,
+    dense_minimum,
+    derivative,
+    relative_constraints,
+    segment_distance,
+)
 from generators import world_problem
 
 KINDS = ["moving", "growing", "following-short", "following-long", "walls", "bounds", "everything"]
@@ -204,20 +211,20 @@ def test_obstacles_mix_3_and_5_tuples_arrays_dicts_and_following_items():
 
 
 MISUSE = [
-    (dict(walls=[(0, 0, 1, 0, 0.1), (0, 1, 1, 1, 0.1), (2, 0, 2, 1, -0.1)]), ot.InvalidInput, "walls[2].clearance"),
-    (dict(walls=[(0, 0, 1, 0, math.nan)]), ot.InvalidInput, "walls[0].clearance"),
-    (dict(walls=[(0, 0, 1, 0, 0.0)]), ot.InvalidInput, "walls[0].clearance"),
-    (dict(walls=[(0, 0, 1, 0)]), ot.InvalidInput, "walls[0]"),
-    (dict(walls=[(0, 0, math.inf, 0, 0.1)]), ot.InvalidInput, "walls[0]"),
-    (dict(walls="room"), TypeError, "walls"),
-    (dict(bounds=(2, 0, 1, 3)), ot.InvalidInput, "bounds"),
-    (dict(bounds=(0, 0, 3)), ot.InvalidInput, "bounds"),
-    (dict(bounds=(0, 0, 0.2, 5), robot_radius=0.2), ot.InvalidInput, "bounds"),
-    (dict(obstacles=[(1, 1, 0.1), (2, 2, 0.1, 0.0, math.inf)]), ot.InvalidInput, "obstacles[1].vy"),
-    (dict(obstacles=[(1, 1, 0.1, 0.0)]), ot.InvalidInput, "obstacles[0]"),
-    (dict(obstacles=[{"x": 1, "y": 1, "radius": 0.1, "growth": -1}]), ot.InvalidInput, "obstacles[0].growth"),
-    (dict(obstacles=[{"x": 1, "y": 1, "radius": 0.1, "path": "A"}]), TypeError, "obstacles[0].path"),
-    (dict(obstacles=[ot.Obstacle.following(ot.Trajectory(np.ones(40), np.ones(40), 1.0), 0.1)]), ot.InvalidInput,
+    ({"walls": [(0, 0, 1, 0, 0.1), (0, 1, 1, 1, 0.1), (2, 0, 2, 1, -0.1)]}, ot.InvalidInput, "walls[2].clearance"),
+    ({"walls": [(0, 0, 1, 0, math.nan)]}, ot.InvalidInput, "walls[0].clearance"),
+    ({"walls": [(0, 0, 1, 0, 0.0)]}, ot.InvalidInput, "walls[0].clearance"),
+    ({"walls": [(0, 0, 1, 0)]}, ot.InvalidInput, "walls[0]"),
+    ({"walls": [(0, 0, math.inf, 0, 0.1)]}, ot.InvalidInput, "walls[0]"),
+    ({"walls": "room"}, TypeError, "walls"),
+    ({"bounds": (2, 0, 1, 3)}, ot.InvalidInput, "bounds"),
+    ({"bounds": (0, 0, 3)}, ot.InvalidInput, "bounds"),
+    ({"bounds": (0, 0, 0.2, 5), "robot_radius": 0.2}, ot.InvalidInput, "bounds"),
+    ({"obstacles": [(1, 1, 0.1), (2, 2, 0.1, 0.0, math.inf)]}, ot.InvalidInput, "obstacles[1].vy"),
+    ({"obstacles": [(1, 1, 0.1, 0.0)]}, ot.InvalidInput, "obstacles[0]"),
+    ({"obstacles": [{"x": 1, "y": 1, "radius": 0.1, "growth": -1}]}, ot.InvalidInput, "obstacles[0].growth"),
+    ({"obstacles": [{"x": 1, "y": 1, "radius": 0.1, "path": "A"}]}, TypeError, "obstacles[0].path"),
+    ({"obstacles": [ot.Obstacle.following(ot.Trajectory(np.ones(40), np.ones(40), 1.0), 0.1)]}, ot.InvalidInput,
      "obstacles[0].path"),
 ]
 
@@ -232,11 +239,11 @@ def test_misuse_names_the_field(changes, error, field):
 @pytest.mark.parametrize(
     "changes, code",
     [
-        (dict(walls=[(-1, 0.05, 1, 0.05, 0.1)]), "start_inside_wall"),
-        (dict(walls=[(4, 5, 6, 5, 0.1)]), "goal_inside_wall"),
-        (dict(bounds=(0.5, -1, 6, 6)), "start_out_of_bounds"),
-        (dict(bounds=(-1, -1, 4, 6)), "goal_out_of_bounds"),
-        (dict(obstacles=[(5, 0, 0.3, 0, 1.0)]), "goal_inside_obstacle"),  # at (5, 5) when the robot arrives
+        ({"walls": [(-1, 0.05, 1, 0.05, 0.1)]}, "start_inside_wall"),
+        ({"walls": [(4, 5, 6, 5, 0.1)]}, "goal_inside_wall"),
+        ({"bounds": (0.5, -1, 6, 6)}, "start_out_of_bounds"),
+        ({"bounds": (-1, -1, 4, 6)}, "goal_out_of_bounds"),
+        ({"obstacles": [(5, 0, 0.3, 0, 1.0)]}, "goal_inside_obstacle"),  # at (5, 5) when the robot arrives
     ],
     ids=["start-wall", "goal-wall", "start-bounds", "goal-bounds", "moving-onto-goal"],
 )
