@@ -22,6 +22,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <cstdlib>
 #include <limits>
 #include <random>
 #include <stdexcept>
@@ -34,6 +35,10 @@ using omnitraj::Problem;
 using omnitraj::detail::ReducedNlp;
 
 namespace {
+
+// OMNITRAJ_QUICK (set by the sanitizer run, where every evaluation is ~20x slower): a quarter of
+// the random cases of the slot tests, the same properties.
+int cases(int count) { return std::getenv("OMNITRAJ_QUICK") ? count / 4 : count; }
 
 std::mt19937 rng(7);
 
@@ -346,7 +351,7 @@ void compare_direction(ReducedNlp& nlp, const VectorXd& z, const VectorXd& d, do
 void test_slot_derivatives() {
   SlotStats stats;
   int problems = 0, points = 0;
-  for (int trial = 0; trial < 60; ++trial, ++problems) {
+  for (int trial = 0; trial < cases(60); ++trial, ++problems) {
     const Problem p = random_constrained_problem();
     const int per_constraint = integer(1, 3);
     ReducedNlp nlp(p, per_constraint);
@@ -372,7 +377,7 @@ void test_slot_derivatives() {
 
   // The same for the world's constraints: moving, growing and followed obstacles, walls, bounds.
   SlotStats world;
-  for (int trial = 0; trial < 40; ++trial) {
+  for (int trial = 0; trial < cases(40); ++trial) {
     const Problem p = random_world_problem();
     ReducedNlp nlp(p, integer(1, 3));
     const double size = omnitraj::problem_size(p);
@@ -401,7 +406,7 @@ double distance_form(const omnitraj::ConstraintMargin& margin) {
 
 void test_slots_against_certificate() {
   int interior = 0;
-  for (int trial = 0; trial < 100; ++trial) {
+  for (int trial = 0; trial < cases(100); ++trial) {
     const Problem p = random_constrained_problem();
     const int per_constraint = integer(1, 3);
     ReducedNlp nlp(p, per_constraint);
@@ -440,7 +445,7 @@ void test_slots_against_certificate() {
     CHECK(slot == nlp.num_slots());
   }
   std::printf("slots vs certificate: %d interior minima compared\n", interior);
-  CHECK(interior >= 50);
+  CHECK(interior >= cases(100) / 2);
 }
 
 void test_hessian_accumulates() {
