@@ -115,10 +115,10 @@ def assert_dense_feasible(problem, x, y, tolerance=1e-9):
     assert not violated, f"constraints violated (relative margin, time): {violated}"
 
 
-def assert_certificate_matches_dense(problem, x, y, certificate, tolerance=1e-6):
+def assert_certificate_matches_dense(problem, x, y, certificate, tolerance=1e-6, samples=200_001):
     """Each certificate entry's relative margin equals the dense minimum and the value at its time."""
     funcs = relative_constraints(problem, x, y)
-    dense = {name: dense_minimum(f, problem.tf)[0] for name, f in funcs.items()}
+    dense = {name: dense_minimum(f, problem.tf, samples)[0] for name, f in funcs.items()}
     certified = {c.name: c.relative_margin for c in certificate}
     assert certified.keys() == dense.keys()
     for c in certificate:
@@ -157,7 +157,8 @@ def eq8_cost(x, y, tf):
 
 
 def passing_sides(problem, x, y, samples=20_001):
-    """Per obstacle, the side it lies on at the closest approach: +1 left of the motion, -1 right.
+    """Per obstacle, the side it lies on at the closest approach: +1 left of the motion relative to it
+    (of the motion itself for a static one), -1 right.
 
     Two trajectories with the same sides pass the obstacles the same way (the same local optimum's class).
     """
@@ -165,6 +166,8 @@ def passing_sides(problem, x, y, samples=20_001):
     px, py, vx, vy = derivative(x, t), derivative(y, t), derivative(x, t, 1), derivative(y, t, 1)
     sides = []
     for o in problem.obstacles:
-        i = int(np.argmin((px - o.x) ** 2 + (py - o.y) ** 2))
-        sides.append(int(np.sign(vx[i] * (o.y - py[i]) - vy[i] * (o.x - px[i]))))
+        cx, cy = (np.broadcast_to(c, t.shape) for c in centre_of(o, t))
+        ux, uy = vx - np.gradient(cx, t), vy - np.gradient(cy, t)
+        i = int(np.argmin((px - cx) ** 2 + (py - cy) ** 2))
+        sides.append(int(np.sign(ux[i] * (cy[i] - py[i]) - uy[i] * (cx[i] - px[i]))))
     return sides

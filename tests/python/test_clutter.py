@@ -10,6 +10,7 @@ import os
 import numpy as np
 import omnitraj as ot
 import pytest
+from conftest import assert_certificate_matches_dense
 from generators import planted_problem
 
 CASES = int(os.environ.get("OMNITRAJ_CASES", "20"))
@@ -37,6 +38,8 @@ def test_planted_problems_are_never_infeasible(k, search):
     assert [c.margin for c in result.certificate] == pytest.approx([c.margin for c in again], rel=1e-9, abs=1e-15)
     if result.success:
         assert again.feasible()
+        # And against an independent dense evaluation of every shape (a coarser grid, zoomed in).
+        assert_certificate_matches_dense(problem, result.x_coeffs, result.y_coeffs, result.certificate, samples=20_001)
 
 
 def test_most_planted_problems_solve():

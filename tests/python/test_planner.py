@@ -8,7 +8,7 @@ import pickle
 import numpy as np
 import omnitraj as ot
 import pytest
-from conftest import derivative
+from conftest import assert_certificate_matches_dense, derivative, passing_sides
 
 PERIOD = 0.02
 
@@ -92,20 +92,6 @@ def run(planner, steps, degree=7):
     return out
 
 
-def sides(problem, trajectory):
-    """Per obstacle, the side the robot passes it on, in the obstacle's frame: the sign of the cross
-    product of the relative velocity and the offset at the closest approach."""
-    t = np.linspace(0.0, problem.tf, 4001)
-    p, v = trajectory.position(t), trajectory.velocity(t)
-    out = []
-    for o in problem.obstacles:
-        offset = np.column_stack([o.x + o.vx * t, o.y + o.vy * t]) - p
-        relative = v - [o.vx, o.vy]
-        i = int(np.argmin((offset**2).sum(axis=1)))
-        out.append(int(np.sign(relative[i, 0] * offset[i, 1] - relative[i, 1] * offset[i, 0])))
-    return out
-
-
 @pytest.mark.parametrize("degree", [6, 8])
 def test_warm_plans_equal_cold_solves(degree):
     # Where the warm plan and the cold solve pass the others on the same sides they are the same local
@@ -115,8 +101,8 @@ def test_warm_plans_equal_cold_solves(degree):
     for p, warm in run(planner, 40, degree):
         cold = ot.solve(p, options=ot.Planner.default_options())
         assert warm.status == ot.Status.solved and cold.status == ot.Status.solved
-        classes.add(tuple(sides(p, warm.trajectory)))
-        if sides(p, warm.trajectory) != sides(p, cold.trajectory):
+        classes.add(tuple(passing_sides(p, warm.x_coeffs, warm.y_coeffs)))
+        if passing_sides(p, warm.x_coeffs, warm.y_coeffs) != passing_sides(p, cold.x_coeffs, cold.y_coeffs):
             continue
         compared += 1
         assert warm.cost == pytest.approx(cold.cost, rel=1e-6)
@@ -129,8 +115,10 @@ def test_every_executed_piece_is_certified():
     planner = ot.Planner()
     results = run(planner, 60)
     by_sqp = 0
-    for p, result in results:
+    for k, (p, result) in enumerate(results):
         assert result.success and result.certificate.feasible()
+        if k % 10 == 0:  # the certificate of a warm plan, against an independent dense evaluation
+            assert_certificate_matches_dense(p, result.x_coeffs, result.y_coeffs, result.certificate)
         piece_problem, cut = piece(p, result, PERIOD)
         certificate = ot.certify(piece_problem, cut)
         assert certificate.feasible(), certificate.worst()

@@ -30,6 +30,22 @@ bool same_optimum(const LocalOptimum& a, const LocalOptimum& b) {
   return a.sides == b.sides && std::abs(a.cost - b.cost) <= 1e-7 * std::max(1.0, std::abs(a.cost));
 }
 
+// A solved result among the distinct local optima met so far.
+void record(std::vector<LocalOptimum>& optima, const Problem& problem, const Result& r) {
+  if (!r.success()) return;
+  LocalOptimum optimum{r.cost, r.trajectory, passing_sides(problem, r.trajectory)};
+  if (std::none_of(optima.begin(), optima.end(), [&](const LocalOptimum& o) { return same_optimum(o, optimum); }))
+    optima.push_back(std::move(optimum));
+}
+
+// The search's answer: its best solve, with every optimum met (cheapest first) and the iterations of all.
+LocalSolve finished(LocalSolve best, std::vector<LocalOptimum> optima, int iterations) {
+  std::sort(optima.begin(), optima.end(), [](const LocalOptimum& a, const LocalOptimum& b) { return a.cost < b.cost; });
+  best.result.optima = std::move(optima);
+  best.result.iterations = iterations;
+  return best;
+}
+
 }  // namespace
 
 std::vector<int> passing_sides(const Problem& problem, const Trajectory& trajectory) {
@@ -55,7 +71,8 @@ LocalSolve roadmap_search(ReducedNlp& nlp, const Options& options, const std::ve
   std::vector<LocalSolve> solved(1);
   solved[0] = solve_local(options, nlp, starts, deadline);
   const std::vector<std::vector<Eigen::Vector2d>> ways = roadmap_ways(problem, clutter_ways);
-  const Deadline budget = std::min(deadline, std::chrono::steady_clock::now() + (std::chrono::steady_clock::now() - begin));
+  const auto now = std::chrono::steady_clock::now();
+  const Deadline budget = std::min(deadline, now + (now - begin));
   solved.resize(std::max<std::size_t>(1, ways.size()));
   parallel_for(solved.size() - 1, options.search_threads, [&](std::size_t i) {
     ReducedNlp own(problem, options.minima_per_constraint);  // an NLP per thread: evaluate() writes to it
@@ -65,19 +82,12 @@ LocalSolve roadmap_search(ReducedNlp& nlp, const Options& options, const std::ve
   std::size_t best = 0;
   int iterations = 0;
   for (std::size_t i = 0; i < solved.size(); ++i) {
+    iterations += solved[i].result.iterations;
+    record(optima, problem, solved[i].result);
     const Result& r = solved[i].result;
-    iterations += r.iterations;
-    if (!r.success()) continue;
-    LocalOptimum optimum{r.cost, r.trajectory, passing_sides(problem, r.trajectory)};
-    if (std::none_of(optima.begin(), optima.end(), [&](const LocalOptimum& o) { return same_optimum(o, optimum); }))
-      optima.push_back(std::move(optimum));
-    if (!solved[best].result.success() || r.cost < solved[best].result.cost) best = i;
+    if (r.success() && (!solved[best].result.success() || r.cost < solved[best].result.cost)) best = i;
   }
-  LocalSolve out = std::move(solved[best]);
-  std::sort(optima.begin(), optima.end(), [](const LocalOptimum& a, const LocalOptimum& b) { return a.cost < b.cost; });
-  out.result.optima = std::move(optima);
-  out.result.iterations = iterations;
-  return out;
+  return finished(std::move(solved[best]), std::move(optima), iterations);
 }
 
 }  // namespace
@@ -85,7 +95,7 @@ LocalSolve roadmap_search(ReducedNlp& nlp, const Options& options, const std::ve
 LocalSolve global_search(ReducedNlp& nlp, const Options& options, const std::vector<Eigen::VectorXd>& starts,
                          Deadline deadline) {
   const Problem& problem = nlp.problem();
-  if (static_cast<int>(problem.obstacles.size() + problem.walls.size()) >= clutter && !starts.empty())
+  if (is_clutter(problem) && !starts.empty())
     return roadmap_search(nlp, options, starts, deadline);
   const Trajectory path = nlp.trajectory(nlp.unconstrained_optimum());
   const std::vector<Closest> approaches = closest_approaches(path, problem);
@@ -98,13 +108,7 @@ LocalSolve global_search(ReducedNlp& nlp, const Options& options, const std::vec
   LocalSolve best = solve_local(options, nlp, starts, deadline);
   std::vector<LocalOptimum> optima;
   int iterations = best.result.iterations, solves = 1;
-  const auto record = [&](const LocalSolve& s) {
-    if (!s.result.success()) return;
-    LocalOptimum optimum{s.result.cost, s.result.trajectory, passing_sides(problem, s.result.trajectory)};
-    if (std::none_of(optima.begin(), optima.end(), [&](const LocalOptimum& o) { return same_optimum(o, optimum); }))
-      optima.push_back(std::move(optimum));
-  };
-  record(best);
+  record(optima, problem, best.result);
   double best_cost = best.result.success() ? best.result.cost : std::numeric_limits<double>::infinity();
 
   // The subproblem of a node: the cleared items (obstacles and walls) and the first j crossed ones,
@@ -154,7 +158,7 @@ LocalSolve global_search(ReducedNlp& nlp, const Options& options, const std::vec
         // The subproblem lists the items in another order: certify against the problem's.
         s.result.certificate = certify(problem, s.result.trajectory);
         if (!s.result.certificate.feasible()) s.result.status = Status::uncertified;
-        record(s);
+        record(optima, problem, s.result);
         if (s.result.success() && s.result.cost < best_cost) {
           best_cost = s.result.cost;
           best = std::move(s);
@@ -164,12 +168,9 @@ LocalSolve global_search(ReducedNlp& nlp, const Options& options, const std::vec
       }
     }
   }
-  std::sort(optima.begin(), optima.end(), [](const LocalOptimum& a, const LocalOptimum& b) { return a.cost < b.cost; });
   // Stopped by the deadline with nodes left: the best is only the best found so far.
   if (!frontier.empty() && std::chrono::steady_clock::now() >= deadline) best.result.status = Status::time_limit;
-  best.result.optima = std::move(optima);
-  best.result.iterations = iterations;
-  return best;
+  return finished(std::move(best), std::move(optima), iterations);
 }
 
 }  // namespace omnitraj::detail

@@ -123,17 +123,17 @@ LocalSolve solve_exchanging(const Options& options, const ReducedNlp& nlp, const
   int iterations = 0;
   for (int round = 0;; ++round) {
     bool added = false;
-    for (const Closest& c : closest_approaches(nlp.trajectory(s.z), problem))
-      if (c.kind == ConstraintKind::obstacle && !kept[c.index] && c.distance - c.radius < (round ? 0.5 : 1.0) * reach) {
+    std::vector<Closest> near;  // every wall, and the obstacles kept so far
+    for (const Closest& c : closest_approaches(nlp.trajectory(s.z), problem)) {
+      const bool obstacle = c.kind == ConstraintKind::obstacle;
+      if (obstacle && !kept[c.index] && c.distance - c.radius < (round ? 0.5 : 1.0) * reach) {
         kept[c.index] = 1;
         added = true;
       }
+      if (!obstacle || kept[c.index]) near.push_back(c);
+    }
     if (round > 0 && !added) break;
-    Problem near = problem;
-    near.obstacles.clear();
-    for (std::size_t i = 0; i < kept.size(); ++i)
-      if (kept[i]) near.obstacles.push_back(problem.obstacles[i]);
-    ReducedNlp sub(std::move(near), options.minima_per_constraint);
+    ReducedNlp sub(with_items(problem, near), options.minima_per_constraint);
     s = solve_from(options, sub, s.z, deadline);
     iterations += s.result.iterations;
     // Converged on its part of the field: judged against the whole, and resumed if it falls short.
@@ -167,7 +167,7 @@ LocalSolve solve_local(const Options& options, ReducedNlp& nlp, const std::vecto
   const bool exchanging = static_cast<int>(problem.obstacles.size()) >= exchange_from;
   // In clutter a good start converges in some ten iterations and a poor one wanders for hundreds:
   // every start gets a short run first, and the best of them the rest of the iterations.
-  const bool racing = starts.size() > 1 && static_cast<int>(problem.obstacles.size() + problem.walls.size()) >= clutter;
+  const bool racing = starts.size() > 1 && is_clutter(problem);
   Options first = options;
   if (racing) first.max_iterations = std::min(options.max_iterations, race_iterations);
   const auto attempt = [&](const Options& o, const Eigen::VectorXd& z0) {

@@ -67,14 +67,12 @@ std::vector<Hint> infeasibility_proofs(const Problem& p) {
     }
     for (std::size_t i = 0; i < p.walls.size(); ++i) {
       const Wall& w = p.walls[i];
-      const Eigen::Vector2d a(w.x1, w.y1), d(w.x2 - w.x1, w.y2 - w.y1);
-      const double s = d.squaredNorm() > 0.0 ? std::clamp((at - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
-      const double clearance = w.clearance + p.robot_radius, depth = clearance - (at - a - s * d).norm();
+      const double clearance = w.clearance + p.robot_radius, depth = clearance - (at - w.nearest(at)).norm();
       if (depth > 1e-12 * clearance)
         proofs.push_back({start ? HintCode::start_inside_wall : HintCode::goal_inside_wall,
                           std::string("the ") + name + " position " + vector_text(at) + " lies " + format(depth) +
                               " m within the clearance " + format(clearance) + " m of wall " + std::to_string(i) + " from " +
-                              vector_text(a) + " to " + vector_text(a + d),
+                              vector_text(Eigen::Vector2d(w.x1, w.y1)) + " to " + vector_text(Eigen::Vector2d(w.x2, w.y2)),
                           static_cast<double>(i)});
     }
     if (p.bounds) {

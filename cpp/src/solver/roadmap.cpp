@@ -17,12 +17,6 @@ constexpr int max_cells = 160;
 // more within its corridor, which sends the next one round another way.
 constexpr double band = 4.0, near_weight = 2.0, used_weight = 20.0;
 
-double segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  const Eigen::Vector2d d = b - a;
-  const double s = d.squaredNorm() > 0.0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
-  return (p - a - s * d).norm();
-}
-
 // The grid: cell (i, j) centred at origin + h (i + 1/2, j + 1/2); clearance [m] of each centre to
 // the nearest shape (negative inside), capped at band cells.
 struct Grid {
@@ -88,7 +82,7 @@ Grid grid_of(const Problem& p) {
   for (const Wall& w : p.walls) {
     const Eigen::Vector2d a(w.x1, w.y1), b(w.x2, w.y2), extent(w.clearance, w.clearance);
     g.mark(a.cwiseMin(b) - extent, a.cwiseMax(b) + extent,
-           [&](const Eigen::Vector2d& q) { return segment_distance(q, a, b) - w.clearance - r0; });
+           [&](const Eigen::Vector2d& q) { return (q - w.nearest(q)).norm() - w.clearance - r0; });
   }
   if (p.bounds) {
     const Eigen::Vector4d& b = *p.bounds;

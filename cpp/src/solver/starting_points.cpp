@@ -24,11 +24,9 @@ std::vector<Closest> closest_approaches(const Trajectory& path, const Problem& p
       c.radius = o.radius + o.growth * t + problem.robot_radius;
     } else {
       const Wall& w = problem.walls[spec.index];
-      const Eigen::Vector2d a(w.x1, w.y1), d(w.x2 - w.x1, w.y2 - w.y1);
-      const double s = d.squaredNorm() > 0.0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
-      c.centre = a + s * d;
-      c.ends[0] = a;
-      c.ends[1] = a + d;
+      c.centre = w.nearest(p);
+      c.ends[0] = Eigen::Vector2d(w.x1, w.y1);
+      c.ends[1] = Eigen::Vector2d(w.x2, w.y2);
       c.radius = w.clearance + problem.robot_radius;
     }
     c.distance = (p - c.centre).norm();
@@ -134,7 +132,7 @@ std::vector<Eigen::VectorXd> starting_points(const ReducedNlp& nlp) {
   // In clutter, where pushing and bending a straight path seldom finds the passages (none of
   // those starts is feasible): the ways a grid search finds through the field.
   const bool feasible_start = std::any_of(order.begin(), order.end(), [](const auto& o) { return o.first == 0.0; });
-  if (static_cast<int>(problem.obstacles.size() + problem.walls.size()) >= clutter && !feasible_start)
+  if (is_clutter(problem) && !feasible_start)
     for (const std::vector<Eigen::Vector2d>& way : roadmap_ways(problem, 3)) {
       points.push_back(along_way(nlp, way));
       order.emplace_back(violation_of(points.back()), static_cast<int>(points.size() - 1));

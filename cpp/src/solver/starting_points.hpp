@@ -45,6 +45,7 @@ Problem with_items(const Problem& problem, const std::vector<Closest>& items);
 /// From this many obstacles and walls on, a field is clutter: the starting points include the
 /// ways of roadmap_ways.
 inline constexpr int clutter = 32;
+inline bool is_clutter(const Problem& p) { return static_cast<int>(p.obstacles.size() + p.walls.size()) >= clutter; }
 
 /// Starting points for a solve without a user's guess, least violating first: the unconstrained
 /// optimum, that path pushed out of the obstacles it crosses (if any), that path bent to each side

@@ -67,6 +67,12 @@ Eigen::Vector2d Obstacle::centre(double t) const {
   return path ? path->position(t) : Eigen::Vector2d(x + vx * t, y + vy * t);
 }
 
+Eigen::Vector2d Wall::nearest(const Eigen::Vector2d& p) const {
+  const Eigen::Vector2d a(x1, y1), d(x2 - x1, y2 - y1);
+  const double s = d.squaredNorm() > 0.0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+  return a + s * d;
+}
+
 void validate(const Problem& p) {
   require_state(p.start, "start");
   require_state(p.goal, "goal");

@@ -43,6 +43,9 @@ struct Obstacle {
 struct Wall {
   double x1 = 0.0, y1 = 0.0, x2 = 0.0, y2 = 0.0;
   double clearance = 0.0;
+
+  /// The point of the segment nearest p [m] (its one point for a zero-length wall).
+  Eigen::Vector2d nearest(const Eigen::Vector2d& p) const;
 };
 
 /// The optimal control problem of the paper (eqs. 2-7), to be solved over polynomials of a degree.
