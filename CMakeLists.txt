@@ -33,6 +33,7 @@ add_library(omnitraj_trajectory STATIC
   cpp/src/trajectory/constraint.cpp
   cpp/src/trajectory/cost.cpp
   cpp/src/trajectory/extrema.cpp
+  cpp/src/trajectory/hessenberg.cpp
   cpp/src/trajectory/paper.cpp
   cpp/src/trajectory/polynomial.cpp
   cpp/src/trajectory/problem.cpp

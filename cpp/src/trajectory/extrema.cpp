@@ -2,6 +2,8 @@
 #include <omnitraj/trajectory/chebyshev.hpp>
 #include <omnitraj/trajectory/invalid_input.hpp>
 
+#include "hessenberg.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -55,8 +57,8 @@ IntervalMinimizer::IntervalMinimizer(int max_degree)
       derivative_(std::max(1, max_degree)),
       curvature_(std::max(1, max_degree)),
       colleague_(std::max(1, max_degree - 1), std::max(1, max_degree - 1)),
-      unused_q_(Eigen::MatrixXd::Identity(colleague_.rows(), colleague_.rows())),
-      schur_(colleague_.rows()),
+      real_(colleague_.rows()),
+      imaginary_(colleague_.rows()),
       critical_(std::max(1, max_degree)) {
   if (max_degree < 0) throw InvalidInput("max_degree", "must be >= 0");
 }
@@ -90,41 +92,29 @@ int IntervalMinimizer::find_critical_points(const Eigen::Ref<const Eigen::Vector
   }
   // The colleague matrix A has s A's rows from s T_0 = T_1, s T_k = (T_{k+1} + T_{k-1}) / 2 and,
   // in its last row, T_m eliminated by p' = 0. A is lower Hessenberg; its transpose (same
-  // eigenvalues) is upper Hessenberg. The block is m x m; the rest of the fixed-size workspace is
-  // a diagonal of values outside the interval, so the solver always sees one size, never reallocating.
-  const Eigen::Index size_n = colleague_.rows();
-  colleague_.setZero();
-  colleague_(1, 0) = 1.0;
+  // eigenvalues) is upper Hessenberg, which the QR iteration takes as it is.
+  auto c = colleague_.topLeftCorner(m, m);
+  c.setZero();
+  c(1, 0) = 1.0;
   for (Eigen::Index k = 1; k + 1 < m; ++k) {
-    colleague_(k - 1, k) = 0.5;
-    colleague_(k + 1, k) = 0.5;
+    c(k - 1, k) = 0.5;
+    c(k + 1, k) = 0.5;
   }
-  colleague_(m - 2, m - 1) += 0.5;
-  for (Eigen::Index j = 0; j < m; ++j) colleague_(j, m - 1) -= q(j) / (2.0 * q(m));
-  for (Eigen::Index j = m; j < size_n; ++j) colleague_(j, j) = 4.0;
-  balance(colleague_.topLeftCorner(m, m));
-  schur_.computeFromHessenberg(colleague_, unused_q_, /*computeU=*/false);
-  if (schur_.info() != Eigen::Success) return -1;
-  const Eigen::MatrixXd& t = schur_.matrixT();
-  for (Eigen::Index j = 0; j < size_n;) {
-    if (j + 1 == size_n || t(j + 1, j) == 0.0) {
-      add(t(j, j));
-      j += 1;
-      continue;
+  c(m - 2, m - 1) += 0.5;
+  for (Eigen::Index j = 0; j < m; ++j) c(j, m - 1) -= q(j) / (2.0 * q(m));
+  balance(c);
+  if (!detail::hessenberg_eigenvalues(c.data(), static_cast<int>(m), static_cast<int>(colleague_.rows()), real_.data(),
+                                      imaginary_.data()))
+    return -1;
+  for (Eigen::Index j = 0; j < m; ++j) {
+    if (imaginary_(j) == 0.0) {
+      add(real_(j));
+    } else if (imaginary_(j) > 0.0 && imaginary_(j) <= 1e-4 * (1.0 + std::abs(real_(j)))) {
+      // A double root of p' may come out as a pair with an imaginary part near sqrt(eps): keep
+      // the real part of near-real pairs too (once per pair); an extra candidate can only refine
+      // the minimum.
+      add(real_(j));
     }
-    // A 2x2 block: a complex pair, or two real eigenvalues the iteration has not split.
-    // A double root of p' may come out as a pair with an imaginary part near sqrt(eps): keep
-    // the real part of near-real pairs too; an extra candidate can only refine the minimum.
-    const double mean = 0.5 * (t(j, j) + t(j + 1, j + 1));
-    const double half = 0.5 * (t(j, j) - t(j + 1, j + 1));
-    const double discriminant = half * half + t(j, j + 1) * t(j + 1, j);
-    if (discriminant >= 0.0) {
-      add(mean + std::sqrt(discriminant));
-      add(mean - std::sqrt(discriminant));
-    } else if (std::sqrt(-discriminant) <= 1e-4 * (1.0 + std::abs(mean))) {
-      add(mean);
-    }
-    j += 2;
   }
   return count_;
 }

@@ -1,7 +1,6 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
 
 /// Exact extrema of a polynomial over the normalized interval tau in [0, 1] (paper eqs. 23-25).
 namespace omnitraj {
@@ -16,9 +15,10 @@ struct Extremum {
 /// (chebyshev.hpp).
 ///
 /// Critical points are the real roots of p', the eigenvalues of its colleague matrix (the
-/// companion matrix of the Chebyshev basis; balanced, reduced to real Schur form as an upper
-/// Hessenberg matrix), then polished by Newton steps on p' itself. The constructor is the only
-/// function that allocates; one instance serves one thread.
+/// companion matrix of the Chebyshev basis, upper Hessenberg as it is built; balanced, then
+/// Francis's double-shift QR iteration, eigenvalues only), then polished by Newton steps on p'
+/// itself. The constructor is the only function that allocates; one instance serves one thread
+/// and every degree up to its max_degree.
 class IntervalMinimizer {
  public:
   /// Workspace for polynomials of degree <= max_degree (>= 0).
@@ -40,9 +40,8 @@ class IntervalMinimizer {
   int max_degree_;
   Eigen::VectorXd derivative_;   // p'
   Eigen::VectorXd curvature_;    // p'', for Newton's method on p'
-  Eigen::MatrixXd colleague_;
-  Eigen::MatrixXd unused_q_;     // RealSchur's interface takes a Q, which is not computed here
-  Eigen::RealSchur<Eigen::MatrixXd> schur_;
+  Eigen::MatrixXd colleague_;    // its top-left m x m block holds the matrix of a p' of degree m
+  Eigen::VectorXd real_, imaginary_;  // the eigenvalues
   Eigen::VectorXd critical_;
   int count_ = 0;
 };
