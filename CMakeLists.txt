@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.18)
 # The one place the version is defined: pyproject.toml and version.hpp read it from here.
 project(omnitraj VERSION 0.1.0 LANGUAGES CXX)
 
-option(OMNITRAJ_BUILD_SOLVER "Build the solver layer (needs Ipopt); OFF: the light layer alone, Eigen only" ON)
+option(OMNITRAJ_BUILD_SOLVER "Build the Ipopt layer (needs Ipopt); OFF: the light and planning layers alone, Eigen only" ON)
 option(OMNITRAJ_BUILD_TESTS "Build the C++ tests" ${PROJECT_IS_TOP_LEVEL})
 option(OMNITRAJ_BUILD_EXAMPLES "Build the C++ examples" ${PROJECT_IS_TOP_LEVEL})
 option(OMNITRAJ_BUILD_BENCHMARKS "Build the C++ benchmark programs" ${PROJECT_IS_TOP_LEVEL})
@@ -49,31 +49,46 @@ set_target_properties(omnitraj_trajectory PROPERTIES EXPORT_NAME trajectory POSI
 add_library(omnitraj::trajectory ALIAS omnitraj_trajectory)
 set(OMNITRAJ_TARGETS omnitraj_trajectory)
 
-# The solver layer (cpp/*/solver): the reduced NLP and Ipopt, which appears nowhere else.
+# The planning layer (cpp/*/plan): the reduced NLP, the own SQP engine, starting points, proofs,
+# the global search, solve() and Planner. Eigen only, so that firmware can plan on board.
+find_package(Threads)
+add_library(omnitraj_plan STATIC
+  cpp/src/plan/dense_qp.cpp
+  cpp/src/plan/diagnosis.cpp
+  cpp/src/plan/global_search.cpp
+  cpp/src/plan/hint.cpp
+  cpp/src/plan/local_engine.cpp
+  cpp/src/plan/local_solve.cpp
+  cpp/src/plan/minimum_time.cpp
+  cpp/src/plan/planner.cpp
+  cpp/src/plan/proofs.cpp
+  cpp/src/plan/reduced_nlp.cpp
+  cpp/src/plan/roadmap.cpp
+  cpp/src/plan/solve.cpp
+  cpp/src/plan/sqp.cpp
+  cpp/src/plan/starting_points.cpp
+  cpp/src/plan/status.cpp)
+target_include_directories(omnitraj_plan PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)
+target_link_libraries(omnitraj_plan PUBLIC omnitraj_trajectory)
+if(Threads_FOUND)
+  target_link_libraries(omnitraj_plan PRIVATE Threads::Threads)
+endif()
+target_compile_options(omnitraj_plan PRIVATE ${OMNITRAJ_WARNINGS})
+set_target_properties(omnitraj_plan PROPERTIES EXPORT_NAME plan POSITION_INDEPENDENT_CODE ON)
+add_library(omnitraj::plan ALIAS omnitraj_plan)
+list(APPEND OMNITRAJ_TARGETS omnitraj_plan)
+
+# The Ipopt layer (cpp/src/ipopt): the Ipopt engine, which appears nowhere else.
 if(OMNITRAJ_BUILD_SOLVER)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
-  find_package(Threads REQUIRED)
   find_package(LAPACK REQUIRED)
   add_library(omnitraj STATIC
-    cpp/src/solver/dense_ma27.cpp
-    cpp/src/solver/dense_qp.cpp
-    cpp/src/solver/diagnosis.cpp
-    cpp/src/solver/global_search.cpp
-    cpp/src/solver/hint.cpp
-    cpp/src/solver/ipopt_adapter.cpp
-    cpp/src/solver/local_solve.cpp
-    cpp/src/solver/minimum_time.cpp
-    cpp/src/solver/planner.cpp
-    cpp/src/solver/proofs.cpp
-    cpp/src/solver/reduced_nlp.cpp
-    cpp/src/solver/roadmap.cpp
-    cpp/src/solver/solver.cpp
-    cpp/src/solver/sqp.cpp
-    cpp/src/solver/starting_points.cpp
-    cpp/src/solver/status.cpp)
+    cpp/src/ipopt/dense_ma27.cpp
+    cpp/src/ipopt/ipopt_adapter.cpp
+    cpp/src/ipopt/ipopt_engine.cpp)
   target_include_directories(omnitraj PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)
-  target_link_libraries(omnitraj PUBLIC omnitraj_trajectory PRIVATE PkgConfig::IPOPT LAPACK::LAPACK Threads::Threads)
+  target_link_libraries(omnitraj PUBLIC omnitraj_plan PRIVATE PkgConfig::IPOPT LAPACK::LAPACK)
   target_compile_options(omnitraj PRIVATE ${OMNITRAJ_WARNINGS})
   set_target_properties(omnitraj PROPERTIES POSITION_INDEPENDENT_CODE ON)
   add_library(omnitraj::omnitraj ALIAS omnitraj)
@@ -118,7 +133,7 @@ else()
     install(DIRECTORY cpp/include/omnitraj DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   else()
     install(DIRECTORY cpp/include/omnitraj DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-      PATTERN solver EXCLUDE PATTERN omnitraj.hpp EXCLUDE)
+      PATTERN ipopt.hpp EXCLUDE PATTERN omnitraj.hpp EXCLUDE)
   endif()
   install(FILES ${PROJECT_BINARY_DIR}/include/omnitraj/version_config.hpp
     DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/omnitraj)

@@ -1,4 +1,4 @@
-// Planner: replanning at control rate (omnitraj/solver/planner.hpp).
+// Planner: replanning at control rate (omnitraj/plan/planner.hpp).
 #include "bindings.hpp"
 #include "calls.hpp"
 

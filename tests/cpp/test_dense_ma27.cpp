@@ -1,7 +1,7 @@
 // Direct tests of the dense MA27 routines against Eigen references.
 #include "check.hpp"
 
-#include "solver/dense_ma27.hpp"
+#include "ipopt/dense_ma27.hpp"
 
 #include <Eigen/Dense>
 

@@ -1,7 +1,7 @@
 // Ipopt with MUMPS vs. the dense MA27 stand-in: agreement, thread safety, timings.
 #include "check.hpp"
 
-#include "solver/dense_ma27.hpp"
+#include "ipopt/dense_ma27.hpp"
 
 #include "HSLLoader.h"
 #include "IpIpoptApplication.hpp"

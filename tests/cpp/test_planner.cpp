@@ -3,7 +3,7 @@
 // cold solves; last_success kept through a failing step).
 
 #include "check.hpp"
-#include "solver/dense_qp.hpp"
+#include "plan/dense_qp.hpp"
 
 #include <omnitraj/omnitraj.hpp>
 
@@ -82,7 +82,9 @@ void test_dense_qp() {
     // b at or below A times a feasible point: some constraints active there, the rest slack.
     VectorXd b = A * feasible;
     for (int i = 0; i < m; ++i) b(i) -= fraction(rng) < 0.3 ? 0.0 : fraction(rng);
-    const detail::QpSolution s = detail::solve_dense_qp(W, q, A, b, 1e-10);
+    detail::DenseQp qp(n, m);
+    const bool converged = qp.solve(W, q, A, b) == detail::QpStatus::solved;
+    struct { bool converged; VectorXd d, multipliers; } s{converged, qp.d(), qp.multipliers()};
     CHECK_MESSAGE(s.converged, "dense QP converged, trial " + std::to_string(trial));
     if (!s.converged) continue;
     const double size = 1.0 + std::max({q.cwiseAbs().maxCoeff(), W.cwiseAbs().maxCoeff(), b.size() ? b.cwiseAbs().maxCoeff() : 0.0});

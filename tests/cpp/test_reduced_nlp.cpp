@@ -8,7 +8,7 @@
 
 #include "check.hpp"
 
-#include "solver/reduced_nlp.hpp"
+#include "plan/reduced_nlp.hpp"
 
 #include <omnitraj/trajectory/certificate.hpp>
 #include <omnitraj/trajectory/constraint.hpp>

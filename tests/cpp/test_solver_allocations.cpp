@@ -5,7 +5,7 @@
 #include "allocation_counter.hpp"
 #include "check.hpp"
 
-#include "solver/reduced_nlp.hpp"
+#include "plan/reduced_nlp.hpp"
 
 #include <omnitraj/trajectory/paper.hpp>
 #include <omnitraj/trajectory/problem.hpp>

@@ -1,13 +1,9 @@
 #pragma once
 
 /// omnitraj: optimal, collision-free polynomial trajectories for omni-directional robots.
-/// The light layer (<omnitraj/trajectory.hpp>) and the solver layer on Ipopt (target omnitraj::omnitraj).
+/// Three layers: trajectories and certificates (<omnitraj/trajectory.hpp>, omnitraj::trajectory),
+/// planning with the own SQP engine (<omnitraj/plan.hpp>, omnitraj::plan) and the Ipopt engine
+/// (target omnitraj::omnitraj), which this header registers.
 
-#include <omnitraj/trajectory.hpp>
-
-#include <omnitraj/solver/hint.hpp>
-#include <omnitraj/solver/options.hpp>
-#include <omnitraj/solver/planner.hpp>
-#include <omnitraj/solver/result.hpp>
-#include <omnitraj/solver/solver.hpp>
-#include <omnitraj/solver/status.hpp>
+#include <omnitraj/ipopt.hpp>
+#include <omnitraj/plan.hpp>

@@ -1,4 +1,4 @@
-#include <omnitraj/solver/status.hpp>
+#include <omnitraj/plan/status.hpp>
 
 namespace omnitraj {
 

@@ -2,7 +2,7 @@
 
 #include "local_solve.hpp"
 
-#include <omnitraj/solver/options.hpp>
+#include <omnitraj/plan/options.hpp>
 #include <omnitraj/trajectory/problem.hpp>
 #include <omnitraj/trajectory/trajectory.hpp>
 

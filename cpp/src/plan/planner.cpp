@@ -1,9 +1,10 @@
-#include <omnitraj/solver/planner.hpp>
-#include <omnitraj/solver/solver.hpp>
+#include <omnitraj/plan/planner.hpp>
+#include <omnitraj/plan/solve.hpp>
 #include <omnitraj/trajectory/invalid_input.hpp>
 
+#include "local_engine.hpp"
 #include "proofs.hpp"
-#include "solve.hpp"
+#include "solve_validated.hpp"
 #include "sqp.hpp"
 #include "trajectory/format.hpp"
 
@@ -55,7 +56,12 @@ Result Planner::plan(const Problem& given, double elapsed) {
     detail::ReducedNlp nlp(problem, options_.minima_per_constraint);
     const Eigen::VectorXd z0 = nlp.from_trajectory(last_success_->trajectory.tail(age_));
     const detail::Deadline deadline = detail::deadline_after(options_.max_time, started);
-    s = detail::solve_sqp(options_, nlp, z0, multipliers_, sqp_iterations, deadline);
+    if (options_.engine == Engine::ipopt) {
+      s = detail::minimize(options_, nlp, z0, multipliers_, deadline);
+    } else {
+      s = detail::solve_sqp(options_, nlp, z0, multipliers_, sqp_iterations, deadline);
+      s.result.engine = Engine::sqp;
+    }
     // Not converged in a few steps: the world changed more than a warm start follows (or a
     // constraint's contact degenerated); the rest of the budget goes to a cold solve.
     if (!s.result.success()) {

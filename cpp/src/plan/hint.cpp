@@ -1,4 +1,4 @@
-#include <omnitraj/solver/hint.hpp>
+#include <omnitraj/plan/hint.hpp>
 
 namespace omnitraj {
 

@@ -2,8 +2,8 @@
 
 #include "local_solve.hpp"
 
-#include <omnitraj/solver/options.hpp>
-#include <omnitraj/solver/solver.hpp>
+#include <omnitraj/plan/options.hpp>
+#include <omnitraj/plan/solve.hpp>
 #include <omnitraj/trajectory/problem.hpp>
 
 namespace omnitraj::detail {

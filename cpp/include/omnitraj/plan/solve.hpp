@@ -1,7 +1,7 @@
 #pragma once
 
-#include <omnitraj/solver/options.hpp>
-#include <omnitraj/solver/result.hpp>
+#include <omnitraj/plan/options.hpp>
+#include <omnitraj/plan/result.hpp>
 #include <omnitraj/trajectory/problem.hpp>
 #include <omnitraj/trajectory/trajectory.hpp>
 
@@ -11,7 +11,8 @@
 
 namespace omnitraj {
 
-/// Solves the reduced NLP of a problem (paper eqs. 22-25) with Ipopt, exact derivatives.
+/// Solves the reduced NLP of a problem (paper eqs. 22-25) with exact derivatives, by the engine of
+/// Options::engine (the SQP, Ipopt, or the SQP first and Ipopt where it does not solve).
 ///
 /// Each constraint polynomial contributes its values at its lowest `minima_per_constraint` local
 /// minima over tau in (0, 1) (and, for the acceleration limit, at both ends), so the constraint

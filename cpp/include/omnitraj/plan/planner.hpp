@@ -1,7 +1,7 @@
 #pragma once
 
-#include <omnitraj/solver/options.hpp>
-#include <omnitraj/solver/result.hpp>
+#include <omnitraj/plan/options.hpp>
+#include <omnitraj/plan/result.hpp>
 #include <omnitraj/trajectory/problem.hpp>
 
 #include <Eigen/Core>

@@ -2,9 +2,9 @@
 
 #include "local_solve.hpp"
 
-#include <omnitraj/solver/hint.hpp>
-#include <omnitraj/solver/options.hpp>
-#include <omnitraj/solver/result.hpp>
+#include <omnitraj/plan/hint.hpp>
+#include <omnitraj/plan/options.hpp>
+#include <omnitraj/plan/result.hpp>
 #include <omnitraj/trajectory/certificate.hpp>
 #include <omnitraj/trajectory/problem.hpp>
 

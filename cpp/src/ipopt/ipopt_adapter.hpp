@@ -1,6 +1,6 @@
 #pragma once
 
-#include "reduced_nlp.hpp"
+#include "plan/reduced_nlp.hpp"
 
 #include <IpTNLP.hpp>
 

@@ -8,7 +8,7 @@ namespace omnitraj {
 enum class Status {
   solved,           ///< converged, and the exact certificate shows every constraint holds
   infeasible,         ///< proven: a hint carries the proof (Result::hints); the result holds the least-violating trajectory
-  no_solution_found,  ///< Ipopt stopped at a point of local infeasibility and nothing proves the problem infeasible
+  no_solution_found,  ///< the engine stopped at a point of local infeasibility and nothing proves the problem infeasible
   max_iterations,   ///< the iteration limit was reached first
   time_limit,       ///< the wall-time limit (Options::max_time) was reached first
   uncertified,      ///< the optimizer converged, but the exact certificate found a violation

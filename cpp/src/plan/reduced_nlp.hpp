@@ -14,6 +14,11 @@
 
 namespace omnitraj::detail {
 
+/// How far below zero a slot (in distance form, relative) may be at an engine's converged point:
+/// room below the certificate's feasibility_tolerance (relative to r^2, about twice the relative
+/// distance) for rounding.
+inline constexpr double slot_tolerance = 1e-10;
+
 /// A point the path should pass through at a normalized time: (tau, point [m]).
 using Anchor = std::pair<double, Eigen::Vector2d>;
 

@@ -1,6 +1,6 @@
 #pragma once
 
-#include <omnitraj/solver/hint.hpp>
+#include <omnitraj/plan/hint.hpp>
 #include <omnitraj/trajectory/problem.hpp>
 
 #include <vector>

@@ -1,8 +1,9 @@
 #pragma once
 
 #include <omnitraj/trajectory/certificate.hpp>
-#include <omnitraj/solver/hint.hpp>
-#include <omnitraj/solver/status.hpp>
+#include <omnitraj/plan/engine.hpp>
+#include <omnitraj/plan/hint.hpp>
+#include <omnitraj/plan/status.hpp>
 #include <omnitraj/trajectory/trajectory.hpp>
 
 #include <string>
@@ -27,11 +28,15 @@ struct Result {
   double cost = 0.0;
   /// Exact worst margins of every constraint over [0, tf] and the boundary residual.
   Certificate certificate;
-  /// Ipopt's iterations, summed over every local solve of the call (starting points, degrees, nodes).
+  /// The engine whose local solve produced the trajectory (Engine::sqp or Engine::ipopt);
+  /// Engine::automatic where none ran (proven infeasible before any solve).
+  Engine engine = Engine::automatic;
+  /// The engines' iterations, summed over every local solve of the call (starting points, degrees,
+  /// nodes, an SQP run before Ipopt took over).
   int iterations = 0;
   /// Wall time of the solve [s], set-up and certificate included.
   double solve_time = 0.0;
-  /// Ipopt's own word on how it stopped.
+  /// The engine's own word on how it stopped.
   std::string message;
   /// Why the problem failed, where that can be shown; empty on success.
   std::vector<Hint> hints;

@@ -1,10 +1,11 @@
 #include <omnitraj/trajectory/invalid_input.hpp>
-#include <omnitraj/solver/solver.hpp>
+#include <omnitraj/plan/solve.hpp>
 
 #include "diagnosis.hpp"
 #include "global_search.hpp"
+#include "local_engine.hpp"
 #include "local_solve.hpp"
-#include "solve.hpp"
+#include "solve_validated.hpp"
 #include "parallel.hpp"
 #include "proofs.hpp"
 #include "starting_points.hpp"
@@ -42,6 +43,9 @@ void validate(const Options& o, const Problem& p) {
   if (o.max_iterations < 0) throw InvalidInput("max_iterations", "must be >= 0");
   if (std::isnan(o.max_time) || !(o.max_time > 0.0))
     throw InvalidInput("max_time", "must be > 0 [s] (infinity: no limit; got " + detail::format(o.max_time) + ")");
+  if (o.engine == Engine::ipopt && !detail::ipopt_engine())
+    throw InvalidInput("engine", "ipopt is not in this build (link omnitraj::omnitraj and include <omnitraj/omnitraj.hpp>); "
+                                 "sqp and auto work without it");
   if (o.verbosity < 0 || o.verbosity > 12) throw InvalidInput("verbosity", "must be in [0, 12] (Ipopt's print_level)");
   if (o.minima_per_constraint < 1) throw InvalidInput("minima_per_constraint", "must be >= 1");
   if (o.search_threads < 0) throw InvalidInput("search_threads", "must be >= 0 (0: one per core)");

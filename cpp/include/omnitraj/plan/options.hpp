@@ -1,10 +1,13 @@
 #pragma once
 
+#include <omnitraj/plan/engine.hpp>
+
 #include <limits>
 
 namespace omnitraj {
 
-/// Variables plus constraints of the NLP up to which LinearSolver::automatic factorizes densely.
+/// Variables plus constraints of the NLP up to which LinearSolver::automatic factorizes densely
+/// and Engine::automatic starts with the SQP.
 /// Measured crossover: below it the dense factorization wins by its lower overhead, above it the
 /// sparsity of the constraint rows (1000 obstacles: 51 s dense, 0.08 s MUMPS).
 inline constexpr int dense_size_limit = 64;
@@ -19,14 +22,17 @@ enum class LinearSolver {
 /// Which optimum to look for.
 enum class Search {
   local,   ///< one local optimum, from the initial guess or the default starting points
-  global,  ///< branch and bound over the sides on which the obstacles are passed (solver.hpp)
+  global,  ///< branch and bound over the sides on which the obstacles are passed (solve.hpp)
 };
 
 /// How to solve; every field has a default that suits the paper's problems.
 struct Options {
-  /// Ipopt's convergence tolerance (its option tol), > 0.
+  /// The local NLP engine.
+  Engine engine = Engine::automatic;
+  /// The engines' convergence tolerance (Ipopt's option tol; the SQP's in the same scaled units), > 0.
   double tolerance = 1e-8;
-  /// Ipopt's iteration limit per local solve, >= 0.
+  /// The iteration limit of each local solve, >= 0 (in Engine::automatic, the SQP's own is at most
+  /// automatic_sqp_iterations before Ipopt takes over).
   int max_iterations = 500;
   /// Wall-time limit of the whole call [s], > 0 (infinity: none); the best point reached returns
   /// with its certificate and Status::time_limit.

@@ -2,8 +2,8 @@
 
 #include "reduced_nlp.hpp"
 
-#include <omnitraj/solver/options.hpp>
-#include <omnitraj/solver/result.hpp>
+#include <omnitraj/plan/options.hpp>
+#include <omnitraj/plan/result.hpp>
 
 #include <Eigen/Core>
 

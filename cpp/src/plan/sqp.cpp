@@ -1,0 +1,229 @@
+#include "sqp.hpp"
+
+#include <omnitraj/trajectory/certificate.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace omnitraj::detail {
+namespace {
+
+// The first trust radius, in units of the motion's size (ReducedNlp::length_scale): a warm start
+// a control period from its optimum takes small steps, and one of the whole motion's size would
+// follow a model that no longer holds (a constraint's minimum moves or splits); a cold start may
+// need to cross the motion's size.
+constexpr double warm_radius = 0.05, cold_radius = 1.0;
+// A step is taken where the merit falls by this part of the model's prediction; the radius grows
+// where it falls by the larger part and the step reached the radius.
+constexpr double accepted = 0.1, very_good = 0.75;
+// The elastic variables' curvature relative to the Hessian's size: just enough to make the
+// elastic QP strictly convex, far below what would change its solution.
+constexpr double elastic_curvature = 1e-10;
+
+}  // namespace
+
+Sqp::Sqp(const ReducedNlp& nlp)
+    : n_(nlp.num_free()),
+      m_(nlp.num_slots()),
+      L_(nlp.length_scale()),
+      sf_(nlp.cost_scale()),
+      z_(n_),
+      lambda_(m_),
+      trial_(n_),
+      c_(m_),
+      g_(n_),
+      b_(m_ + 2 * n_),
+      d_(n_),
+      mu_(m_),
+      predicted_c_(m_),
+      trial_c_(m_),
+      W_(n_, n_),
+      A_(m_ + 2 * n_, n_),
+      We_(Eigen::MatrixXd::Zero(n_ + m_, n_ + m_)),
+      Ae_(Eigen::MatrixXd::Zero(2 * m_ + 2 * n_, n_ + m_)),
+      qe_(n_ + m_),
+      be_(2 * m_ + 2 * n_),
+      movable_(m_),
+      qp_(n_, m_ + 2 * n_),
+      elastic_qp_(n_ + m_, 2 * m_ + 2 * n_),
+      llt_(n_) {
+  // The box |d_i| <= radius as rows d_i >= -radius and -d_i >= -radius; in the elastic QP the
+  // slots' rows take +t, and t >= 0.
+  A_.bottomRows(2 * n_) << Eigen::MatrixXd::Identity(n_, n_), -Eigen::MatrixXd::Identity(n_, n_);
+  Ae_.block(0, n_, m_, m_).setIdentity();
+  Ae_.block(m_, n_, m_, m_).setIdentity();
+  Ae_.bottomLeftCorner(2 * n_, n_) = A_.bottomRows(2 * n_);
+}
+
+double Sqp::violation(const Eigen::Ref<const Eigen::VectorXd>& c) const { return (-c).cwiseMax(0.0).sum(); }
+
+void Sqp::build_model(ReducedNlp& nlp) {
+  c_ = nlp.slot_values();
+  A_.topRows(m_) = L_ * nlp.slot_jacobian();  // per scaled variable z / L
+  for (int i = 0; i < m_; ++i) movable_(i) = A_.row(i).squaredNorm() > 0.0;
+  nlp.cost_gradient(z_, g_);
+  g_ *= sf_ * L_;
+  cost_ = sf_ * nlp.cost(z_);
+  // The Lagrangian's Hessian f - lambda'c in the scaled variables.
+  W_ = nlp.cost_hessian();
+  mu_ = -lambda_;
+  nlp.add_slot_hessians(mu_.data(), W_);
+  W_ *= sf_ * L_ * L_;
+  llt_.compute(W_);
+  if (llt_.info() == Eigen::Success) return;
+  // Indefinite: curvature along the gradients of the slots active at the last step first, which
+  // leaves the QP's solution unchanged where they stay active, then a multiple of the identity.
+  const double size = std::max(W_.diagonal().cwiseAbs().maxCoeff(), 1e-300);
+  for (int i = 0; i < m_; ++i) {
+    const double norm2 = A_.row(i).squaredNorm();
+    if (lambda_(i) > 0.0 && norm2 > 0.0) W_.noalias() += (10.0 * size / norm2) * A_.row(i).transpose() * A_.row(i);
+  }
+  llt_.compute(W_);
+  for (double shift = 0.0; llt_.info() != Eigen::Success;) {
+    const double next = shift == 0.0 ? 1e-8 * size : 10.0 * shift;
+    W_.diagonal().array() += next - shift;
+    shift = next;
+    llt_.compute(W_);
+  }
+}
+
+bool Sqp::step_qp() {
+  for (int i = 0; i < m_; ++i) b_(i) = movable_(i) ? -c_(i) : -1.0;  // a slot no step moves is left out
+  b_.tail(2 * n_).setConstant(-radius_);
+  if (qp_.solve(W_, g_, A_, b_) == QpStatus::solved) {
+    d_ = qp_.d();
+    mu_ = qp_.multipliers().head(m_);
+    elastic_ = false;
+    return true;
+  }
+  // The linearized slots cannot hold within the radius: min 1/2 d'Wd + g'd + rho' sum t under
+  // A_slots d + t >= b_slots, t >= 0 and the box, always feasible.
+  const double rho = std::max(rho_, 10.0);
+  We_.topLeftCorner(n_, n_) = W_;
+  We_.bottomRightCorner(m_, m_).diagonal().setConstant(elastic_curvature * std::max(1.0, W_.diagonal().maxCoeff()));
+  qe_ << g_, Eigen::VectorXd::Constant(m_, rho);
+  Ae_.topLeftCorner(m_, n_) = A_.topRows(m_);
+  be_ << b_.head(m_), Eigen::VectorXd::Zero(m_), b_.tail(2 * n_);
+  if (elastic_qp_.solve(We_, qe_, Ae_, be_) != QpStatus::solved) return false;
+  d_ = elastic_qp_.d().head(n_);
+  mu_ = elastic_qp_.multipliers().head(m_);
+  elastic_ = true;
+  return true;
+}
+
+SqpStatus Sqp::run(ReducedNlp& nlp, const Eigen::Ref<const Eigen::VectorXd>& z0,
+                   const Eigen::Ref<const Eigen::VectorXd>& multipliers0, bool warm, double tolerance, int max_iterations,
+                   Deadline deadline) {
+  z_ = z0;
+  if (multipliers0.size() == m_) lambda_ = multipliers0.cwiseMax(0.0);
+  else lambda_.setZero();
+  radius_ = warm ? warm_radius : cold_radius;
+  rho_ = 1.0;
+  iterations_ = 0;
+  if (!nlp.evaluate(z_)) return SqpStatus::failed;
+  build_model(nlp);
+  for (;;) {
+    if (iterations_ >= max_iterations) return SqpStatus::iteration_limit;
+    if (std::chrono::steady_clock::now() >= deadline) return SqpStatus::time_limit;
+    ++iterations_;
+    if (!step_qp()) return SqpStatus::failed;
+    const double step = d_.cwiseAbs().maxCoeff();
+    const double infeasibility = m_ > 0 ? (-c_).maxCoeff() : 0.0;
+    // Converged where Ipopt would be: inside the trust region W d is the Lagrangian's gradient at
+    // z with the QP's multipliers; its size and the complementarity are judged against the
+    // tolerance as Ipopt scales them by the multipliers' mean.
+    if (!elastic_ && step < 0.99 * radius_) {
+      const double scale = std::max(1.0, (m_ > 0 ? mu_.cwiseAbs().mean() : 0.0) / 100.0);
+      trial_.noalias() = W_ * d_;
+      double complementarity = 0.0;
+      for (int i = 0; i < m_; ++i) complementarity = std::max(complementarity, mu_(i) * std::abs(c_(i)));
+      if (trial_.cwiseAbs().maxCoeff() <= tolerance * scale && infeasibility <= slot_tolerance &&
+          complementarity <= tolerance * scale) {
+        lambda_ = mu_ / sf_;  // the QP's are the scaled cost's: back to f - lambda'c
+        return SqpStatus::converged;
+      }
+    }
+    // The l1 merit, rho above the multipliers so that the QP's step is a descent direction.
+    rho_ = std::max(rho_, 1.5 * (m_ > 0 ? mu_.cwiseAbs().maxCoeff() : 0.0) + 1e-6);
+    predicted_c_ = c_;
+    for (int i = 0; i < m_; ++i)
+      if (movable_(i)) predicted_c_(i) += A_.row(i).dot(d_);
+    trial_.noalias() = W_ * d_;
+    const double predicted = -(g_.dot(d_) + 0.5 * d_.dot(trial_)) + rho_ * (violation(c_) - violation(predicted_c_));
+    if (!(predicted > 1e-15 * (std::abs(cost_) + rho_ * violation(c_) + 1.0))) {
+      // No step promises progress: a stationary point of the merit. Converged above unless a slot
+      // is violated (or the tolerance is below what rounding allows).
+      return infeasibility > slot_tolerance ? SqpStatus::infeasible : SqpStatus::failed;
+    }
+    const double here = cost_ + rho_ * violation(c_);
+    trial_ = z_ + L_ * d_;
+    bool ok = nlp.evaluate(trial_);
+    double actual = ok ? here - (sf_ * nlp.cost(trial_) + rho_ * violation(nlp.slot_values())) : 0.0;
+    if (ok && !elastic_ && actual < accepted * predicted) {
+      // The Maratos effect: the slots' curvature makes a good step look bad in the merit. A
+      // second-order correction: the same QP with the slots' error at the trial point,
+      // A d' >= -(c(z + d) - A d).
+      trial_c_ = nlp.slot_values();
+      for (int i = 0; i < m_; ++i)
+        if (movable_(i)) b_(i) = -(trial_c_(i) - (predicted_c_(i) - c_(i)));
+      if (qp_.solve(W_, g_, A_, b_) == QpStatus::solved) {
+        trial_ = z_ + L_ * qp_.d();
+        ok = nlp.evaluate(trial_);
+        actual = ok ? here - (sf_ * nlp.cost(trial_) + rho_ * violation(nlp.slot_values())) : 0.0;
+      }
+    }
+    if (ok && actual >= accepted * predicted) {
+      z_ = trial_;
+      lambda_ = mu_ / sf_;
+      build_model(nlp);  // the NLP was last evaluated at the point taken
+      if (actual >= very_good * predicted && step >= 0.99 * radius_) radius_ = std::min(2.0 * radius_, 1e6);
+    } else {
+      radius_ = 0.25 * step;
+      if (!(radius_ > 1e-15)) return infeasibility > slot_tolerance ? SqpStatus::infeasible : SqpStatus::failed;
+    }
+  }
+}
+
+LocalSolve solve_sqp(const Options& options, ReducedNlp& nlp, const Eigen::VectorXd& z0, const Eigen::VectorXd& multipliers0,
+                     int max_iterations, Deadline deadline) {
+  Sqp sqp(nlp);
+  const bool warm = multipliers0.size() == nlp.num_slots() && multipliers0.size() > 0;
+  const SqpStatus status = sqp.run(nlp, z0, multipliers0, warm, options.tolerance, max_iterations, deadline);
+  LocalSolve out;
+  out.z = sqp.z();
+  out.multipliers = sqp.multipliers();
+  Result& r = out.result;
+  r.iterations = sqp.iterations();
+  r.trajectory = nlp.trajectory(out.z);
+  r.cost = nlp.cost(out.z);
+  r.certificate = certify(nlp.problem(), r.trajectory);
+  const std::string its = " after " + std::to_string(r.iterations) + " iterations";
+  switch (status) {
+    case SqpStatus::converged:
+      r.status = r.certificate.feasible() ? Status::solved : Status::uncertified;
+      r.message = "SQP: converged in " + std::to_string(r.iterations) + " iterations";
+      break;
+    case SqpStatus::infeasible:
+      r.status = Status::no_solution_found;
+      r.message = "SQP: converged to a point of local infeasibility" + its;
+      break;
+    case SqpStatus::iteration_limit:
+      r.status = Status::max_iterations;
+      r.message = "SQP: iteration limit" + its;
+      break;
+    case SqpStatus::time_limit:
+      r.status = Status::time_limit;
+      r.message = "stopped at the wall-time limit" + its;
+      break;
+    case SqpStatus::failed:
+      r.status = Status::numerical_error;
+      r.message = "SQP: a step failed" + its;
+      break;
+  }
+  return out;
+}
+
+}  // namespace omnitraj::detail
