@@ -6,7 +6,7 @@
 namespace omnitraj::python {
 
 void bind_problem(nanobind::module_& m);    // Obstacle, Problem
-void bind_options(nanobind::module_& m);    // LinearSolver, Search, Options
+void bind_options(nanobind::module_& m);    // Engine, LinearSolver, Search, Options
 void bind_results(nanobind::module_& m);    // Trajectory, the certificate, hints, Result
 void bind_functions(nanobind::module_& m);  // solve, solve_many, minimum_time, certify, ...
 void bind_planner(nanobind::module_& m);    // Planner

@@ -62,23 +62,26 @@ std::vector<Problem> to_problems(nb::handle value) {
 
 void bind_functions(nb::module_& m) {
   const nb::object none = nb::none();
-  def_function<5>(
+  def_function<6>(
       m, "solve",
       {{"problem", problem_type, {}},
        {"initial_guess", "Trajectory | Result | tuple[numpy.typing.ArrayLike, numpy.typing.ArrayLike] | None", none},
        {"options", options_type, none},
        {"search", "typing.Literal['local', 'global'] | Search | None", none},
-       {"degree", "typing.Literal['auto'] | int | None", none}},
+       {"degree", "typing.Literal['auto'] | int | None", none},
+       {"engine", "typing.Literal['auto', 'sqp', 'ipopt'] | Engine | None", none}},
       3, "Result",
-      "Solves the reduced NLP with Ipopt (eqs. 22-25) from the default starting points or initial_guess (a "
-      "Trajectory, a Result, or (x_coeffs, y_coeffs) of which a_4.. and b_4.. are used); search: 'local' or "
-      "'global'; degree: an int for this solve, or 'auto' to raise it while the cost improves. Misuse raises "
+      "Solves the reduced NLP (eqs. 22-25) with exact derivatives from the default starting points or "
+      "initial_guess (a Trajectory, a Result, or (x_coeffs, y_coeffs) of which a_4.. and b_4.. are used); "
+      "search: 'local' or 'global'; degree: an int for this solve, or 'auto' to raise it while the cost "
+      "improves; engine: 'auto' (the SQP, Ipopt where it does not solve), 'sqp' or 'ipopt'. Misuse raises "
       "TypeError or InvalidInput naming the field; the outcome is Result.status.",
       [](const std::vector<nb::object>& v) {
         Problem problem = to_instance<Problem>(v[0], "problem");
         Options options = options_or_default(v[2]);
         if (!v[3].is_none()) options.search = to_enum<Search>(v[3], "search");
         if (!v[4].is_none()) set_degree(v[4], problem, options);
+        if (!v[5].is_none()) options.engine = to_enum<Engine>(v[5], "engine");
         const std::optional<Trajectory> guess = v[1].is_none() ? std::nullopt : to_guess(v[1], problem);
         nb::gil_scoped_release release;
         return guess ? solve(problem, options, *guess) : solve(problem, options);

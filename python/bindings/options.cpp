@@ -1,4 +1,4 @@
-// LinearSolver, Search and Options, from Options' field table (fields.hpp).
+// Engine, LinearSolver, Search and Options, from Options' field table (fields.hpp).
 #include "bindings.hpp"
 #include "fields.hpp"
 
@@ -8,8 +8,10 @@ namespace omnitraj::python {
 namespace {
 
 inline constexpr std::array options_fields{
-    field<&Options::tolerance, to_float>("tolerance", Kind::number, "Ipopt's convergence tolerance (its tol), > 0."),
-    field<&Options::max_iterations, to_int>("max_iterations", Kind::integer, "Ipopt's iteration limit per local solve, >= 0."),
+    field<&Options::engine, to_enum<Engine>>("engine", Kind::enumeration,
+                                            "The local NLP engine: 'auto' (the SQP, Ipopt where it does not solve), 'sqp' or 'ipopt'."),
+    field<&Options::tolerance, to_float>("tolerance", Kind::number, "The engines' convergence tolerance (Ipopt's tol), > 0."),
+    field<&Options::max_iterations, to_int>("max_iterations", Kind::integer, "The iteration limit of each local solve, >= 0."),
     field<&Options::max_time, to_limit>("max_time", Kind::limit, "Wall-time limit of the whole call [s]; None: no limit."),
     field<&Options::verbosity, to_int>("verbosity", Kind::integer, "Ipopt's print_level, 0 (silent) to 12."),
     field<&Options::minima_per_constraint, to_int>("minima_per_constraint", Kind::integer,
@@ -30,6 +32,13 @@ inline constexpr std::array options_fields{
 }  // namespace
 
 void bind_options(nb::module_& m) {
+  nb::enum_<Engine> engine(m, "Engine", "The local NLP engine; also given by name, 'auto', 'sqp' or 'ipopt'.");
+  engine.value("auto", Engine::automatic, "The SQP first within dense_size_limit, Ipopt where it does not solve and beyond.")
+      .value("sqp", Engine::sqp, "omnitraj's own dense SQP: exact Hessians, no allocation per iteration.")
+      .value("ipopt", Engine::ipopt, "Ipopt with exact derivatives.");
+  named(engine);
+  m.attr("automatic_sqp_iterations") = automatic_sqp_iterations;
+
   nb::enum_<LinearSolver> linear_solver(m, "LinearSolver", "The linear solver Ipopt factorizes its KKT systems with.");
   linear_solver.value("automatic", LinearSolver::automatic, "Dense up to dense_size_limit variables plus constraints, MUMPS beyond.")
       .value("dense", LinearSolver::dense, "Dense Bunch-Kaufman behind Ipopt's MA27 interface; reentrant.")

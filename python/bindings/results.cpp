@@ -202,9 +202,10 @@ void bind_results(nb::module_& m) {
       .field("trajectory", &Result::trajectory, "The trajectory; x_coeffs and y_coeffs are the paper's a_m, b_m.")
       .field("cost", &Result::cost, "J (eq. 2) of the trajectory, exact.")
       .field("certificate", &Result::certificate, "Exact worst margins of every constraint over [0, tf].")
-      .field("iterations", &Result::iterations, "Ipopt's iterations, summed over every local solve of the call.")
+      .field("engine", &Result::engine, "The engine whose local solve produced the trajectory; auto where none ran (proven first).")
+      .field("iterations", &Result::iterations, "The engines' iterations, summed over every local solve of the call.")
       .field("solve_time", &Result::solve_time, "Wall time of the call [s], set-up and certificate included.")
-      .field("message", &Result::message, "Ipopt's own word on how it stopped.")
+      .field("message", &Result::message, "The engine's own word on how it stopped.")
       .field("hints", &Result::hints, "Why the problem failed, where that can be shown; empty on success.")
       .field("optima", &Result::optima, "Global search: every distinct local optimum found, cheapest first.")
       .pickle();
@@ -221,7 +222,8 @@ void bind_results(nb::module_& m) {
           nb::arg("indent") = 2, nb::sig("def to_json(self, indent: int = 2) -> str"), "to_dict() as JSON text.")
       .def("__repr__", [](const Result& r) {
         std::ostringstream out;
-        out << "Result(status=" << to_string(r.status) << ", cost=" << r.cost << ", iterations=" << r.iterations
+        out << "Result(status=" << to_string(r.status) << ", cost=" << r.cost << ", engine=" << to_string(r.engine)
+            << ", iterations=" << r.iterations
             << ", solve_time=" << r.solve_time << ")";
         return out.str();
       });

@@ -69,6 +69,12 @@ def _parser():
         help='global search over the ways of passing the obstacles (search="global")',
     )
     solve_cmd.add_argument(
+        "--engine",
+        choices=["auto", "sqp", "ipopt"],
+        help="the local NLP engine, overriding the file's options (default: auto, the SQP and Ipopt where it "
+        "does not solve)",
+    )
+    solve_cmd.add_argument(
         "--json", metavar="OUT", help="write the solution (coefficients, status, cost, certificate)"
     )
     solve_cmd.add_argument(
@@ -98,9 +104,10 @@ def run_solve(args):
         except ValueError as error:
             raise ValueError(f"--degree: {str(error).removeprefix('degree: ')}") from None
     search = "global" if args.search_global else "local"
-    print(f"solving {args.file} (degree {problem.degree}, {search} search)", file=sys.stderr)
+    engine = args.engine or str(options.engine if options is not None else "auto")
+    print(f"solving {args.file} (degree {problem.degree}, {search} search, engine {engine})", file=sys.stderr)
     try:
-        result = solve(problem, options=options, search=search)
+        result = solve(problem, options=options, search=search, engine=engine)
     except ValueError as error:
         raise ValueError(f"{args.file}: {error}") from None
 
@@ -131,7 +138,7 @@ def format_summary(name, problem, result):
         + (f", walls: {len(problem.walls)}" if problem.walls else ""),
         f"  status          {result.status}  ({result.message})",
         f"  cost J (eq. 2)  {result.cost:.6f}",
-        f"  iterations      {result.iterations}",
+        f"  iterations      {result.iterations} (engine {result.engine})",
         f"  solve time      {1e3 * result.solve_time:.2f} ms",
         f"  boundary error  {certificate.boundary_error:.1e}",
         "  certificate: exact worst margin of each constraint over [0, tf]",

@@ -14,6 +14,7 @@ def result_to_dict(result):
         "status": str(result.status),
         "success": bool(result.success),
         "cost": _finite(result.cost),
+        "engine": str(result.engine),
         "iterations": int(result.iterations),
         "solve_time": float(result.solve_time),
         "message": result.message,

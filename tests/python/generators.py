@@ -182,3 +182,68 @@ def planted_problem(seed, obstacles, degree, walls=0, bounded=False, radius=(0.0
                          vmax=headroom * ot.peak_norm(path, 1), amax=headroom * ot.peak_norm(path, 2))
     assert ot.certify(problem, path).feasible()
     return problem, path
+
+
+def random_problem(rng, max_obstacles=16, max_degree=12):
+    """A problem as the property tests draw them (test_properties.problems), from a numpy Generator:
+    start-goal distance 1e-3..1e3 m and tf 1e-2..1e3 s (log-uniform), the start at the origin, near
+    it or up to 1e3 m away, ends at rest or moving, 0..max_obstacles circles (on the path, large,
+    overlapping, touching or covering an end, far away), vmax and amax unset or a multiple of what
+    the boundary data need (usually ample, sometimes tight), random PSD Q and PD R, degree
+    4..max_degree."""
+
+    def log_uniform(lo, hi):
+        return float(np.exp(rng.uniform(np.log(lo), np.log(hi))))
+
+    def direction():
+        a = rng.uniform(0.0, 2.0 * np.pi)
+        return np.array([np.cos(a), np.sin(a)])
+
+    distance, tf = log_uniform(1e-3, 1e3), log_uniform(1e-2, 1e3)
+    where = rng.choice(["origin", "near", "far"])
+    start = {"origin": np.zeros(2), "near": distance * rng.uniform(-1, 1, 2), "far": rng.uniform(-1e3, 1e3, 2)}[where]
+    goal = start + distance * direction()
+    speed = distance / tf
+    velocities = [np.zeros(2) if rng.random() < 0.5 else speed * log_uniform(1e-2, 10.0) * direction() for _ in range(2)]
+    chord, normal = goal - start, np.array([-(goal - start)[1], (goal - start)[0]]) / distance
+    obstacles = []
+    count = int(rng.integers(0, 5)) if rng.random() < 0.5 else int(rng.integers(0, max_obstacles + 1))
+    for _ in range(count):
+        kind = rng.choice(["path", "path", "big", "overlap", "touch_start", "touch_goal", "far", "cover_end"])
+        radius = log_uniform(1e-3, 10.0)
+        if kind in ("path", "big") or (kind == "overlap" and not obstacles):
+            centre = start + rng.uniform() * chord + rng.uniform(-0.5, 0.5) * distance * normal
+            if kind != "big":  # small beside the distance: a detour exists
+                radius = min(radius, distance * log_uniform(0.01, 0.3))
+        elif kind == "overlap":
+            x, y, r = obstacles[int(rng.integers(len(obstacles)))]
+            centre = np.array([x, y]) + r * rng.uniform() * direction()
+        elif kind == "cover_end":  # an end inside: an outcome (proven infeasible), not misuse
+            centre = (start if rng.random() < 0.5 else goal) + 0.5 * radius * direction()
+            obstacles.append((float(centre[0]), float(centre[1]), radius))
+            continue
+        elif kind in ("touch_start", "touch_goal"):
+            end = start if kind == "touch_start" else goal
+            centre = end + min(radius, distance * log_uniform(1e-2, 1.0)) * direction()
+            radius = np.inf  # shrunk to the distance below: touching the end exactly
+        else:
+            centre = start + distance * log_uniform(3.0, 1e3) * direction()
+        radius = min(radius, np.hypot(*(centre - start)), np.hypot(*(centre - goal)))
+        if 1e-3 <= radius <= 10.0:
+            obstacles.append((float(centre[0]), float(centre[1]), float(radius)))
+    end_speed = max(np.hypot(*velocities[0]), np.hypot(*velocities[1]))
+    need_v, need_a = max(speed, end_speed), max(4.0 * distance / tf**2, 6.0 * end_speed / tf)
+
+    def limit(need):
+        if rng.random() < 0.5:
+            return None
+        return need * (log_uniform(2.0, 30.0) if rng.random() < 0.5 else log_uniform(0.9, 2.0))
+
+    def psd(size, definite):
+        a = rng.normal(size=(size, size)) * (rng.random() < 0.8)
+        m = a @ a.T * log_uniform(1e-2, 1e2)
+        return m + (log_uniform(1e-3, 1.0) * np.eye(size) if definite else 0.0)
+
+    return ot.Problem(start=(*start, *velocities[0]), goal=(*goal, *velocities[1]), tf=tf, obstacles=obstacles,
+                      vmax=limit(need_v), amax=limit(need_a), Q=psd(4, False), R=psd(2, True),
+                      degree=int(rng.integers(4, max_degree + 1)))

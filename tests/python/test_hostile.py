@@ -240,7 +240,7 @@ MISUSE = [
     ("options-search-threads-negative", lambda: solve_with(search_threads=-1), ValueError, "search_threads"),
     ("options-auto-degree-str", lambda: ot.Options(auto_degree="yes"), TypeError, "auto_degree"),
     ("options-auto-degree-int", lambda: ot.Options(auto_degree=1), TypeError, "auto_degree"),
-    ("options-positional", lambda: ot.Options(1e-8), TypeError, "tolerance"),
+    ("options-positional", lambda: ot.Options(1e-8), TypeError, "engine"),
     ("options-set-verbosity-str", lambda: with_attr(ot.Options(), verbosity="5"), TypeError, "verbosity"),
     ("options-set-search-str", lambda: with_attr(ot.Options(), search="both"), ValueError, "search"),
     (

@@ -161,7 +161,7 @@ MALFORMED = [
     (("degree",), 4.5, "degree: must be an integer (got 4.5)"),
     (("degree",), 3, "degree: must be in [4, 32]"),
     (("foo",), 1, "foo: unknown key (known: name, description, start, goal, tf,"),
-    (("options", "tol"), 1e-6, "options.tol: unknown key (known: tolerance,"),
+    (("options", "tol"), 1e-6, "options.tol: unknown key (known: engine, tolerance,"),
     (("options",), [], "options: must be an object (got a list)"),
     (("options", "max_iterations"), 10.5, "options.max_iterations: must be an integer (got 10.5)"),
     (("options", "tolerance"), "small", 'options.tolerance: must be a number (got "small")'),

@@ -10,9 +10,11 @@ namespace {
 constexpr double infinity = std::numeric_limits<double>::infinity();
 constexpr double eps = std::numeric_limits<double>::epsilon();
 
-// A constraint counts as violated below this, relative to the size of its terms: rounding of
-// a d and b can leave a satisfied constraint a few ulps short, which must not restart the search.
-constexpr double violation_tolerance = 1e-12;
+// A constraint counts as violated below this, relative to the size of its terms (|b| and |a| |d|):
+// rounding leaves a satisfied constraint a few ulps short, and at a degenerate vertex (more
+// constraints active than variables, as an SQP's near-duplicate slots make) exchanges driven by
+// such residues cycle instead of ending.
+constexpr double violation_tolerance = 1e-10;
 
 // The Givens rotation (c, s) with c a + s b = hypot(a, b) and -s a + c b = 0.
 void rotation(double a, double b, double& c, double& s, double& h) {
@@ -112,13 +114,14 @@ QpStatus DenseQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& W, const Eigen:
     // The most violated constraint, relative to its row's norm.
     int p = -1;
     double worst = 0.0;
+    const double size = x.cwiseAbs().maxCoeff();
     for (int i = 0; i < m_; ++i) {
       if (row_norms_(i) == 0.0) {
         if (b(i) > 0.0) return QpStatus::infeasible;  // 0 >= b(i) > 0
         continue;
       }
       const double ax = A.row(i).dot(x), slack = ax - b(i);
-      if (slack >= -violation_tolerance * (std::abs(ax) + std::abs(b(i)))) continue;
+      if (slack >= -violation_tolerance * (row_norms_(i) * size + std::abs(b(i)))) continue;
       if (slack / row_norms_(i) < worst) {
         worst = slack / row_norms_(i);
         p = i;

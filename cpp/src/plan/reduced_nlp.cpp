@@ -20,6 +20,10 @@ namespace {
 // value is -1 and its derivative that of the floor.
 constexpr double distance_floor = 1e-8;
 
+// How near an end (in tau) a critical point counts as the end itself: the eigenvalues' tolerance
+// for the interval (extrema.cpp).
+constexpr double end_tolerance = 1e-9;
+
 // The Hermite interpolant h of degree a + b - 1 whose derivatives 0..a-1 at tau = 0 are at0 and
 // 0..b-1 at tau = 1 are at1, as a Chebyshev series of n + 1 values: a small solve in powers of tau
 // (at most 6 x 6), where d^d/dtau^d tau^m is m! / (m - d)! tau^(m - d).
@@ -304,6 +308,12 @@ bool ReducedNlp::evaluate(const Eigen::Ref<const Eigen::VectorXd>& z) {
       if (part.hi == 1.0) at_ends = std::min(at_ends, cheb::evaluate(g, 1.0));
       for (int i = 0; i < count; ++i) {
         const double sigma = m.critical_point(i), tau = part.lo + span * sigma;
+        // A critical point at an end is no slot: the value there is a slot of its own already (a
+        // free boundary acceleration), which would count twice and make a merit jump where
+        // rounding puts the eigenvalue on either side of the end, or the boundary states fix it
+        // (a position, a velocity), which no step moves: a row of rounding-level gradient that
+        // asks for an impossible step (a start that touches an obstacle).
+        if (tau <= end_tolerance || tau >= 1.0 - end_tolerance) continue;
         if (part.segment_direction.squaredNorm() > 0.0 &&
             !part.applies(tau, Eigen::Vector2d(cheb::evaluate(x_[0], tau), cheb::evaluate(y_[0], tau))))
           continue;

@@ -40,6 +40,10 @@ class ReducedNlp {
   const Problem& problem() const { return problem_; }
   int num_free() const { return 2 * nf_; }
   int num_slots() const { return static_cast<int>(slots_.size()); }
+  /// The constraints (constraint.hpp: obstacles, walls, bound sides, limits), whose slots are
+  /// contiguous: constraint j has the slots first_slot(j) to first_slot(j + 1) - 1.
+  int num_constraints() const { return static_cast<int>(specs_.size()); }
+  int first_slot(int constraint) const { return constraint < num_constraints() ? first_slot_[constraint] : num_slots(); }
 
   /// Chebyshev series in tau of x and y (n + 1 values each) for z.
   void coefficients(const Eigen::Ref<const Eigen::VectorXd>& z, Eigen::Ref<Eigen::VectorXd> x,

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -15,13 +16,19 @@ namespace {
 // a control period from its optimum takes small steps, and one of the whole motion's size would
 // follow a model that no longer holds (a constraint's minimum moves or splits); a cold start may
 // need to cross the motion's size.
-constexpr double warm_radius = 0.05, cold_radius = 1.0;
+constexpr double warm_radius = 0.05, cold_radius = 100.0;
+// The radius below which a step cannot change the path measurably: the run ends there.
+constexpr double stall_radius = 1e-8;
 // A step is taken where the merit falls by this part of the model's prediction; the radius grows
 // where it falls by the larger part and the step reached the radius.
 constexpr double accepted = 0.1, very_good = 0.75;
 // The elastic variables' curvature relative to the Hessian's size: just enough to make the
 // elastic QP strictly convex, far below what would change its solution.
-constexpr double elastic_curvature = 1e-10;
+constexpr double elastic_curvature = 1e-4;
+// The elastic step's penalty: at least min_penalty, raised tenfold (at most max_raises times) until
+// the step removes `steering` of the linearized violation.
+constexpr double min_penalty = 10.0, max_penalty = 1e8, steering = 0.1;
+constexpr int max_raises = 3;
 
 }  // namespace
 
@@ -42,23 +49,41 @@ Sqp::Sqp(const ReducedNlp& nlp)
       trial_c_(m_),
       W_(n_, n_),
       A_(m_ + 2 * n_, n_),
-      We_(Eigen::MatrixXd::Zero(n_ + m_, n_ + m_)),
-      Ae_(Eigen::MatrixXd::Zero(2 * m_ + 2 * n_, n_ + m_)),
-      qe_(n_ + m_),
-      be_(2 * m_ + 2 * n_),
+      k_(nlp.num_constraints()),
+      We_(Eigen::MatrixXd::Zero(n_ + k_, n_ + k_)),
+      Ae_(Eigen::MatrixXd::Zero(m_ + k_ + 2 * n_, n_ + k_)),
+      qe_(n_ + k_),
+      be_(m_ + k_ + 2 * n_),
       movable_(m_),
       qp_(n_, m_ + 2 * n_),
-      elastic_qp_(n_ + m_, 2 * m_ + 2 * n_),
+      elastic_qp_(n_ + k_, m_ + k_ + 2 * n_),
       llt_(n_) {
-  // The box |d_i| <= radius as rows d_i >= -radius and -d_i >= -radius; in the elastic QP the
-  // slots' rows take +t, and t >= 0.
+  for (int j = 0; j <= k_; ++j) first_slot_.push_back(nlp.first_slot(j));
+  // The box |d_i| <= radius as rows d_i >= -radius and -d_i >= -radius; in the elastic QP each
+  // slot's row takes its constraint's +t_j, and t >= 0.
   A_.bottomRows(2 * n_) << Eigen::MatrixXd::Identity(n_, n_), -Eigen::MatrixXd::Identity(n_, n_);
-  Ae_.block(0, n_, m_, m_).setIdentity();
-  Ae_.block(m_, n_, m_, m_).setIdentity();
+  for (int j = 0; j < k_; ++j)
+    for (int s = first_slot_[j]; s < first_slot_[j + 1]; ++s) Ae_(s, n_ + j) = 1.0;
+  Ae_.block(m_, n_, k_, k_).setIdentity();
   Ae_.bottomLeftCorner(2 * n_, n_) = A_.bottomRows(2 * n_);
 }
 
-double Sqp::violation(const Eigen::Ref<const Eigen::VectorXd>& c) const { return (-c).cwiseMax(0.0).sum(); }
+double Sqp::violation(const Eigen::Ref<const Eigen::VectorXd>& c) const {
+  double total = 0.0;
+  for (std::size_t j = 0; j + 1 < first_slot_.size(); ++j) {
+    double worst = 0.0;
+    for (int s = first_slot_[j]; s < first_slot_[j + 1]; ++s) worst = std::max(worst, -c(s));
+    total += worst;
+  }
+  return total;
+}
+
+double Sqp::multiplier_norm() const {
+  double largest = 0.0;
+  for (std::size_t j = 0; j + 1 < first_slot_.size(); ++j)
+    largest = std::max(largest, mu_.segment(first_slot_[j], first_slot_[j + 1] - first_slot_[j]).cwiseAbs().sum());
+  return largest;
+}
 
 void Sqp::build_model(ReducedNlp& nlp) {
   c_ = nlp.slot_values();
@@ -99,17 +124,30 @@ bool Sqp::step_qp() {
     elastic_ = false;
     return true;
   }
-  // The linearized slots cannot hold within the radius: min 1/2 d'Wd + g'd + rho' sum t under
-  // A_slots d + t >= b_slots, t >= 0 and the box, always feasible.
-  const double rho = std::max(rho_, 10.0);
+  // The linearized slots cannot hold within the radius: min 1/2 d'Wd + g'd + nu sum_j t_j under
+  // A_s d + t_j >= b_s for each slot s of constraint j, t >= 0 and the box: the model of the merit
+  // (Fletcher's Sl1QP), always feasible, with nu steered up until the step removes a fair part of
+  // the linearized violation or cannot.
   We_.topLeftCorner(n_, n_) = W_;
-  We_.bottomRightCorner(m_, m_).diagonal().setConstant(elastic_curvature * std::max(1.0, W_.diagonal().maxCoeff()));
-  qe_ << g_, Eigen::VectorXd::Constant(m_, rho);
+  We_.bottomRightCorner(k_, k_).diagonal().setConstant(elastic_curvature * std::max(1.0, W_.diagonal().maxCoeff()));
   Ae_.topLeftCorner(m_, n_) = A_.topRows(m_);
-  be_ << b_.head(m_), Eigen::VectorXd::Zero(m_), b_.tail(2 * n_);
-  if (elastic_qp_.solve(We_, qe_, Ae_, be_) != QpStatus::solved) return false;
-  d_ = elastic_qp_.d().head(n_);
+  be_ << b_.head(m_), Eigen::VectorXd::Zero(k_), b_.tail(2 * n_);
+  const double before = violation(c_);
+  double nu = std::max(rho_, min_penalty);
+  for (int raise = 0;; ++raise, nu *= 10.0) {
+    qe_ << g_, Eigen::VectorXd::Constant(k_, nu);
+    if (const QpStatus st = elastic_qp_.solve(We_, qe_, Ae_, be_); st != QpStatus::solved) {
+      if (trace) std::fprintf(stderr, "sqp: elastic QP %d after %d iterations\n", static_cast<int>(st), elastic_qp_.iterations());
+      return false;
+    }
+    d_ = elastic_qp_.d().head(n_);
+    predicted_c_ = c_;
+    for (int i = 0; i < m_; ++i)
+      if (movable_(i)) predicted_c_(i) += A_.row(i).dot(d_);
+    if (violation(predicted_c_) <= (1.0 - steering) * before || raise == max_raises || nu >= max_penalty) break;
+  }
   mu_ = elastic_qp_.multipliers().head(m_);
+  rho_ = std::max(rho_, nu);  // the merit's penalty is the QP's
   elastic_ = true;
   return true;
 }
@@ -129,9 +167,16 @@ SqpStatus Sqp::run(ReducedNlp& nlp, const Eigen::Ref<const Eigen::VectorXd>& z0,
     if (iterations_ >= max_iterations) return SqpStatus::iteration_limit;
     if (std::chrono::steady_clock::now() >= deadline) return SqpStatus::time_limit;
     ++iterations_;
-    if (!step_qp()) return SqpStatus::failed;
-    const double step = d_.cwiseAbs().maxCoeff();
     const double infeasibility = m_ > 0 ? (-c_).maxCoeff() : 0.0;
+    // Where the trust region has shrunk to nothing, no step of the model improves the merit: a kink
+    // of the slots the model cannot see (two minima of one constraint merging at the optimum), as
+    // Ipopt's acceptable level; converged where feasible, locally infeasible otherwise.
+    if (radius_ < stall_radius) return infeasibility <= slot_tolerance ? SqpStatus::converged : SqpStatus::infeasible;
+    if (!step_qp()) {  // a degenerate QP: a smaller box often is not
+      radius_ *= 0.25;
+      continue;
+    }
+    const double step = d_.cwiseAbs().maxCoeff();
     // Converged where Ipopt would be: inside the trust region W d is the Lagrangian's gradient at
     // z with the QP's multipliers; its size and the complementarity are judged against the
     // tolerance as Ipopt scales them by the multipliers' mean.
@@ -146,8 +191,11 @@ SqpStatus Sqp::run(ReducedNlp& nlp, const Eigen::Ref<const Eigen::VectorXd>& z0,
         return SqpStatus::converged;
       }
     }
-    // The l1 merit, rho above the multipliers so that the QP's step is a descent direction.
-    rho_ = std::max(rho_, 1.5 * (m_ > 0 ? mu_.cwiseAbs().maxCoeff() : 0.0) + 1e-6);
+    // The l1 merit, rho above the multipliers so that the QP's step is a descent direction (in
+    // elastic mode the multipliers are the penalty's own, bounded by it). It follows them down
+    // by halves: a degenerate QP's transient multipliers (nearly dependent slots) would
+    // otherwise leave a penalty that forbids every step that trades violation for cost.
+    if (!elastic_) rho_ = std::min(max_penalty, std::max(1.5 * multiplier_norm() + 1e-6, 0.5 * rho_));
     predicted_c_ = c_;
     for (int i = 0; i < m_; ++i)
       if (movable_(i)) predicted_c_(i) += A_.row(i).dot(d_);
@@ -159,6 +207,7 @@ SqpStatus Sqp::run(ReducedNlp& nlp, const Eigen::Ref<const Eigen::VectorXd>& z0,
       return infeasibility > slot_tolerance ? SqpStatus::infeasible : SqpStatus::failed;
     }
     const double here = cost_ + rho_ * violation(c_);
+
     trial_ = z_ + L_ * d_;
     bool ok = nlp.evaluate(trial_);
     double actual = ok ? here - (sf_ * nlp.cost(trial_) + rho_ * violation(nlp.slot_values())) : 0.0;
@@ -175,6 +224,9 @@ SqpStatus Sqp::run(ReducedNlp& nlp, const Eigen::Ref<const Eigen::VectorXd>& z0,
         actual = ok ? here - (sf_ * nlp.cost(trial_) + rho_ * violation(nlp.slot_values())) : 0.0;
       }
     }
+    if (trace)
+      std::fprintf(stderr, "sqp %3d  f %+.6e  viol %.2e  step %.2e  radius %.2e  pred %.2e  actual %.2e  rho %.2e%s\n",
+                   iterations_, cost_, violation(c_), step, radius_, predicted, actual, rho_, elastic_ ? "  elastic" : "");
     if (ok && actual >= accepted * predicted) {
       z_ = trial_;
       lambda_ = mu_ / sf_;
@@ -182,7 +234,6 @@ SqpStatus Sqp::run(ReducedNlp& nlp, const Eigen::Ref<const Eigen::VectorXd>& z0,
       if (actual >= very_good * predicted && step >= 0.99 * radius_) radius_ = std::min(2.0 * radius_, 1e6);
     } else {
       radius_ = 0.25 * step;
-      if (!(radius_ > 1e-15)) return infeasibility > slot_tolerance ? SqpStatus::infeasible : SqpStatus::failed;
     }
   }
 }
@@ -190,6 +241,7 @@ SqpStatus Sqp::run(ReducedNlp& nlp, const Eigen::Ref<const Eigen::VectorXd>& z0,
 LocalSolve solve_sqp(const Options& options, ReducedNlp& nlp, const Eigen::VectorXd& z0, const Eigen::VectorXd& multipliers0,
                      int max_iterations, Deadline deadline) {
   Sqp sqp(nlp);
+  sqp.trace = options.verbosity > 0;
   const bool warm = multipliers0.size() == nlp.num_slots() && multipliers0.size() > 0;
   const SqpStatus status = sqp.run(nlp, z0, multipliers0, warm, options.tolerance, max_iterations, deadline);
   LocalSolve out;

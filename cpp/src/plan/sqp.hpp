@@ -7,11 +7,13 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
+#include <vector>
+
 namespace omnitraj::detail {
 
 /// How an SQP run ended.
 enum class SqpStatus {
-  converged,        ///< a KKT point of the NLP to the tolerance, feasible to slot_tolerance
+  converged,        ///< a KKT point of the NLP to the tolerance, or a point no step improves (a kink), feasible to slot_tolerance
   infeasible,       ///< a stationary point of the violation that violates a slot: local infeasibility
   iteration_limit,  ///< max_iterations steps without converging
   time_limit,       ///< the deadline came first
@@ -30,7 +32,8 @@ enum class SqpStatus {
 /// A step is taken where the l1 merit falls by a fair part of what the model predicts, after a
 /// second-order correction against the Maratos effect where it does not. Converged as Ipopt
 /// judges: dual infeasibility and complementarity within the tolerance (scaled as Ipopt scales
-/// them by the multipliers' size), every slot within slot_tolerance.
+/// them by the multipliers' size), every slot within slot_tolerance; or, as Ipopt's acceptable
+/// level, feasible where the trust region has shrunk below any measurable step.
 ///
 /// The constructor sizes the workspace for an NLP's dimensions; run() allocates nothing.
 class Sqp {
@@ -43,6 +46,9 @@ class Sqp {
   SqpStatus run(ReducedNlp& nlp, const Eigen::Ref<const Eigen::VectorXd>& z0, const Eigen::Ref<const Eigen::VectorXd>& multipliers0,
                 bool warm, double tolerance, int max_iterations, Deadline deadline);
 
+  /// Prints a line per iteration to stderr (Options::verbosity > 0).
+  bool trace = false;
+
   /// The point reached, its slots' multipliers (lambda >= 0 of f - lambda'c) and the steps taken.
   const Eigen::VectorXd& z() const { return z_; }
   const Eigen::VectorXd& multipliers() const { return lambda_; }
@@ -53,13 +59,19 @@ class Sqp {
   void build_model(ReducedNlp& nlp);
   // The step's QP at the current radius; false where neither the QP nor its elastic form solves.
   bool step_qp();
-  // The l1 merit's penalty: the total violation of slots c.
+  // The l1 merit's penalty for slot values c: per constraint its worst slot's violation, summed.
+  // The worst slot is the constraint's minimum over tau, continuous in z, where a sum over its
+  // slots would jump as a local minimum enters through an end whose value is a slot already.
   double violation(const Eigen::Ref<const Eigen::VectorXd>& c) const;
+  // The penalty's least exact value: per constraint the sum of its slots' multipliers, the largest.
+  double multiplier_norm() const;
 
   int n_, m_;
+  std::vector<int> first_slot_;   // per constraint, and num_slots() last
   double L_, sf_;
   Eigen::VectorXd z_, lambda_, trial_, c_, g_, b_, d_, mu_, predicted_c_, trial_c_;
   Eigen::MatrixXd W_, A_;         // the convexified Hessian; A: the slots' rows (scaled), then the box
+  int k_;                         // constraints: one elastic variable each
   Eigen::MatrixXd We_, Ae_;       // the elastic QP's
   Eigen::VectorXd qe_, be_;
   Eigen::VectorXi movable_;       // per slot: whether any step moves it (a zero gradient row does not)
