@@ -268,7 +268,7 @@ void ReducedNlp::cost_gradient(const Eigen::Ref<const Eigen::VectorXd>& z, Eigen
   gradient += g_;
 }
 
-bool ReducedNlp::evaluate(const Eigen::Ref<const Eigen::VectorXd>& z) {
+bool ReducedNlp::evaluate(const Eigen::Ref<const Eigen::VectorXd>& z, bool skip_slack) {
   for (int k = 0; k < 4; ++k) {
     x_[k].noalias() = x_offset_[k] + basis_[k] * z.head(nf_);
     y_[k].noalias() = y_offset_[k] + basis_[k] * z.tail(nf_);
@@ -296,6 +296,8 @@ bool ReducedNlp::evaluate(const Eigen::Ref<const Eigen::VectorXd>& z) {
       }
       auto g = poly_.head(cache.degree + 1);
       constraint_polynomial(spec, part, px, py, g);
+      // |T_k| <= 1: g >= c_0 - sum_k |c_k| over the whole part.
+      if (skip_slack && g(0) - g.tail(cache.degree).cwiseAbs().sum() >= slack_bound * spec.scale) continue;
       auto g1 = poly_d1_.head(std::max(1, cache.degree));
       cheb::derivative(g, g1);
       auto g2 = poly_d2_.head(std::max(1, cache.degree - 1));
@@ -379,6 +381,7 @@ void ReducedNlp::fill_slot(int s, double tau, int part_index, double curvature) 
     }
   }
   slot.part = part_index;
+  slot.tau = tau;
   slot.active = true;
   slot.crossing = false;
   slot.curvature = curvature;
@@ -419,9 +422,25 @@ void ReducedNlp::fill_crossing(int s, double tau, int part_index) {
     for (int axis = 0; axis < 2; ++axis) jacobian_(s, axis * nf_ + j) = sign * (along(axis) - drift * normal(axis)) * u / clearance;
   }
   slot.part = part_index;
+  slot.tau = tau;
   slot.active = true;
   slot.crossing = true;
   values_(s) = -(std::min(w, length - w) + clearance) / clearance;
+}
+
+Extremum ReducedNlp::lowest(int constraint) const {
+  Extremum out{std::numeric_limits<double>::infinity(), 0.0};
+  for (int s = first_slot(constraint); s < first_slot(constraint + 1); ++s)
+    if (slots_[s].active && values_(s) < out.value) out = {values_(s), slots_[s].tau};
+  return out;
+}
+
+Eigen::Vector2d ReducedNlp::position(double tau) const {
+  return Eigen::Vector2d(cheb::evaluate(x_[0], tau), cheb::evaluate(y_[0], tau));
+}
+
+Eigen::Vector2d ReducedNlp::position_tau(double tau) const {
+  return Eigen::Vector2d(cheb::evaluate(x_[1], tau), cheb::evaluate(y_[1], tau));
 }
 
 void ReducedNlp::add_slot_hessians(const double* multipliers, Eigen::Ref<Eigen::MatrixXd> hessian) const {

@@ -19,6 +19,10 @@ namespace omnitraj::detail {
 /// distance) for rounding.
 inline constexpr double slot_tolerance = 1e-10;
 
+/// ReducedNlp::evaluate's skip_slack: a constraint counts as slack where its Chebyshev lower bound
+/// is at least this part of its scale (a clearance of at least 12% of the radius, 88% of a limit).
+inline constexpr double slack_bound = 0.25;
+
 /// A point the path should pass through at a normalized time: (tau, point [m]).
 using Anchor = std::pair<double, Eigen::Vector2d>;
 
@@ -79,8 +83,20 @@ class ReducedNlp {
   double cost_scale() const { return 1.0 / (length_scale_ * length_scale_ * std::max(H_(0, 0), H_(nf_, nf_))); }
 
   /// Computes every slot's value, gradient and curvature at z; false where a constraint
-  /// polynomial's extrema cannot be computed (z too large for double precision).
-  bool evaluate(const Eigen::Ref<const Eigen::VectorXd>& z);
+  /// polynomial's extrema cannot be computed (z too large for double precision). skip_slack: a
+  /// constraint whose polynomial's Chebyshev bound c_0 - sum_k |c_k| proves it met with room
+  /// (slack_bound of its scale) gets no root finding; its interior slots are padding. Exact: the
+  /// bound is a true lower bound, so its violation is 0; but its slots carry no model, which suits
+  /// an engine that judges steps by violation alone (the SQP), not one whose barrier follows the
+  /// slots' values (Ipopt).
+  bool evaluate(const Eigen::Ref<const Eigen::VectorXd>& z, bool skip_slack = false);
+  /// After evaluate(): constraint j's lowest slot in distance form and its tau; value +infinity
+  /// where none is active (no interior minimum: the minimum is at an end, which the boundary
+  /// states fix, or the constraint was proven slack).
+  Extremum lowest(int constraint) const;
+  /// After evaluate(): the position p(tau) [m] and its derivative dp/dtau [m] of the point evaluated.
+  Eigen::Vector2d position(double tau) const;
+  Eigen::Vector2d position_tau(double tau) const;
   /// Slot values in distance form (>= 0 is feasible) from the last evaluate().
   const Eigen::VectorXd& slot_values() const { return values_; }
   /// Slot gradients, one row per slot, from the last evaluate().
@@ -94,6 +110,7 @@ class ReducedNlp {
     bool at_end = false;   // a fixed tau (0 or 1) instead of a moving local minimum
     double end_tau = 0.0;
     // Filled by evaluate():
+    double tau = 0.0;      // where the slot's value is taken
     int part = 0;          // the part of the spec that applies at the slot's tau
     bool active = false;   // false: padding, the value is a constant 1 with zero gradient
     bool crossing = false; // where the path crosses a wall's line between its ends (fill_crossing)

@@ -161,7 +161,7 @@ SqpStatus Sqp::run(ReducedNlp& nlp, const Eigen::Ref<const Eigen::VectorXd>& z0,
   radius_ = warm ? warm_radius : cold_radius;
   rho_ = 1.0;
   iterations_ = 0;
-  if (!nlp.evaluate(z_)) return SqpStatus::failed;
+  if (!nlp.evaluate(z_, true)) return SqpStatus::failed;
   build_model(nlp);
   for (;;) {
     if (iterations_ >= max_iterations) return SqpStatus::iteration_limit;
@@ -209,7 +209,7 @@ SqpStatus Sqp::run(ReducedNlp& nlp, const Eigen::Ref<const Eigen::VectorXd>& z0,
     const double here = cost_ + rho_ * violation(c_);
 
     trial_ = z_ + L_ * d_;
-    bool ok = nlp.evaluate(trial_);
+    bool ok = nlp.evaluate(trial_, true);
     double actual = ok ? here - (sf_ * nlp.cost(trial_) + rho_ * violation(nlp.slot_values())) : 0.0;
     if (ok && !elastic_ && actual < accepted * predicted) {
       // The Maratos effect: the slots' curvature makes a good step look bad in the merit. A
@@ -220,7 +220,7 @@ SqpStatus Sqp::run(ReducedNlp& nlp, const Eigen::Ref<const Eigen::VectorXd>& z0,
         if (movable_(i)) b_(i) = -(trial_c_(i) - (predicted_c_(i) - c_(i)));
       if (qp_.solve(W_, g_, A_, b_) == QpStatus::solved) {
         trial_ = z_ + L_ * qp_.d();
-        ok = nlp.evaluate(trial_);
+        ok = nlp.evaluate(trial_, true);
         actual = ok ? here - (sf_ * nlp.cost(trial_) + rho_ * violation(nlp.slot_values())) : 0.0;
       }
     }

@@ -8,29 +8,57 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace omnitraj::detail {
+
+Closest approach(const Problem& problem, ConstraintKind kind, int index, double tau, const Eigen::Vector2d& p) {
+  const double t = tau * problem.tf;
+  Closest c{kind, index, tau, 0.0, p, Eigen::Vector2d::Zero(), 0.0, {}};
+  if (kind == ConstraintKind::obstacle) {
+    const Obstacle& o = problem.obstacles[index];
+    c.centre = c.ends[0] = c.ends[1] = o.centre(t);
+    c.radius = o.radius + o.growth * t + problem.robot_radius;
+  } else {
+    const Wall& w = problem.walls[index];
+    c.centre = w.nearest(p);
+    c.ends[0] = Eigen::Vector2d(w.x1, w.y1);
+    c.ends[1] = Eigen::Vector2d(w.x2, w.y2);
+    c.radius = w.clearance + problem.robot_radius;
+  }
+  c.distance = (p - c.centre).norm();
+  return c;
+}
 
 std::vector<Closest> closest_approaches(const Trajectory& path, const Problem& problem) {
   std::vector<Closest> out;
   for (const ConstraintSpec& spec : constraint_specs(problem)) {
     if (spec.kind != ConstraintKind::obstacle && spec.kind != ConstraintKind::wall) continue;
-    const double tau = constraint_minimum(spec, path).tau, t = tau * problem.tf;
-    const Eigen::Vector2d p = path.position(t);
-    Closest c{spec.kind, spec.index, tau, 0.0, Eigen::Vector2d::Zero(), 0.0, {}};
-    if (spec.kind == ConstraintKind::obstacle) {
-      const Obstacle& o = problem.obstacles[spec.index];
-      c.centre = c.ends[0] = c.ends[1] = o.centre(t);
-      c.radius = o.radius + o.growth * t + problem.robot_radius;
-    } else {
-      const Wall& w = problem.walls[spec.index];
-      c.centre = w.nearest(p);
-      c.ends[0] = Eigen::Vector2d(w.x1, w.y1);
-      c.ends[1] = Eigen::Vector2d(w.x2, w.y2);
-      c.radius = w.clearance + problem.robot_radius;
+    const double tau = constraint_minimum(spec, path).tau;
+    out.push_back(approach(problem, spec.kind, spec.index, tau, path.position(tau * problem.tf)));
+  }
+  return out;
+}
+
+Crossings crossings(ReducedNlp& nlp, const Eigen::VectorXd& z) {
+  Crossings out;
+  if (!nlp.evaluate(z, true)) {
+    out.violation = std::numeric_limits<double>::infinity();
+    return out;
+  }
+  const Problem& problem = nlp.problem();
+  const int obstacles = static_cast<int>(problem.obstacles.size()), walls = static_cast<int>(problem.walls.size());
+  for (int j = 0; j < nlp.num_constraints(); ++j) {
+    const Extremum lowest = nlp.lowest(j);
+    if (!(lowest.value < 0.0)) continue;
+    out.violation -= lowest.value;
+    // constraint_specs' order: the obstacles, then the walls, then bounds and limits.
+    if (j < obstacles + walls) {
+      const bool obstacle = j < obstacles;
+      out.items.push_back(approach(problem, obstacle ? ConstraintKind::obstacle : ConstraintKind::wall,
+                                   obstacle ? j : j - obstacles, lowest.tau, nlp.position(lowest.tau)));
+      out.motion.push_back(nlp.position_tau(lowest.tau));
     }
-    c.distance = (p - c.centre).norm();
-    out.push_back(c);
   }
   return out;
 }
@@ -64,55 +92,53 @@ Problem with_items(const Problem& problem, const std::vector<Closest>& items) {
   return sub;
 }
 
-std::vector<Eigen::VectorXd> starting_points(const ReducedNlp& nlp) {
+std::vector<Eigen::VectorXd> starting_points(ReducedNlp& nlp) {
   const Problem& problem = nlp.problem();
   const Eigen::VectorXd straight = nlp.unconstrained_optimum();
   std::vector<Eigen::VectorXd> points;
-  const Trajectory path = nlp.trajectory(straight);
-  const std::vector<Closest> approaches = closest_approaches(path, problem);
+  std::vector<std::pair<double, int>> order;  // violation, index into points
+  const Crossings crossed = crossings(nlp, straight);
 
   // First: the unconstrained path pushed out of every obstacle it enters, each on the side it
   // already leans to. Anchors on the line from the centre through the closest point accumulate
   // over a few rounds, as pushing one obstacle's crossing may create another's.
   std::vector<Anchor> anchors;
   Eigen::VectorXd pushed = straight;
-  for (int round = 0; round < 4; ++round) {
-    const Trajectory current = nlp.trajectory(pushed);
-    bool added = false;
-    for (const Closest& c : closest_approaches(current, problem)) {
-      if (c.distance >= c.radius) continue;
-      const Eigen::Vector2d at = current.position(c.tau * problem.tf);
-      const Eigen::Vector2d v = current.velocity(c.tau * problem.tf);
+  Crossings current = crossed;
+  for (int round = 0; round < 4 && !current.items.empty(); ++round) {
+    for (std::size_t i = 0; i < current.items.size(); ++i) {
+      const Closest& c = current.items[i];
+      const Eigen::Vector2d& v = current.motion[i];
       const Eigen::Vector2d left = v.norm() > 0.0 ? Eigen::Vector2d(-v(1), v(0)).normalized() : Eigen::Vector2d::UnitY();
-      Eigen::Vector2d direction = at - c.centre;
       if (c.crosses_between_ends()) {
         // Around the nearer end, which keeps the wall on the side its farther end lies.
         const bool first = (c.centre - c.ends[0]).norm() < (c.centre - c.ends[1]).norm();
         anchors.emplace_back(c.tau, c.passing_point(left, left.dot(c.ends[first ? 1 : 0] - c.centre) > 0.0 ? 1 : -1));
-        added = true;
         continue;
       }
+      Eigen::Vector2d direction = c.point - c.centre;
       if (direction.norm() < 1e-9 * c.radius) direction = left;
       anchors.emplace_back(c.tau, c.centre + anchor_clearance * c.radius * direction.normalized());
-      added = true;
     }
-    if (!added) break;
     pushed = nlp.through_points(anchors);
+    current = crossings(nlp, pushed);
   }
-  if (!anchors.empty()) points.push_back(pushed);
+  if (!anchors.empty()) {
+    points.push_back(pushed);
+    order.emplace_back(current.violation, 0);
+  }
   points.push_back(straight);
+  order.emplace_back(crossed.violation, static_cast<int>(points.size() - 1));
 
   // Then the unconstrained path bent to either side of the motion as a whole.
   const Eigen::Vector2d chord = problem.goal.head<2>() - problem.start.head<2>();
   const Eigen::Vector2d along = chord.norm() > 0.0 ? Eigen::Vector2d(chord.normalized()) : Eigen::Vector2d::UnitX();
   const Eigen::Vector2d normal(-along(1), along(0));
   double height[2] = {0.0, 0.0};  // bump needed on the side of +normal and of -normal
-  for (const Closest& c : approaches) {
-    if (c.distance >= c.radius) continue;  // the path already clears it
+  for (const Closest& c : crossed.items) {
     // How far the item reaches to either side (a wall's ends, an obstacle's centre), from the path.
-    const Eigen::Vector2d at = path.position(c.tau * problem.tf);
-    const double reach_plus = std::max((c.ends[0] - at).dot(normal), (c.ends[1] - at).dot(normal));
-    const double reach_minus = std::min((c.ends[0] - at).dot(normal), (c.ends[1] - at).dot(normal));
+    const double reach_plus = std::max((c.ends[0] - c.point).dot(normal), (c.ends[1] - c.point).dot(normal));
+    const double reach_minus = std::min((c.ends[0] - c.point).dot(normal), (c.ends[1] - c.point).dot(normal));
     // The bend at the closest approach is the bump's shape there times its height; at least a
     // tenth of it, so that obstacles near an end do not ask for an unbounded bend.
     const double shape = std::max(0.1, nlp.bump_shape(c.tau));
@@ -120,25 +146,20 @@ std::vector<Eigen::VectorXd> starting_points(const ReducedNlp& nlp) {
     height[1] = std::max(height[1], anchor_clearance * (c.radius - reach_minus) / shape);
   }
   for (int side = 0; side < 2; ++side)
-    if (height[side] > 0.0) points.push_back(nlp.bend(straight, (side == 0 ? 1.0 : -1.0) * height[side] * normal));
-  const auto violation_of = [&](const Eigen::VectorXd& z) {
-    double violation = 0.0;
-    for (const ConstraintMargin& c : certify(problem, nlp.trajectory(z)).constraints)
-      violation += std::max(0.0, -c.relative_margin());
-    return violation;
-  };
-  std::vector<std::pair<double, int>> order;
-  for (std::size_t i = 0; i < points.size(); ++i) order.emplace_back(violation_of(points[i]), static_cast<int>(i));
+    if (height[side] > 0.0) {
+      points.push_back(nlp.bend(straight, (side == 0 ? 1.0 : -1.0) * height[side] * normal));
+      order.emplace_back(crossings(nlp, points.back()).violation, static_cast<int>(points.size() - 1));
+    }
   // In clutter, where pushing and bending a straight path seldom finds the passages (none of
   // those starts is feasible): the ways a grid search finds through the field.
   const bool feasible_start = std::any_of(order.begin(), order.end(), [](const auto& o) { return o.first == 0.0; });
   if (is_clutter(problem) && !feasible_start)
     for (const std::vector<Eigen::Vector2d>& way : roadmap_ways(problem, 3)) {
       points.push_back(along_way(nlp, way));
-      order.emplace_back(violation_of(points.back()), static_cast<int>(points.size() - 1));
+      order.emplace_back(crossings(nlp, points.back()).violation, static_cast<int>(points.size() - 1));
     }
-  // Least violation first: Ipopt converges in a few iterations from a nearly feasible point, but
-  // from deep inside an obstacle its linearized constraints conflict and it needs many.
+  // Least violation first: an engine converges in a few iterations from a nearly feasible point,
+  // but from deep inside an obstacle its linearized constraints conflict and it needs many.
   std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<Eigen::VectorXd> sorted;
   for (const auto& [violation, i] : order) sorted.push_back(points[i]);

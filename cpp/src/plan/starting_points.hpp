@@ -24,6 +24,7 @@ struct Closest {
   ConstraintKind kind;  // obstacle or wall
   int index;
   double tau, distance;
+  Eigen::Vector2d point;  // the path's position at tau [m]
   Eigen::Vector2d centre;
   double radius;
   Eigen::Vector2d ends[2];  // a wall's ends (an obstacle's: its centre twice)
@@ -36,8 +37,22 @@ struct Closest {
   Eigen::Vector2d passing_point(const Eigen::Vector2d& left, int side) const;
 };
 
+/// The item's closest approach where the path is at p [m] at tau.
+Closest approach(const Problem& problem, ConstraintKind kind, int index, double tau, const Eigen::Vector2d& p);
+
 /// Every obstacle's, then every wall's closest approach along the path, exact.
 std::vector<Closest> closest_approaches(const Trajectory& path, const Problem& problem);
+
+/// What the path of z enters, from the NLP's own evaluation (its slots' exact minima, constraints
+/// proven slack skipped): the obstacles and walls crossed with the path's dp/dtau there, and the
+/// violation, the sum over every constraint of its worst slot's (distance form; infinity where the
+/// evaluation fails).
+struct Crossings {
+  std::vector<Closest> items;
+  std::vector<Eigen::Vector2d> motion;
+  double violation = 0.0;
+};
+Crossings crossings(ReducedNlp& nlp, const Eigen::VectorXd& z);
 
 /// The problem with only the listed obstacles and walls (bounds and limits kept), in that order.
 Problem with_items(const Problem& problem, const std::vector<Closest>& items);
@@ -52,6 +67,6 @@ inline bool is_clutter(const Problem& p) { return static_cast<int>(p.obstacles.s
 /// of the motion (ReducedNlp::bend), just far enough to clear every obstacle it crosses on that
 /// side, and in clutter, where none of those is feasible, three ways through the field found on a
 /// grid (roadmap.hpp).
-std::vector<Eigen::VectorXd> starting_points(const ReducedNlp& nlp);
+std::vector<Eigen::VectorXd> starting_points(ReducedNlp& nlp);
 
 }  // namespace omnitraj::detail
