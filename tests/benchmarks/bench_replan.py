@@ -1,8 +1,13 @@
 """Replanning at control rate: omnitraj.Planner's warm replans against cold solves of the same problems,
-and the same loop with CasADi + Ipopt (constraints sampled), on a field of moving robots.
+and the same loop with CasADi + Ipopt (constraints sampled), on a field of moving robots; and, in a
+world of robots that never give way, how dependable the replans are.
 
 Usage: python tests/benchmarks/bench_replan.py [--quick] [--scenes K] [--casadi-scenes K] [--degrees 6 8]
---quick: 4 scenes (2 with CasADi); default: 20 scenes (5 with CasADi).
+       python tests/benchmarks/bench_replan.py --world noncooperative [--quick] [--scenes K] [--degrees 6]
+              [--period S] [--budget S] [--robots K] [--radius M] [--cold-every K] [--explain]
+--quick: 4 scenes (2 with CasADi); default: 20 scenes (5 with CasADi). Noncooperative: 10 and 50 scenes.
+
+THE COOPERATIVE WORLD (--world cooperative, the default).
 
 The scene (seeded, numpy default_rng(seed)). A 9 m x 6 m field (bounds); the robot (radius 0.18 m)
 from (0.5, 0.5) at rest to (8.5, 5.5) at rest, arriving at tf = 7 s (a fixed arrival time: each
@@ -34,6 +39,46 @@ CasADi N=50: the same loop with peers.CasadiReplanPeer (built once per degree; t
 the boundary states as equalities, 50 samples, warm-started from the last plan's tail and multipliers,
 Ipopt's max_wall_time = 50 ms, 1 s for the first plan); "violating pieces": executed pieces that the exact certificate finds
 entering another robot, leaving the field or exceeding vmax or amax.
+
+THE NON-COOPERATIVE WORLD (--world noncooperative): the issue's measurement of dependable replanning.
+
+The scene (seeded, default_rng(seed)). The same field, start and goal; the robot (radius 0.18 m)
+arrives at a fixed time, 9 s (each replan's tf is what remains of the plan it follows, so a plan
+that moved its arrival would move the next problem's), vmax = amax = 3 (a robot that can dodge,
+and amax low enough that it cannot always). `--robots` others (8) of radius `--radius` (0.36 m:
+larger than the robot, the centres keep 0.54 m apart) at 0.3-1.5 m/s: three quarters (6) aimed
+across the route, placed as in the cooperative world; the rest wander from anywhere in the field.
+None ever gives way. Each turns about once a second (a chance 1 - exp(-period / 1 s) at each replan
+instant) by up to +-60 degrees, its speed times 0.7-1.3 (kept in 0.3-1.5 m/s), and turns back at the
+field's edge; the wanderers are chasers: half their turns head for the robot's position at that
+instant instead. The random draws are the same at every instant whatever the robot does, so two
+planners see the same others but for where the chasers aim. A scene is drawn again (the same
+generator going on) until the robot's first problem certifies within a long budget (5 s): every
+scene is feasible at the start. Degree 6 (6 8 with --degrees).
+
+The loop. Every `--period` (0.1 s) the robot plans from the state the plan it follows gives then
+(perfect tracking; its acceleration as start_acceleration), with the others predicted at constant
+velocity from now, as a robot would; the others turn only at these instants, after the robot's
+piece, so the prediction holds over the next piece exactly and fails beyond it. The Planner's first
+plan has max_time = 5 s, each replan Options(max_time=`--budget`) (0.25 s, the diagnosis on: the
+issue's measurement); the robot follows Planner.last_success, so a failed replan leaves it on a
+plan made for a world that has since turned. Replanning stops when less than 0.1 s remains.
+
+Columns. Replans: the plans after the first; failed: not solved; cold certifies: of the failed, those
+whose problem omnitraj.solve certifies cold with the same options (computed only where the Planner
+failed, and at every `--cold-every`-th replan for the cost column). Collisions: executed pieces
+(between two replans) whose exact certificate (omnitraj.certify, with the others' true motion over
+the piece: straight at constant velocity) enters another robot's disc; excused where the robot's
+position at the piece's start was already inside every disc it enters (another robot drove into
+it), otherwise unexcused (with the deepest entry). Latency: Planner.plan from Python. At the time
+limit: failures whose status is time_limit or whose latency reached the budget. Ends well: no
+unexcused collision, and the robot arrived at the goal or every failed replan was proven infeasible.
+Arrival slips: solved replans whose plan is longer than the problem's tf (none can be today). Cost:
+the median of (warm J - cold J) / cold J over the replans both solved, and how many.
+--explain probes every failed replan (each 2 s, printed as it goes, counted at the end): a cold solve
+with a long budget, the global search, tf 2 s longer, and a stop (to rest on the line of motion in
+max(0.5 s, 2 |v| / amax)); also whether the start was inside a disc and whether the plan followed
+conflicts with the new prediction.
 """
 
 import argparse
@@ -48,12 +93,10 @@ import time
 # bench_peers.py); one thread unless the caller chose otherwise, set before numpy loads.
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
-import casadi
 import numpy as np
 import omnitraj
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from peers import CasadiReplanPeer
 
 FIELD = (0.0, 0.0, 9.0, 6.0)
 START, GOAL = np.array([0.5, 0.5]), np.array([8.5, 5.5])
@@ -314,15 +357,231 @@ def casadi_row(degree, scenes):
         metres(min(0.0, deepest)), arrived]) + " |")
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--quick", action="store_true", help="4 scenes, 2 of them with CasADi")
-    parser.add_argument("--scenes", type=int, help="scenes 0..K-1 (default 20, --quick 4)")
-    parser.add_argument("--casadi-scenes", type=int, help="scenes with the CasADi loop (default 5, --quick 2)")
-    parser.add_argument("--degrees", type=int, nargs="+", default=[6, 8])
-    args = parser.parse_args()
+# ---------------------------------------------------------------------------------------------------
+# The non-cooperative world (--world noncooperative): the others turn at random and never give way.
+
+HOSTILE_TF, HOSTILE_VMAX, HOSTILE_AMAX = 9.0, 3.0, 3.0
+TURN_EVERY, TURN_ANGLE, SPEED_FACTOR = 1.0, math.pi / 3, (0.7, 1.3)  # [s] on average, [rad] at most, [-]
+CHASE = 0.5  # of a chaser's turns, the share that head for the robot
+LONG_BUDGET = 5.0  # [s]: the first plan's, and what a scene's start must certify within
+PROBE_TIME = 2.0  # [s]: each probe of --explain
+
+
+class HostileScene:
+    """The others of the non-cooperative world, rows (x, y, vx, vy): the first `crossing` aimed at the
+    robot's route, the rest chasers that wander and now and then head for the robot (the docstring)."""
+
+    def __init__(self, seed, robots, radius, degree):
+        self.rng = rng = np.random.default_rng(seed)
+        self.radius = radius
+        self.crossing = round(0.75 * robots)
+        route = GOAL - START
+        along = math.atan2(route[1], route[0])
+        self.redrawn = -1
+        while True:  # until the start is feasible: a certified plan exists within a long budget
+            self.redrawn += 1
+            rows = []
+            for i in range(robots):
+                speed = rng.uniform(*SPEEDS)
+                if i < self.crossing:
+                    s = rng.uniform(0.15, 0.85)
+                    heading = along + rng.choice([-1.0, 1.0]) * rng.uniform(math.pi / 4, 3 * math.pi / 4)
+                    velocity = speed * np.array([math.cos(heading), math.sin(heading)])
+                    position = START + s * route - velocity * (0.8 * s * HOSTILE_TF + rng.uniform(-1.0, 1.0))
+                else:
+                    heading = rng.uniform(0.0, 2 * math.pi)
+                    velocity = speed * np.array([math.cos(heading), math.sin(heading)])
+                    position = rng.uniform((1.0, 1.0), (8.0, 5.0))
+                rows.append([*position, *velocity])
+            self.state = np.array(rows)
+            start = hostile_problem(np.array([*START, 0.0, 0.0]), np.zeros(2), HOSTILE_TF, self.obstacles(), degree)
+            if omnitraj.solve(start, options=omnitraj.Options(max_time=LONG_BUDGET)).success:
+                return
+
+    def obstacles(self):
+        """The others as the robot predicts them, and as they move until the next turn: constant velocity."""
+        return [omnitraj.Obstacle(x, y, self.radius, vx, vy) for x, y, vx, vy in self.state]
+
+    def inside(self, position):
+        """The others whose disc (both radii) holds the robot's position."""
+        gaps = np.hypot(*(self.state[:, :2] - position).T)
+        return set(np.flatnonzero(gaps < self.radius + RADIUS).tolist())
+
+    def advance(self, dt):
+        self.state[:, :2] += dt * self.state[:, 2:]
+
+    def turn(self, robot, dt):
+        """The turns at a replan instant, dt after the last; robot: the robot's position now. The same
+        draws at every instant, so the others' motion depends on the robot only through the chasers' aim."""
+        low, high = np.array(FIELD[:2]), np.array(FIELD[2:])
+        chance = 1.0 - math.exp(-dt / TURN_EVERY)
+        for i, row in enumerate(self.state):
+            turns, angle, factor, chases = self.rng.random(), self.rng.uniform(-1.0, 1.0), \
+                self.rng.uniform(*SPEED_FACTOR), self.rng.random() < CHASE
+            position, velocity = row[:2], row[2:]
+            leaving = ((position < low) & (velocity < 0.0)) | ((position > high) & (velocity > 0.0))
+            if leaving.any():
+                row[2:] = rotated(np.where(leaving, -velocity, velocity), angle * math.pi / 4)
+            elif turns < chance:
+                heading = rotated(velocity, angle * TURN_ANGLE)
+                if i >= self.crossing and chases and np.any(robot != position):
+                    heading = robot - position
+                speed = np.clip(np.linalg.norm(velocity) * factor, *SPEEDS)
+                row[2:] = speed * heading / np.linalg.norm(heading)
+
+
+def hostile_problem(state, acceleration, tf, obstacles, degree, goal=(*GOAL, 0.0, 0.0)):
+    return omnitraj.Problem(start=state, goal=goal, tf=tf, degree=degree, vmax=HOSTILE_VMAX, amax=HOSTILE_AMAX,
+                            obstacles=obstacles, bounds=FIELD, robot_radius=RADIUS, start_acceleration=acceleration,
+                            Q=WEIGHTS)
+
+
+def entered(piece, obstacles):
+    """{index: depth [m]} of the others an executed piece enters, from the exact certificate of the
+    piece against their true motion over it (the obstacles)."""
+    dt = piece.duration
+    check = omnitraj.Problem(start=piece.state(0.0), goal=piece.state(dt), tf=dt, degree=max(4, piece.degree),
+                             obstacles=obstacles, robot_radius=RADIUS)
+    return {item.index: math.sqrt(item.scale) - math.sqrt(max(item.margin + item.scale, 0.0))
+            for item in omnitraj.certify(check, piece).constraints
+            if item.kind == omnitraj.ConstraintKind.obstacle and item.relative_margin < -FEASIBILITY_TOLERANCE}
+
+
+def explain(p, result, planner, scene):
+    """Why a replan failed, as a few probes find it: a line of text and {probe: certified}."""
+    solved = {}
+    for name, probe, search in (("long", p, "local"), ("global", p, "global"),
+                                ("tf+2s", replaced(p, tf=p.tf + 2.0), "local"), ("stop", stop(p), "local")):
+        options = omnitraj.Options(max_time=PROBE_TIME, search=search, diagnose=False)
+        solved[name] = omnitraj.solve(probe, options=options).success
+    # The plan the robot goes on following, against the new prediction.
+    followed = omnitraj.certify(p, planner.last_success.trajectory.tail(planner.age)).worst()
+    worst = result.certificate.worst()
+    gaps = np.hypot(*(scene.state[:, :2] - p.start[:2]).T) - scene.radius - RADIUS
+    solved["start inside"] = bool(gaps.min() < 0.0)
+    solved["followed conflicts"] = followed.relative_margin < -FEASIBILITY_TOLERANCE
+    hints = ",".join(sorted({str(h.code) for h in result.hints})) or "-"
+    text = (f"{result.status} ({hints}); returned: {worst.name} {worst.relative_margin:+.2e} at {worst.time:.2f} s; "
+            f"followed plan: {followed.name} {followed.relative_margin:+.2e} at {followed.time:.2f} s; "
+            f"nearest other {gaps.min():+.3f} m; certified: "
+            + " ".join(f"{k}={'yes' if solved[k] else 'no'}" for k in ("long", "global", "tf+2s", "stop")))
+    return text, solved
+
+
+def stop(p):
+    """A stop from p's start: to rest on its line of motion in max(0.5 s, 2 |v| / amax), where the
+    goal is in the field."""
+    velocity = np.asarray(p.start[2:])
+    tf = max(0.5, 2.0 * np.linalg.norm(velocity) / HOSTILE_AMAX)
+    low, high = np.array(FIELD[:2]) + RADIUS + 1e-3, np.array(FIELD[2:]) - RADIUS - 1e-3
+    goal = np.clip(p.start[:2] + 0.5 * tf * velocity, low, high)
+    return replaced(p, goal=(*goal, 0.0, 0.0), tf=tf)
+
+
+def replaced(p, tf, goal=(*GOAL, 0.0, 0.0)):
+    """p with another tf and goal."""
+    return hostile_problem(p.start, p.start_acceleration, tf, p.obstacles, p.degree, goal)
+
+
+def hostile_loop(seed, degree, args):
+    """One scene of the non-cooperative world with omnitraj.Planner. Returns (replans, pieces, arrived)."""
+    budget = omnitraj.Options(max_time=args.budget)
+    scene = HostileScene(seed, args.robots, args.radius, degree)
+    planner = omnitraj.Planner(omnitraj.Options(max_time=LONG_BUDGET))
+    state, acceleration, t, elapsed, arrival = np.array([*START, 0.0, 0.0]), np.zeros(2), 0.0, None, HOSTILE_TF
+    replans, pieces = [], []
+    while True:
+        p = hostile_problem(state, acceleration, arrival - t, scene.obstacles(), degree)
+        begin = time.perf_counter()
+        result = planner.plan(p, elapsed)
+        latency = time.perf_counter() - begin
+        if elapsed is None:
+            if not result.success:  # HostileScene made sure a long budget certifies it
+                raise RuntimeError(f"scene {seed}: the first plan failed: {result.status}")
+            planner.options = budget
+        else:
+            record = {"t": t, "status": result.status, "latency": latency,
+                      "slip": result.success and result.trajectory.duration > p.tf * (1 + 1e-12)}
+            if not result.success or len(replans) % args.cold_every == 0:
+                cold = omnitraj.solve(p, options=budget)
+                record["cold"] = cold.success
+                if result.success and cold.success:
+                    record["cost"] = (result.cost - cold.cost) / abs(cold.cost)
+            if not result.success and args.explain:
+                record["explained"], record["probes"] = explain(p, result, planner, scene)
+                print(f"  scene {seed}, n={degree}, t = {t:.1f} s: {record['explained']}", file=sys.stderr, flush=True)
+            replans.append(record)
+        plan, age = planner.last_success.trajectory, planner.age
+        arrival = t - age + plan.duration
+        last = arrival - t - args.period < LAST_REPLAN
+        dt = plan.duration - age if last else args.period
+        piece = piece_of(plan, age, dt)
+        inside = scene.inside(state[:2])
+        entries = entered(piece, scene.obstacles())
+        pieces.append({"unexcused": bool(set(entries) - inside), "excused": bool(entries) and set(entries) <= inside,
+                       "depth": max(entries.values(), default=0.0)})
+        state, acceleration = piece.state(dt), piece.acceleration(dt)
+        scene.advance(dt)
+        t += dt
+        if last:
+            return replans, pieces, bool(np.abs(state - [*GOAL, 0.0, 0.0]).max() < 1e-6)
+        scene.turn(state[:2], args.period)
+        elapsed = args.period
+
+
+def hostile_row(degree, scenes, budget):
+    replans = [r for s in scenes for r in s[0]]
+    pieces = [q for s in scenes for q in s[1]]
+    failed = [r for r in replans if r["status"] != omnitraj.Status.solved]
+    latency = [r["latency"] for r in replans]
+    limited = [r for r in failed if r["status"] == omnitraj.Status.time_limit or r["latency"] >= budget]
+    costs = [r["cost"] for r in replans if "cost" in r]
+
+    def ends_well(scene):
+        replans, pieces, arrived = scene
+        proven = all(r["status"] == omnitraj.Status.infeasible for r in replans if r["status"] != omnitraj.Status.solved)
+        return not any(q["unexcused"] for q in pieces) and (arrived or proven)
+
+    unexcused = [q for q in pieces if q["unexcused"]]
+    return ("| " + " | ".join([
+        "noncooperative", str(degree), str(len(replans)), str(len(failed)), str(sum(r["cold"] for r in failed)),
+        str(len(unexcused)) + (f" (deepest {max(q['depth'] for q in unexcused):.3f} m)" if unexcused else ""),
+        str(sum(q["excused"] for q in pieces)), ms(median(latency)), ms(p99(latency)),
+        f"{100 * len(limited) / len(failed):.0f}" if failed else "-",
+        f"{sum(map(ends_well, scenes))}/{len(scenes)}", str(sum(r["slip"] for r in replans)),
+        f"{median(costs):+.1e} ({len(costs)})"]) + " |")
+
+
+def noncooperative(args):
+    args.scenes = args.scenes or (10 if args.quick else 50)
+    degrees = args.degrees or [6]
+    begin = time.perf_counter()
+    scenes = {degree: [hostile_loop(seed, degree, args) for seed in range(args.scenes)] for degree in degrees}
+    print(f"{platform.machine()}, {os.cpu_count()} cores, omnitraj {omnitraj.__version__}; scenes 0-{args.scenes - 1}, "
+          f"{args.robots} others, a replan every {1e3 * args.period:.0f} ms with Options(max_time={args.budget:g}); "
+          f"{time.perf_counter() - begin:.0f} s in all\n")
+    print("| world | degree | replans | failed | failed, cold certifies | unexcused collisions | excused collisions "
+          "| p50 [ms] | p99 [ms] | failures at the time limit [%] | scenes that end well | arrival slips "
+          "| cost warm vs cold (median, of) |")
+    print("|" + "---|" * 13)
+    for degree in degrees:
+        print(hostile_row(degree, scenes[degree], args.budget))
+    if args.explain:
+        probes = [r["probes"] for s in scenes.values() for scene in s for r in scene[0] if "probes" in r]
+        print(f"\nThe {len(probes)} failed replans, probed ({PROBE_TIME:g} s each): "
+              + ", ".join(f"{name} {sum(p[name] for p in probes)}" for name in probes[0]) if probes else "")
+
+
+# ---------------------------------------------------------------------------------------------------
+
+
+def cooperative(args):
+    import casadi
+    from peers import CasadiReplanPeer
+
     args.scenes = args.scenes or (4 if args.quick else 20)
     args.casadi_scenes = args.casadi_scenes if args.casadi_scenes is not None else (2 if args.quick else 5)
+    args.degrees = args.degrees or [6, 8]
     options = omnitraj.Planner.default_options()
     begin = time.perf_counter()
     mine, theirs = {}, {}
@@ -348,6 +607,26 @@ def main():
         print("|" + "---|" * 9)
         for degree in args.degrees:
             print(casadi_row(degree, theirs[degree]))
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--world", choices=["cooperative", "noncooperative"], default="cooperative")
+    parser.add_argument("--quick", action="store_true",
+                        help="cooperative: 4 scenes, 2 of them with CasADi; noncooperative: 10 scenes")
+    parser.add_argument("--scenes", type=int, help="scenes 0..K-1 (default 20, --quick 4; noncooperative 50, 10)")
+    parser.add_argument("--casadi-scenes", type=int, help="scenes with the CasADi loop (default 5, --quick 2)")
+    parser.add_argument("--degrees", type=int, nargs="+", help="default 6 8 (noncooperative: 6)")
+    parser.add_argument("--period", type=float, default=0.1, help="noncooperative: between replans [s]")
+    parser.add_argument("--budget", type=float, default=0.25, help="noncooperative: Options.max_time of a replan [s]")
+    parser.add_argument("--robots", type=int, default=8, help="noncooperative: the other robots")
+    parser.add_argument("--radius", type=float, default=0.36,
+                        help="noncooperative: the others' radius [m] (the robot's own: 0.18 m)")
+    parser.add_argument("--cold-every", type=int, default=10,
+                        help="noncooperative: a cold solve of every K-th replan, for the cost column")
+    parser.add_argument("--explain", action="store_true", help="noncooperative: probe every failed replan")
+    args = parser.parse_args()
+    (noncooperative if args.world == "noncooperative" else cooperative)(args)
 
 
 if __name__ == "__main__":
