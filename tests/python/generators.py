@@ -182,3 +182,75 @@ def planted_problem(seed, obstacles, degree, walls=0, bounded=False, radius=(0.0
                          vmax=headroom * ot.peak_norm(path, 1), amax=headroom * ot.peak_norm(path, 2))
     assert ot.certify(problem, path).feasible()
     return problem, path
+
+
+def planted_moving_world(rng, degree=6, gap=0.01, headroom=1.2):
+    """A changing world built to be feasible around a planted path (planted_path, from (0, 0) to (1, 1)
+    at rest in 3 s): 2-8 circles moving across the path's way, 0-4 static ones, in half the cases a
+    room of walls, in half the cases bounds, a robot radius of 0-4 cm. Each shape is kept only where
+    the exact certificate shows the path clears it by `gap` [m] (the robot's radius included), and
+    limits are `headroom` times the path's peaks, as in planted_problem.
+
+    A moving circle (radius 3-10 cm, 0.05-0.5 m/s: up to the path's mean speed) crosses the path
+    where the robot is at a random time, 0.2-1.5 s before or after the robot, within 30 degrees of
+    square to the path's direction there: every one is in the way of the straight line. The room: four
+    walls 5-15 cm outside the path's extent and 0-2 partitions square to the path where it passes,
+    each two segments either side of a door 2-8 cm wider than the robot and its clearance needs.
+    Returns (problem, path); certify(problem, path) is feasible, so `infeasible` is never true."""
+    path = planted_path(rng, degree)
+    tf = path.duration
+    robot = rng.uniform(0.0, 0.04)
+    xy = path.position(np.linspace(0.0, tf, 2001))
+    low, high = xy.min(axis=0), xy.max(axis=0)
+
+    def clears(**shape):
+        probe = ot.Problem(goal=(1, 1), tf=tf, degree=degree, robot_radius=robot, **shape)
+        return all(c.margin >= 0.0 for c in ot.certify(probe, path))
+
+    def across(t):
+        """The path's position at t and the unit vector square to its direction there."""
+        v = path.velocity(t)
+        return path.position(t), np.array([-v[1], v[0]]) / np.hypot(*v)
+
+    moving, static, walls = [], [], []
+    for _ in range(rng.integers(2, 9)):
+        while True:
+            t = rng.uniform(0.15, 0.85) * tf
+            point, normal = across(t)
+            r, speed = rng.uniform(0.03, 0.1), rng.choice((-1.0, 1.0)) * rng.uniform(0.05, 0.5)
+            angle = rng.uniform(-np.pi / 6, np.pi / 6)
+            c, s = np.cos(angle), np.sin(angle)
+            velocity = speed * np.array([c * normal[0] - s * normal[1], s * normal[0] + c * normal[1]])
+            # At `point` at t + delta: the centre at time 0 is point - velocity (t + delta).
+            delta = rng.choice((-1.0, 1.0)) * rng.uniform(0.2, 1.5)
+            x, y = point - velocity * (t + delta)
+            if clears(obstacles=[ot.Obstacle(x, y, r + gap, *velocity)]):
+                moving.append(ot.Obstacle(x, y, r, *velocity))
+                break
+    count = rng.integers(0, 5)
+    while len(static) < count:
+        x, y, r = *rng.uniform(-0.15, 1.15, 2), rng.uniform(0.02, 0.08)
+        if clears(obstacles=[(x, y, r + gap)]):
+            static.append((x, y, r))
+    if rng.random() < 0.5:
+        clearance = 0.01
+        xmin, ymin = low - rng.uniform(0.05, 0.15, 2) - robot - clearance
+        xmax, ymax = high + rng.uniform(0.05, 0.15, 2) + robot + clearance
+        segments = [(xmin, ymin, xmax, ymin), (xmax, ymin, xmax, ymax), (xmax, ymax, xmin, ymax), (xmin, ymax, xmin, ymin)]
+        for _ in range(rng.integers(0, 3)):
+            point, normal = across(rng.uniform(0.25, 0.75) * tf)
+            door = robot + clearance + gap + rng.uniform(0.02, 0.08)  # half the door's width
+            for side in (-1.0, 1.0):
+                a, b = point + side * door * normal, point + side * 0.6 * normal
+                segments.append((*a, *b))
+        for segment in segments:
+            if clears(walls=[ot.Wall(*segment, clearance + gap)]):
+                walls.append(ot.Wall(*segment, clearance))
+    bounds = None
+    if rng.random() < 0.5:
+        bounds = (*(low - 0.05 - robot), *(high + 0.05 + robot))
+    problem = ot.Problem(goal=(1, 1), tf=tf, degree=degree, obstacles=moving + static, walls=walls, bounds=bounds,
+                         robot_radius=robot, vmax=headroom * ot.peak_norm(path, 1),
+                         amax=headroom * ot.peak_norm(path, 2))
+    assert ot.certify(problem, path).feasible()
+    return problem, path
