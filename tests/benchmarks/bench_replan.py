@@ -484,7 +484,8 @@ def replaced(p, tf, goal=(*GOAL, 0.0, 0.0)):
 
 
 def hostile_loop(seed, degree, args):
-    """One scene of the non-cooperative world with omnitraj.Planner. Returns (replans, pieces, arrived)."""
+    """One scene of the non-cooperative world with omnitraj.Planner. Returns (replans, pieces, arrived,
+    the scene's draws rejected as infeasible at the start)."""
     budget = omnitraj.Options(max_time=args.budget)
     scene = HostileScene(seed, args.robots, args.radius, degree)
     planner = omnitraj.Planner(omnitraj.Options(max_time=LONG_BUDGET))
@@ -524,7 +525,7 @@ def hostile_loop(seed, degree, args):
         scene.advance(dt)
         t += dt
         if last:
-            return replans, pieces, bool(np.abs(state - [*GOAL, 0.0, 0.0]).max() < 1e-6)
+            return replans, pieces, bool(np.abs(state - [*GOAL, 0.0, 0.0]).max() < 1e-6), scene.redrawn
         scene.turn(state[:2], args.period)
         elapsed = args.period
 
@@ -538,7 +539,7 @@ def hostile_row(degree, scenes, budget):
     costs = [r["cost"] for r in replans if "cost" in r]
 
     def ends_well(scene):
-        replans, pieces, arrived = scene
+        replans, pieces, arrived, _ = scene
         proven = all(r["status"] == omnitraj.Status.infeasible for r in replans if r["status"] != omnitraj.Status.solved)
         return not any(q["unexcused"] for q in pieces) and (arrived or proven)
 
@@ -559,6 +560,7 @@ def noncooperative(args):
     scenes = {degree: [hostile_loop(seed, degree, args) for seed in range(args.scenes)] for degree in degrees}
     print(f"{platform.machine()}, {os.cpu_count()} cores, omnitraj {omnitraj.__version__}; scenes 0-{args.scenes - 1}, "
           f"{args.robots} others, a replan every {1e3 * args.period:.0f} ms with Options(max_time={args.budget:g}); "
+          f"{sum(s[3] for runs in scenes.values() for s in runs)} draws rejected as infeasible at the start; "
           f"{time.perf_counter() - begin:.0f} s in all\n")
     print("| world | degree | replans | failed | failed, cold certifies | unexcused collisions | excused collisions "
           "| p50 [ms] | p99 [ms] | failures at the time limit [%] | scenes that end well | arrival slips "
