@@ -5,11 +5,11 @@ Usage: python tests/benchmarks/bench_planted_world.py [--quick] [--problems N] [
 --quick: 50 problems; default: 300.
 
 Problems (tests/python/generators.py, planted_moving_world(default_rng(k)) for k = 0..N-1): a random
-polynomial path of degree 6 from (0, 0) to (1, 1) at rest in 3 s is drawn first; then 2-8 circles that
-cross the path where the robot is, 0.2-1.5 s before or after it, 0-4 static circles, in half the
-problems a room of walls with 0-2 partitions (each with a door where the path passes), in half bounds,
-a robot radius of 0-4 cm; every shape is kept only where the exact certificate shows the path clears
-it by 1 cm, and vmax and amax are 1.2 times the path's peaks. So a certified trajectory exists:
+polynomial path of degree 6 from (0, 0) to (1, 1) at rest in 3 s is drawn first; then 2-8 circles
+(5-15 cm, 0.1-0.8 m/s) that cross the path where the robot is, 0.1-0.8 s before or after it, 0-4
+static circles, in half the problems a room of walls with 0-2 partitions (each with a door where the
+path passes), in half bounds, a robot radius of 0-4 cm; every shape is kept only where the exact
+certificate shows the path clears it by 1 cm, and vmax and amax are 1.2 times the path's peaks. So a certified trajectory exists:
 `infeasible` would be false, and a solve that does not certify is incomplete, not right.
 
 Columns. omnitraj.solve with Options(max_time=2 s, search=...) and the rest as default (the diagnosis

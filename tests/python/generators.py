@@ -191,9 +191,9 @@ def planted_moving_world(rng, degree=6, gap=0.01, headroom=1.2):
     the exact certificate shows the path clears it by `gap` [m] (the robot's radius included), and
     limits are `headroom` times the path's peaks, as in planted_problem.
 
-    A moving circle (radius 3-10 cm, 0.05-0.5 m/s: up to the path's mean speed) crosses the path
-    where the robot is at a random time, 0.2-1.5 s before or after the robot, within 30 degrees of
-    square to the path's direction there: every one is in the way of the straight line. The room: four
+    A moving circle (radius 5-15 cm, 0.1-0.8 m/s: the path's mean speed is 0.47 m/s) crosses the
+    path where the robot is at a random time, 0.1-0.8 s before or after the robot, within 30 degrees
+    of square to the path's direction there: each is in the robot's way shortly before or after it. The room: four
     walls 5-15 cm outside the path's extent and 0-2 partitions square to the path where it passes,
     each two segments either side of a door 2-8 cm wider than the robot and its clearance needs.
     Returns (problem, path); certify(problem, path) is feasible, so `infeasible` is never true."""
@@ -217,12 +217,12 @@ def planted_moving_world(rng, degree=6, gap=0.01, headroom=1.2):
         while True:
             t = rng.uniform(0.15, 0.85) * tf
             point, normal = across(t)
-            r, speed = rng.uniform(0.03, 0.1), rng.choice((-1.0, 1.0)) * rng.uniform(0.05, 0.5)
+            r, speed = rng.uniform(0.05, 0.15), rng.choice((-1.0, 1.0)) * rng.uniform(0.1, 0.8)
             angle = rng.uniform(-np.pi / 6, np.pi / 6)
             c, s = np.cos(angle), np.sin(angle)
             velocity = speed * np.array([c * normal[0] - s * normal[1], s * normal[0] + c * normal[1]])
             # At `point` at t + delta: the centre at time 0 is point - velocity (t + delta).
-            delta = rng.choice((-1.0, 1.0)) * rng.uniform(0.2, 1.5)
+            delta = rng.choice((-1.0, 1.0)) * rng.uniform(0.1, 0.8)
             x, y = point - velocity * (t + delta)
             if clears(obstacles=[ot.Obstacle(x, y, r + gap, *velocity)]):
                 moving.append(ot.Obstacle(x, y, r, *velocity))
