@@ -40,7 +40,7 @@ the boundary states as equalities, 50 samples, warm-started from the last plan's
 Ipopt's max_wall_time = 50 ms, 1 s for the first plan); "violating pieces": executed pieces that the exact certificate finds
 entering another robot, leaving the field or exceeding vmax or amax.
 
-THE NON-COOPERATIVE WORLD (--world noncooperative): the issue's measurement of dependable replanning.
+THE NON-COOPERATIVE WORLD (--world noncooperative): replanning among robots that never give way.
 
 The scene (seeded, default_rng(seed)). The same field, start and goal; the robot (radius 0.18 m)
 arrives at a fixed time, 9 s (each replan's tf is what remains of the plan it follows, so a plan
@@ -54,14 +54,14 @@ field's edge; the wanderers are chasers: half their turns head for the robot's p
 instant instead. The random draws are the same at every instant whatever the robot does, so two
 planners see the same others but for where the chasers aim. A scene is drawn again (the same
 generator going on) until the robot's first problem certifies within a long budget (5 s): every
-scene is feasible at the start. Degree 6 (6 8 with --degrees).
+scene is feasible at the start. Degree 6 (others with --degrees).
 
 The loop. Every `--period` (0.1 s) the robot plans from the state the plan it follows gives then
 (perfect tracking; its acceleration as start_acceleration), with the others predicted at constant
 velocity from now, as a robot would; the others turn only at these instants, after the robot's
 piece, so the prediction holds over the next piece exactly and fails beyond it. The Planner's first
-plan has max_time = 5 s, each replan Options(max_time=`--budget`) (0.25 s, the diagnosis on: the
-issue's measurement); the robot follows Planner.last_success, so a failed replan leaves it on a
+plan has max_time = 5 s, each replan Options(max_time=`--budget`) (0.25 s; the diagnosis on, within
+it); the robot follows Planner.last_success, so a failed replan leaves it on a
 plan made for a world that has since turned. Replanning stops when less than 0.1 s remains.
 
 Columns. Replans: the plans after the first; failed: not solved; cold certifies: of the failed, those
@@ -416,8 +416,8 @@ class HostileScene:
         low, high = np.array(FIELD[:2]), np.array(FIELD[2:])
         chance = 1.0 - math.exp(-dt / TURN_EVERY)
         for i, row in enumerate(self.state):
-            turns, angle, factor, chases = self.rng.random(), self.rng.uniform(-1.0, 1.0), \
-                self.rng.uniform(*SPEED_FACTOR), self.rng.random() < CHASE
+            turns, chases = self.rng.random(), self.rng.random() < CHASE
+            angle, factor = self.rng.uniform(-1.0, 1.0), self.rng.uniform(*SPEED_FACTOR)
             position, velocity = row[:2], row[2:]
             leaving = ((position < low) & (velocity < 0.0)) | ((position > high) & (velocity > 0.0))
             if leaving.any():
@@ -501,7 +501,7 @@ def hostile_loop(seed, degree, args):
                 raise RuntimeError(f"scene {seed}: the first plan failed: {result.status}")
             planner.options = budget
         else:
-            record = {"t": t, "status": result.status, "latency": latency,
+            record = {"status": result.status, "latency": latency,
                       "slip": result.success and result.trajectory.duration > p.tf * (1 + 1e-12)}
             if not result.success or len(replans) % args.cold_every == 0:
                 cold = omnitraj.solve(p, options=budget)
@@ -539,9 +539,9 @@ def hostile_row(degree, scenes, budget):
     costs = [r["cost"] for r in replans if "cost" in r]
 
     def ends_well(scene):
-        replans, pieces, arrived, _ = scene
-        proven = all(r["status"] == omnitraj.Status.infeasible for r in replans if r["status"] != omnitraj.Status.solved)
-        return not any(q["unexcused"] for q in pieces) and (arrived or proven)
+        plans, steps, arrived, _ = scene
+        proven = all(r["status"] == omnitraj.Status.infeasible for r in plans if r["status"] != omnitraj.Status.solved)
+        return not any(q["unexcused"] for q in steps) and (arrived or proven)
 
     unexcused = [q for q in pieces if q["unexcused"]]
     return ("| " + " | ".join([
