@@ -9,8 +9,9 @@ polynomial path of degree 6 from (0, 0) to (1, 1) at rest in 3 s is drawn first;
 (5-15 cm, 0.1-0.8 m/s) that cross the path where the robot is, 0.1-0.8 s before or after it, 0-4
 static circles, in half the problems a room of walls with 0-2 partitions (each with a door where the
 path passes), in half bounds, a robot radius of 0-4 cm; every shape is kept only where the exact
-certificate shows the path clears it by 1 cm, and vmax and amax are 1.2 times the path's peaks. So a certified trajectory exists:
-`infeasible` would be false, and a solve that does not certify is incomplete, not right.
+certificate shows the path clears it by 1 cm, and vmax and amax are 1.2 times the path's peaks. So
+a certified trajectory exists: `infeasible` would be false, and a solve that does not certify is
+incomplete, not right.
 
 Columns. omnitraj.solve with Options(max_time=2 s, search=...) and the rest as default (the diagnosis
 on, within the same 2 s; the global search on one thread per core): how many came back solved within
@@ -70,7 +71,8 @@ def row(search, results, checks):
     solved = [r for r in results if r.success]
     return "| " + " | ".join([
         search, str(len(results)), str(sum(r.solve_time <= EARLY for r in solved)), str(len(solved)),
-        str(len(false)) + (f" ({'; '.join(false)})" if false else ""), str(statuses.get("infeasible", 0)), others,
+        str(len(false)) + (f" ({'; '.join(false)})" if false else ""), str(statuses.get("infeasible", 0)),
+        others,
         f"{1e3 * np.median(times):.0f}", f"{1e3 * np.percentile(times, 95):.0f}"]) + " |"
 
 
@@ -93,12 +95,12 @@ def main():
         notes.append(f"{search}: the failures' hints: "
                      + (", ".join(f"{code} ({n})" for code, n in sorted(hints.items())) or "none"))
     shapes = np.array([(len(p.obstacles), len(p.walls), p.bounds is not None) for p in problems])
-    print(f"{platform.machine()}, {os.cpu_count()} cores, omnitraj {omnitraj.__version__}; planted moving worlds "
-          f"0-{count - 1} (degree 6; per problem {shapes[:, 0].mean():.1f} circles, {shapes[:, 1].mean():.1f} walls, "
-          f"bounds in {shapes[:, 2].sum()}); Options(max_time={MAX_TIME:g} s); "
+    print(f"{platform.machine()}, {os.cpu_count()} cores, omnitraj {omnitraj.__version__}; "
+          f"planted moving worlds 0-{count - 1} (degree 6; per problem {shapes[:, 0].mean():.1f} circles, "
+          f"{shapes[:, 1].mean():.1f} walls, bounds in {shapes[:, 2].sum()}); Options(max_time={MAX_TIME:g} s); "
           f"{time.perf_counter() - begin:.0f} s in all\n")
-    print(f"| search | problems | certified within {EARLY:g} s | certified within {MAX_TIME:g} s | false solved "
-          "| infeasible | other statuses | median [ms] | p95 [ms] |")
+    print(f"| search | problems | certified within {EARLY:g} s | certified within {MAX_TIME:g} s "
+          "| false solved | infeasible | other statuses | median [ms] | p95 [ms] |")
     print("|" + "---|" * 9)
     print("\n".join(lines))
     print("\n" + "\n".join(notes))

@@ -394,8 +394,9 @@ class HostileScene:
                     position = rng.uniform((1.0, 1.0), (8.0, 5.0))
                 rows.append([*position, *velocity])
             self.state = np.array(rows)
-            start = hostile_problem(np.array([*START, 0.0, 0.0]), np.zeros(2), HOSTILE_TF, self.obstacles(), degree)
-            if omnitraj.solve(start, options=omnitraj.Options(max_time=LONG_BUDGET)).success:
+            first = hostile_problem(np.array([*START, 0.0, 0.0]), np.zeros(2), HOSTILE_TF, self.obstacles(),
+                                    degree)
+            if omnitraj.solve(first, options=omnitraj.Options(max_time=LONG_BUDGET)).success:
                 return
 
     def obstacles(self):
@@ -431,9 +432,9 @@ class HostileScene:
 
 
 def hostile_problem(state, acceleration, tf, obstacles, degree, goal=(*GOAL, 0.0, 0.0)):
-    return omnitraj.Problem(start=state, goal=goal, tf=tf, degree=degree, vmax=HOSTILE_VMAX, amax=HOSTILE_AMAX,
-                            obstacles=obstacles, bounds=FIELD, robot_radius=RADIUS, start_acceleration=acceleration,
-                            Q=WEIGHTS)
+    return omnitraj.Problem(start=state, goal=goal, tf=tf, degree=degree, vmax=HOSTILE_VMAX,
+                            amax=HOSTILE_AMAX, obstacles=obstacles, bounds=FIELD, robot_radius=RADIUS,
+                            start_acceleration=acceleration, Q=WEIGHTS)
 
 
 def entered(piece, obstacles):
@@ -442,9 +443,10 @@ def entered(piece, obstacles):
     dt = piece.duration
     check = omnitraj.Problem(start=piece.state(0.0), goal=piece.state(dt), tf=dt, degree=max(4, piece.degree),
                              obstacles=obstacles, robot_radius=RADIUS)
+    obstacle = omnitraj.ConstraintKind.obstacle
     return {item.index: math.sqrt(item.scale) - math.sqrt(max(item.margin + item.scale, 0.0))
             for item in omnitraj.certify(check, piece).constraints
-            if item.kind == omnitraj.ConstraintKind.obstacle and item.relative_margin < -FEASIBILITY_TOLERANCE}
+            if item.kind == obstacle and item.relative_margin < -FEASIBILITY_TOLERANCE}
 
 
 def explain(p, result, planner, scene):
@@ -461,7 +463,8 @@ def explain(p, result, planner, scene):
     solved["start inside"] = bool(gaps.min() < 0.0)
     solved["followed conflicts"] = followed.relative_margin < -FEASIBILITY_TOLERANCE
     hints = ",".join(sorted({str(h.code) for h in result.hints})) or "-"
-    text = (f"{result.status} ({hints}); returned: {worst.name} {worst.relative_margin:+.2e} at {worst.time:.2f} s; "
+    text = (f"{result.status} ({hints}); "
+            f"returned: {worst.name} {worst.relative_margin:+.2e} at {worst.time:.2f} s; "
             f"followed plan: {followed.name} {followed.relative_margin:+.2e} at {followed.time:.2f} s; "
             f"nearest other {gaps.min():+.3f} m; certified: "
             + " ".join(f"{k}={'yes' if solved[k] else 'no'}" for k in ("long", "global", "tf+2s", "stop")))
@@ -489,7 +492,8 @@ def hostile_loop(seed, degree, args):
     budget = omnitraj.Options(max_time=args.budget)
     scene = HostileScene(seed, args.robots, args.radius, degree)
     planner = omnitraj.Planner(omnitraj.Options(max_time=LONG_BUDGET))
-    state, acceleration, t, elapsed, arrival = np.array([*START, 0.0, 0.0]), np.zeros(2), 0.0, None, HOSTILE_TF
+    state, acceleration = np.array([*START, 0.0, 0.0]), np.zeros(2)
+    t, elapsed, arrival = 0.0, None, HOSTILE_TF
     replans, pieces = [], []
     while True:
         p = hostile_problem(state, acceleration, arrival - t, scene.obstacles(), degree)
@@ -510,7 +514,8 @@ def hostile_loop(seed, degree, args):
                     record["cost"] = (result.cost - cold.cost) / abs(cold.cost)
             if not result.success and args.explain:
                 record["explained"], record["probes"] = explain(p, result, planner, scene)
-                print(f"  scene {seed}, n={degree}, t = {t:.1f} s: {record['explained']}", file=sys.stderr, flush=True)
+                print(f"  scene {seed}, n={degree}, t = {t:.1f} s: {record['explained']}", file=sys.stderr,
+                      flush=True)
             replans.append(record)
         plan, age = planner.last_success.trajectory, planner.age
         arrival = t - age + plan.duration
@@ -519,7 +524,8 @@ def hostile_loop(seed, degree, args):
         piece = piece_of(plan, age, dt)
         inside = scene.inside(state[:2])
         entries = entered(piece, scene.obstacles())
-        pieces.append({"unexcused": bool(set(entries) - inside), "excused": bool(entries) and set(entries) <= inside,
+        pieces.append({"unexcused": bool(set(entries) - inside),
+                       "excused": bool(entries) and set(entries) <= inside,
                        "depth": max(entries.values(), default=0.0)})
         state, acceleration = piece.state(dt), piece.acceleration(dt)
         scene.advance(dt)
@@ -540,12 +546,14 @@ def hostile_row(degree, scenes, budget):
 
     def ends_well(scene):
         plans, steps, arrived, _ = scene
-        proven = all(r["status"] == omnitraj.Status.infeasible for r in plans if r["status"] != omnitraj.Status.solved)
+        proven = all(r["status"] == omnitraj.Status.infeasible for r in plans
+                     if r["status"] != omnitraj.Status.solved)
         return not any(q["unexcused"] for q in steps) and (arrived or proven)
 
     unexcused = [q for q in pieces if q["unexcused"]]
     return ("| " + " | ".join([
-        "noncooperative", str(degree), str(len(replans)), str(len(failed)), str(sum(r["cold"] for r in failed)),
+        "noncooperative", str(degree), str(len(replans)), str(len(failed)),
+        str(sum(r["cold"] for r in failed)),
         str(len(unexcused)) + (f" (deepest {max(q['depth'] for q in unexcused):.3f} m)" if unexcused else ""),
         str(sum(q["excused"] for q in pieces)), ms(median(latency)), ms(p99(latency)),
         f"{100 * len(limited) / len(failed):.0f}" if failed else "-",
@@ -558,12 +566,13 @@ def noncooperative(args):
     degrees = args.degrees or [6]
     begin = time.perf_counter()
     scenes = {degree: [hostile_loop(seed, degree, args) for seed in range(args.scenes)] for degree in degrees}
-    print(f"{platform.machine()}, {os.cpu_count()} cores, omnitraj {omnitraj.__version__}; scenes 0-{args.scenes - 1}, "
-          f"{args.robots} others, a replan every {1e3 * args.period:.0f} ms with Options(max_time={args.budget:g}); "
+    print(f"{platform.machine()}, {os.cpu_count()} cores, omnitraj {omnitraj.__version__}; "
+          f"scenes 0-{args.scenes - 1}, {args.robots} others, a replan every {1e3 * args.period:.0f} ms "
+          f"with Options(max_time={args.budget:g}); "
           f"{sum(s[3] for runs in scenes.values() for s in runs)} draws rejected as infeasible at the start; "
           f"{time.perf_counter() - begin:.0f} s in all\n")
-    print("| world | degree | replans | failed | failed, cold certifies | unexcused collisions | excused collisions "
-          "| p50 [ms] | p99 [ms] | failures at the time limit [%] | scenes that end well | arrival slips "
+    print("| world | degree | replans | failed | failed, cold certifies | unexcused collisions "
+          "| excused collisions | p50 [ms] | p99 [ms] | failures at the time limit [%] | scenes that end well | arrival slips "
           "| cost warm vs cold (median, of) |")
     print("|" + "---|" * 13)
     for degree in degrees:
@@ -616,11 +625,14 @@ def main():
     parser.add_argument("--world", choices=["cooperative", "noncooperative"], default="cooperative")
     parser.add_argument("--quick", action="store_true",
                         help="cooperative: 4 scenes, 2 of them with CasADi; noncooperative: 10 scenes")
-    parser.add_argument("--scenes", type=int, help="scenes 0..K-1 (default 20, --quick 4; noncooperative 50, 10)")
-    parser.add_argument("--casadi-scenes", type=int, help="scenes with the CasADi loop (default 5, --quick 2)")
+    parser.add_argument("--scenes", type=int,
+                        help="scenes 0..K-1 (default 20, --quick 4; noncooperative 50, 10)")
+    parser.add_argument("--casadi-scenes", type=int,
+                        help="scenes with the CasADi loop (default 5, --quick 2)")
     parser.add_argument("--degrees", type=int, nargs="+", help="default 6 8 (noncooperative: 6)")
     parser.add_argument("--period", type=float, default=0.1, help="noncooperative: between replans [s]")
-    parser.add_argument("--budget", type=float, default=0.25, help="noncooperative: Options.max_time of a replan [s]")
+    parser.add_argument("--budget", type=float, default=0.25,
+                        help="noncooperative: Options.max_time of a replan [s]")
     parser.add_argument("--robots", type=int, default=8, help="noncooperative: the other robots")
     parser.add_argument("--radius", type=float, default=0.36,
                         help="noncooperative: the others' radius [m] (the robot's own: 0.18 m)")

@@ -193,9 +193,10 @@ def planted_moving_world(rng, degree=6, gap=0.01, headroom=1.2):
 
     A moving circle (radius 5-15 cm, 0.1-0.8 m/s: the path's mean speed is 0.47 m/s) crosses the
     path where the robot is at a random time, 0.1-0.8 s before or after the robot, within 30 degrees
-    of square to the path's direction there: each is in the robot's way shortly before or after it. The room: four
-    walls 5-15 cm outside the path's extent and 0-2 partitions square to the path where it passes,
-    each two segments either side of a door 2-8 cm wider than the robot and its clearance needs.
+    of square to the path's direction there: each is in the robot's way shortly before or after it.
+    The room: four walls 5-15 cm outside the path's extent and 0-2 partitions square to the path
+    where it passes, each two segments 60 cm long either side of a door whose half width is 2-8 cm
+    more than the robot, the wall's clearance and `gap` need.
     Returns (problem, path); certify(problem, path) is feasible, so `infeasible` is never true."""
     path = planted_path(rng, degree)
     tf = path.duration
@@ -236,7 +237,8 @@ def planted_moving_world(rng, degree=6, gap=0.01, headroom=1.2):
         clearance = 0.01
         xmin, ymin = low - rng.uniform(0.05, 0.15, 2) - robot - clearance
         xmax, ymax = high + rng.uniform(0.05, 0.15, 2) + robot + clearance
-        segments = [(xmin, ymin, xmax, ymin), (xmax, ymin, xmax, ymax), (xmax, ymax, xmin, ymax), (xmin, ymax, xmin, ymin)]
+        corners = [(xmin, ymin), (xmax, ymin), (xmax, ymax), (xmin, ymax)]
+        segments = [(*corners[i], *corners[(i + 1) % 4]) for i in range(4)]
         for _ in range(rng.integers(0, 3)):
             point, normal = across(rng.uniform(0.25, 0.75) * tf)
             door = robot + clearance + gap + rng.uniform(0.02, 0.08)  # half the door's width
@@ -249,8 +251,8 @@ def planted_moving_world(rng, degree=6, gap=0.01, headroom=1.2):
     bounds = None
     if rng.random() < 0.5:
         bounds = (*(low - 0.05 - robot), *(high + 0.05 + robot))
-    problem = ot.Problem(goal=(1, 1), tf=tf, degree=degree, obstacles=moving + static, walls=walls, bounds=bounds,
-                         robot_radius=robot, vmax=headroom * ot.peak_norm(path, 1),
+    problem = ot.Problem(goal=(1, 1), tf=tf, degree=degree, obstacles=moving + static, walls=walls,
+                         bounds=bounds, robot_radius=robot, vmax=headroom * ot.peak_norm(path, 1),
                          amax=headroom * ot.peak_norm(path, 2))
     assert ot.certify(problem, path).feasible()
     return problem, path

@@ -40,7 +40,8 @@ def test_planted_moving_worlds_are_never_infeasible_and_every_solved_one_is_dens
         assert ot.certify(problem, result.trajectory).feasible()
         # Every shape and limit evaluated by numpy on a dense grid, zoomed in at its minimum: the
         # certificate's margins are those minima (1e-6 relative: the grid's resolution), none below 0.
-        assert_certificate_matches_dense(problem, result.x_coeffs, result.y_coeffs, result.certificate, samples=20_001)
+        assert_certificate_matches_dense(problem, result.x_coeffs, result.y_coeffs, result.certificate,
+                                         samples=20_001)
         assert all(c.relative_margin >= -ot.feasibility_tolerance for c in result.certificate)
 
 
