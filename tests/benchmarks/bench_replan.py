@@ -50,9 +50,11 @@ larger than the robot, the centres keep 0.54 m apart) at 0.3-1.5 m/s: three quar
 across the route, placed as in the cooperative world; the rest wander from anywhere in the field.
 None ever gives way. Each turns about once a second (a chance 1 - exp(-period / 1 s) at each replan
 instant) by up to +-60 degrees, its speed times 0.7-1.3 (kept in 0.3-1.5 m/s), and turns back at the
-field's edge; the wanderers are chasers: half their turns head for the robot's position at that
-instant instead. The random draws are the same at every instant whatever the robot does, so two
-planners see the same others but for where the chasers aim. A scene is drawn again (the same
+field's edge; the last `--chasers` (by default the wanderers) are chasers: half their turns head for
+the robot's position at that instant instead. The random draws are the same at every instant
+whatever the robot does, so two planners see the same others but for where the chasers aim (with
+--chasers 0, exactly the same others: a replan's wall-time budget makes the robot's path depend on
+the machine's speed, and with chasers so does the scene after the first replan that ran out of time). A scene is drawn again (the same
 generator going on) until the robot's first problem certifies within a long budget (5 s): every
 scene is feasible at the start. Degree 6 (others with --degrees).
 
@@ -369,12 +371,13 @@ PROBE_TIME = 2.0  # [s]: each probe of --explain
 
 class HostileScene:
     """The others of the non-cooperative world, rows (x, y, vx, vy): the first `crossing` aimed at the
-    robot's route, the rest chasers that wander and now and then head for the robot (the docstring)."""
+    robot's route, the rest wandering; the last `chasers` now and then head for the robot (the docstring)."""
 
-    def __init__(self, seed, robots, radius, degree):
+    def __init__(self, seed, robots, chasers, radius, degree):
         self.rng = rng = np.random.default_rng(seed)
         self.radius = radius
         self.crossing = round(0.75 * robots)
+        self.chasing = robots - chasers  # the first chaser's row
         route = GOAL - START
         along = math.atan2(route[1], route[0])
         self.redrawn = -1
@@ -425,7 +428,7 @@ class HostileScene:
                 row[2:] = rotated(np.where(leaving, -velocity, velocity), angle * math.pi / 4)
             elif turns < chance:
                 heading = rotated(velocity, angle * TURN_ANGLE)
-                if i >= self.crossing and chases and np.any(robot != position):
+                if i >= self.chasing and chases and np.any(robot != position):
                     heading = robot - position
                 speed = np.clip(np.linalg.norm(velocity) * factor, *SPEEDS)
                 row[2:] = speed * heading / np.linalg.norm(heading)
@@ -490,7 +493,7 @@ def hostile_loop(seed, degree, args):
     """One scene of the non-cooperative world with omnitraj.Planner. Returns (replans, pieces, arrived,
     the scene's draws rejected as infeasible at the start)."""
     budget = omnitraj.Options(max_time=args.budget)
-    scene = HostileScene(seed, args.robots, args.radius, degree)
+    scene = HostileScene(seed, args.robots, args.chasers, args.radius, degree)
     planner = omnitraj.Planner(omnitraj.Options(max_time=LONG_BUDGET))
     state, acceleration = np.array([*START, 0.0, 0.0]), np.zeros(2)
     t, elapsed, arrival = 0.0, None, HOSTILE_TF
@@ -564,16 +567,18 @@ def hostile_row(degree, scenes, budget):
 def noncooperative(args):
     args.scenes = args.scenes or (10 if args.quick else 50)
     degrees = args.degrees or [6]
+    if args.chasers is None:
+        args.chasers = args.robots - round(0.75 * args.robots)  # the wanderers
     begin = time.perf_counter()
     scenes = {degree: [hostile_loop(seed, degree, args) for seed in range(args.scenes)] for degree in degrees}
     print(f"{platform.machine()}, {os.cpu_count()} cores, omnitraj {omnitraj.__version__}; "
-          f"scenes 0-{args.scenes - 1}, {args.robots} others, a replan every {1e3 * args.period:.0f} ms "
-          f"with Options(max_time={args.budget:g}); "
+          f"scenes 0-{args.scenes - 1}, {args.robots} others ({args.chasers} chasing), "
+          f"a replan every {1e3 * args.period:.0f} ms with Options(max_time={args.budget:g}); "
           f"{sum(s[3] for runs in scenes.values() for s in runs)} draws rejected as infeasible at the start; "
           f"{time.perf_counter() - begin:.0f} s in all\n")
     print("| world | degree | replans | failed | failed, cold certifies | unexcused collisions "
-          "| excused collisions | p50 [ms] | p99 [ms] | failures at the time limit [%] | scenes that end well | arrival slips "
-          "| cost warm vs cold (median, of) |")
+          "| excused collisions | p50 [ms] | p99 [ms] | failures at the time limit [%] "
+          "| scenes that end well | arrival slips | cost warm vs cold (median, of) |")
     print("|" + "---|" * 13)
     for degree in degrees:
         print(hostile_row(degree, scenes[degree], args.budget))
@@ -634,6 +639,8 @@ def main():
     parser.add_argument("--budget", type=float, default=0.25,
                         help="noncooperative: Options.max_time of a replan [s]")
     parser.add_argument("--robots", type=int, default=8, help="noncooperative: the other robots")
+    parser.add_argument("--chasers", type=int, help="noncooperative: of the others, how many chase the robot "
+                        "(default: the quarter that wander)")
     parser.add_argument("--radius", type=float, default=0.36,
                         help="noncooperative: the others' radius [m] (the robot's own: 0.18 m)")
     parser.add_argument("--cold-every", type=int, default=10,
