@@ -406,10 +406,13 @@ class HostileScene:
         """The others as the robot predicts them, and as they move until the next turn: constant velocity."""
         return [omnitraj.Obstacle(x, y, self.radius, vx, vy) for x, y, vx, vy in self.state]
 
+    def gaps(self, position):
+        """Per other, the distance [m] from the robot at `position` less both radii."""
+        return np.hypot(*(self.state[:, :2] - position).T) - self.radius - RADIUS
+
     def inside(self, position):
         """The others whose disc (both radii) holds the robot's position."""
-        gaps = np.hypot(*(self.state[:, :2] - position).T)
-        return set(np.flatnonzero(gaps < self.radius + RADIUS).tolist())
+        return set(np.flatnonzero(self.gaps(position) < 0.0).tolist())
 
     def advance(self, dt):
         self.state[:, :2] += dt * self.state[:, 2:]
@@ -453,25 +456,25 @@ def entered(piece, obstacles):
 
 
 def explain(p, result, planner, scene):
-    """Why a replan failed, as a few probes find it: a line of text and {probe: certified}."""
-    solved = {}
+    """Why a replan failed, as a few probes find it: a line of text and {finding: true or not}."""
+    found = {}
     for name, probe, search in (("long", p, "local"), ("global", p, "global"),
                                 ("tf+2s", replaced(p, tf=p.tf + 2.0), "local"), ("stop", stop(p), "local")):
         options = omnitraj.Options(max_time=PROBE_TIME, search=search, diagnose=False)
-        solved[name] = omnitraj.solve(probe, options=options).success
+        found[name] = omnitraj.solve(probe, options=options).success
     # The plan the robot goes on following, against the new prediction.
     followed = omnitraj.certify(p, planner.last_success.trajectory.tail(planner.age)).worst()
     worst = result.certificate.worst()
-    gaps = np.hypot(*(scene.state[:, :2] - p.start[:2]).T) - scene.radius - RADIUS
-    solved["start inside"] = bool(gaps.min() < 0.0)
-    solved["followed conflicts"] = followed.relative_margin < -FEASIBILITY_TOLERANCE
+    nearest = scene.gaps(p.start[:2]).min()
+    found["start inside"] = bool(nearest < 0.0)
+    found["followed conflicts"] = followed.relative_margin < -FEASIBILITY_TOLERANCE
     hints = ",".join(sorted({str(h.code) for h in result.hints})) or "-"
     text = (f"{result.status} ({hints}); "
             f"returned: {worst.name} {worst.relative_margin:+.2e} at {worst.time:.2f} s; "
             f"followed plan: {followed.name} {followed.relative_margin:+.2e} at {followed.time:.2f} s; "
-            f"nearest other {gaps.min():+.3f} m; certified: "
-            + " ".join(f"{k}={'yes' if solved[k] else 'no'}" for k in ("long", "global", "tf+2s", "stop")))
-    return text, solved
+            f"nearest other {nearest:+.3f} m; certified: "
+            + " ".join(f"{k}={'yes' if found[k] else 'no'}" for k in ("long", "global", "tf+2s", "stop")))
+    return text, found
 
 
 def stop(p):
