@@ -3,9 +3,16 @@ cmake_minimum_required(VERSION 3.18)
 project(omnitraj VERSION 0.1.0 LANGUAGES CXX)
 
 option(OMNITRAJ_BUILD_SOLVER "Build the solver layer (needs Ipopt); OFF: the light layer alone, Eigen only" ON)
-option(OMNITRAJ_BUILD_TESTS "Build the C++ tests" ${PROJECT_IS_TOP_LEVEL})
-option(OMNITRAJ_BUILD_EXAMPLES "Build the C++ examples" ${PROJECT_IS_TOP_LEVEL})
-option(OMNITRAJ_BUILD_BENCHMARKS "Build the C++ benchmark programs" ${PROJECT_IS_TOP_LEVEL})
+# Cross-compiled (cmake/toolchains), a program needs a board's start-up code to link and an
+# emulator to run: the tests, examples and benchmarks are host programs, examples/firmware the target's.
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_CROSSCOMPILING)
+  set(OMNITRAJ_HOST_PROGRAMS ON)
+else()
+  set(OMNITRAJ_HOST_PROGRAMS OFF)
+endif()
+option(OMNITRAJ_BUILD_TESTS "Build the C++ tests" ${OMNITRAJ_HOST_PROGRAMS})
+option(OMNITRAJ_BUILD_EXAMPLES "Build the C++ examples" ${OMNITRAJ_HOST_PROGRAMS})
+option(OMNITRAJ_BUILD_BENCHMARKS "Build the C++ benchmark programs" ${OMNITRAJ_HOST_PROGRAMS})
 option(OMNITRAJ_BUILD_PYTHON "Build the Python extension (set by pip install .)" OFF)
 if(OMNITRAJ_BUILD_PYTHON AND NOT OMNITRAJ_BUILD_SOLVER)
   message(FATAL_ERROR "OMNITRAJ_BUILD_PYTHON needs OMNITRAJ_BUILD_SOLVER")
@@ -44,7 +51,11 @@ target_include_directories(omnitraj_trajectory PUBLIC
 target_link_libraries(omnitraj_trajectory PUBLIC Eigen3::Eigen)
 target_compile_features(omnitraj_trajectory PUBLIC cxx_std_17)
 target_compile_options(omnitraj_trajectory PRIVATE ${OMNITRAJ_WARNINGS})
-set_target_properties(omnitraj_trajectory PROPERTIES EXPORT_NAME trajectory POSITION_INDEPENDENT_CODE ON)
+set_target_properties(omnitraj_trajectory PROPERTIES EXPORT_NAME trajectory)
+# Position independent for the Python extension; bare-metal firmware links at fixed addresses.
+if(NOT CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  set_target_properties(omnitraj_trajectory PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endif()
 add_library(omnitraj::trajectory ALIAS omnitraj_trajectory)
 set(OMNITRAJ_TARGETS omnitraj_trajectory)
 

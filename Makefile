@@ -3,7 +3,7 @@
 PYTHON ?= python3
 BUILD ?= build/cpp
 
-.PHONY: setup cpp python demo test light sanitize tsan
+.PHONY: setup cpp python demo test light sanitize tsan firmware
 
 setup:
 	bash scripts/setup.sh
@@ -45,3 +45,8 @@ tsan: setup
 	  -DOMNITRAJ_BUILD_EXAMPLES=OFF -DCMAKE_CXX_FLAGS="-fsanitize=thread"
 	cmake --build build/tsan --target test_threads
 	OMNITRAJ_QUICK=1 build/tsan/tests/cpp/test_threads
+
+# The light layer cross-compiled for a Cortex-M7 and a Cortex-M4F, its firmware example run on QEMU's
+# emulated boards (mps2-an500, mps2-an386) and compared with the host's to the last digit.
+firmware: setup
+	bash scripts/firmware.sh
