@@ -42,44 +42,60 @@ if ((${#missing[@]})); then
 fi
 echo "installed: ${packages[*]}"
 
+# The programs of examples/firmware that are run and compared.
+programs=(certify)
+
 # build NAME [cmake arguments...]: the light layer into $work/NAME/prefix, then examples/firmware
-# against it in $work/NAME/certify.
+# against it in $work/NAME/examples. The arguments go to both (the examples' board as
+# -DOMNITRAJ_BOARD=... goes to them alone).
 build() {
   local name=$1
   shift
-  local dir=$work/$name
+  local dir=$work/$name common=() board=()
+  for argument in "$@"; do
+    case "$argument" in
+      -DOMNITRAJ_BOARD=*) board+=("$argument") ;;
+      *) common+=("$argument") ;;
+    esac
+  done
   step "$name: the light layer, installed into $dir/prefix"
   cmake -S . -B "$dir/omnitraj" -G Ninja -DCMAKE_BUILD_TYPE="$build_type" -DOMNITRAJ_BUILD_SOLVER=OFF \
-    -DOMNITRAJ_BUILD_TESTS=OFF -DOMNITRAJ_BUILD_EXAMPLES=OFF -DOMNITRAJ_BUILD_BENCHMARKS=OFF "$@" >"$dir.configure.log" ||
-    { cat "$dir.configure.log"; fail "$name: configuring the light layer"; }
+    -DOMNITRAJ_BUILD_TESTS=OFF -DOMNITRAJ_BUILD_EXAMPLES=OFF -DOMNITRAJ_BUILD_BENCHMARKS=OFF "${common[@]}" \
+    >"$dir.configure.log" 2>&1 || { cat "$dir.configure.log"; fail "$name: configuring the light layer"; }
   cmake --build "$dir/omnitraj" -j 2
   rm -rf "$dir/prefix"  # nothing left from an earlier install may stand in for a missing file
   cmake --install "$dir/omnitraj" --prefix "$dir/prefix" >/dev/null
   step "$name: examples/firmware against the installed package"
   local find=(-DCMAKE_PREFIX_PATH="$dir/prefix")
   [ "$name" = host ] || find=(-DCMAKE_FIND_ROOT_PATH="$dir/prefix")
-  cmake -S examples/firmware -B "$dir/certify" -G Ninja -DCMAKE_BUILD_TYPE="$build_type" "${find[@]}" "$@" \
-    >>"$dir.configure.log" || { cat "$dir.configure.log"; fail "$name: configuring examples/firmware"; }
-  cmake --build "$dir/certify" -j 2
+  cmake -S examples/firmware -B "$dir/examples" -G Ninja -DCMAKE_BUILD_TYPE="$build_type" "${find[@]}" \
+    "${common[@]}" "${board[@]}" >>"$dir.configure.log" 2>&1 ||
+    { cat "$dir.configure.log"; fail "$name: configuring examples/firmware"; }
+  cmake --build "$dir/examples" -j 2
 }
 
-# run NAME BOARD: the image on QEMU's BOARD, its output into $work/NAME/certify.txt.
+# run NAME [BOARD]: each program on QEMU's BOARD (or the host without one), its output into
+# $work/NAME/PROGRAM.txt.
 run() {
-  local name=$1 board=$2 status=0
-  step "$name: certify on $board"
-  timeout "$timeout_seconds" qemu-system-arm -M "$board" -nographic -monitor none -serial none \
-    -semihosting-config enable=on,target=native -icount shift=0 -kernel "$work/$name/certify/certify" \
-    >"$work/$name/certify.txt" || status=$?
-  cat "$work/$name/certify.txt"
-  [ "$status" -ne 124 ] || fail "$name: no exit within $timeout_seconds s"
-  [ "$status" -eq 0 ] || fail "$name: the image exited with status $status"
+  local name=$1 board=${2:-} program status
+  for program in "${programs[@]}"; do
+    step "$name: $program${board:+ on $board}"
+    local command=("$work/$name/examples/$program")
+    if [ -n "$board" ]; then
+      command=(timeout "$timeout_seconds" qemu-system-arm -M "$board" -nographic -monitor none -serial none
+        -semihosting-config enable=on,target=native -icount shift=0 -kernel "$work/$name/examples/$program")
+    fi
+    status=0
+    "${command[@]}" >"$work/$name/$program.txt" || status=$?
+    cat "$work/$name/$program.txt"
+    [ "$status" -ne 124 ] || fail "$name: $program did not exit within $timeout_seconds s"
+    [ "$status" -eq 0 ] || fail "$name: $program exited with status $status"
+    grep -q '^result' "$work/$name/$program.txt" || fail "$name: $program printed no result lines"
+  done
 }
 
 build host -DCMAKE_CXX_FLAGS=-DEIGEN_DONT_VECTORIZE
-step "host: certify"
-"$work/host/certify/certify" >"$work/host/certify.txt" || fail "host: certify exited with status $?"
-cat "$work/host/certify.txt"
-grep -q '^result' "$work/host/certify.txt" || fail "host: no result lines"
+run host
 
 boards=("cortex-m7 mps2-an500" "cortex-m4f mps2-an386")
 for entry in "${boards[@]}"; do
@@ -89,14 +105,15 @@ for entry in "${boards[@]}"; do
 done
 
 step "the boards' results against the host's"
-expected=$(grep -c '^result' "$work/host/certify.txt")
 for entry in "${boards[@]}"; do
   read -r toolchain board <<<"$entry"
-  if ! diff <(grep '^result' "$work/host/certify.txt") <(grep '^result' "$work/$toolchain/certify.txt") \
-    >"$work/$toolchain/diff.txt"; then
-    cat "$work/$toolchain/diff.txt"
-    fail "$board ($toolchain): its results differ from the host's (< host, > board)"
-  fi
-  echo "$board ($toolchain): all $expected result lines equal the host's to the last digit"
+  for program in "${programs[@]}"; do
+    if ! diff <(grep '^result' "$work/host/$program.txt") <(grep '^result' "$work/$toolchain/$program.txt") \
+      >"$work/$toolchain/$program.diff"; then
+      cat "$work/$toolchain/$program.diff"
+      fail "$board ($toolchain): the results of $program differ from the host's (< host, > board)"
+    fi
+    echo "$board ($toolchain), $program: all $(grep -c '^result' "$work/host/$program.txt") result lines equal the host's to the last digit"
+  done
 done
-step "firmware: OK"
+echo "firmware: $((${#boards[@]} * ${#programs[@]})) passed, 0 failed"

@@ -1,9 +1,11 @@
-// Firmware's side of a plan, with the light layer alone (omnitraj::trajectory): certify a trajectory
+// Firmware's side of a plan, with the light layer alone (omnitraj::trajectory): check a trajectory
 // against its problem before following it, follow it at 1 kHz, and measure what each step costs.
 //
-// It certifies the paper's published trajectories (eqs. 28-29 and 38-39) against its two scenarios
-// (omnitraj::paper_scenario), and trajectories of degree 8 and 12 of scenario 1: the published path
-// bent by tau^2 (1 - tau)^2 q(tau), which keeps its boundary states, at a planner's usual degrees.
+// The problems are the paper's two scenarios (omnitraj::paper_scenario); the trajectories its
+// published ones (eqs. 28-29 and 38-39) and, for scenario 1, two of degree 8 and 12: the published
+// path bent by tau^2 (1 - tau)^2 q(tau), which keeps its boundary states, at a planner's usual
+// degrees. Each problem is validated; each trajectory is built from its coefficients, certified,
+// costed (J, eq. 2) and followed.
 //
 // Lines that start with "result" hold what was computed, at full precision (%.17g): every board
 // must print them alike, to the last digit (make firmware compares them with the host's). Lines
@@ -76,6 +78,7 @@ omnitraj::Trajectory bent(const omnitraj::Trajectory& path, int degree) {
 // a margin could not be computed.
 bool run(const char* label, const omnitraj::Problem& problem, const Eigen::VectorXd& x, const Eigen::VectorXd& y,
          int bent_degree = 0) {
+  const Cost validate = measure([&] { omnitraj::validate(problem); });  // throws InvalidInput for bad input
   omnitraj::Trajectory trajectory;
   const Cost construct = measure([&] {
     trajectory = omnitraj::Trajectory(x, y, problem.tf);
@@ -109,6 +112,7 @@ bool run(const char* label, const omnitraj::Problem& problem, const Eigen::Vecto
   }
   std::printf("result %s followed at 1 kHz: %ld ticks, peak |v| %.17g m/s, peak |a| %.17g m/s^2, end (%.17g, %.17g) m\n",
               label, ticks, speed, acceleration, end.x(), end.y());
+  print_cost("validate", label, validate);
   print_cost("construct", label, construct);
   print_cost("certify", label, certify);
   print_cost("cost", label, cost_cost);
