@@ -10,6 +10,9 @@
 # scripts/firmware.sh (make firmware) builds and runs it on both boards and compares with the host.
 cmake_minimum_required(VERSION 3.18)
 project(omnitraj_firmware LANGUAGES C CXX)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release)  # as omnitraj's own build: the measures are of optimized code
+endif()
 
 find_package(omnitraj 0.1 CONFIG REQUIRED COMPONENTS trajectory)
 
