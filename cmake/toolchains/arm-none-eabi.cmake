@@ -13,8 +13,10 @@ set(CMAKE_ASM_COMPILER arm-none-eabi-gcc)
 # A test program cannot link without a board's start-up code and linker script.
 set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
 
-# nano.specs also selects newlib-nano's headers, so it is a compile flag too. Sections per function
-# and object let the linker drop what the program does not reach (--gc-sections).
+# nano-libc.specs: newlib-nano's C library and headers (so it is a compile flag too) with GCC's full
+# libstdc++, whose exceptions unwind; Debian's nano.specs would also link libstdc++'s nano build,
+# in which every throw ends in std::terminate. Sections per function and object let the linker
+# drop what the program does not reach (--gc-sections).
 # -ffp-contract=off: no a * b + c fused into one rounding (the Cortex-M7's VFMA.F64), so that the
 # board computes the IEEE operations the host does and its certificates equal the host's to the
 # last digit; fused, 14 of the 29 result lines of examples/firmware differ in their last one or
@@ -24,7 +26,7 @@ set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
 # These flags initialize CMAKE_<LANG>_FLAGS: a -DCMAKE_CXX_FLAGS=... replaces them, so extra flags
 # must repeat them (the link needs -mcpu, -mfpu and -mfloat-abi to pick newlib's library).
 set(_omnitraj_arm_flags
-    "-mthumb ${OMNITRAJ_ARM_CPU_FLAGS} --specs=nano.specs -ffunction-sections -fdata-sections -ffp-contract=off -Wno-psabi")
+    "-mthumb ${OMNITRAJ_ARM_CPU_FLAGS} --specs=${CMAKE_CURRENT_LIST_DIR}/nano-libc.specs -ffunction-sections -fdata-sections -ffp-contract=off -Wno-psabi")
 set(CMAKE_C_FLAGS_INIT "${_omnitraj_arm_flags}")
 set(CMAKE_CXX_FLAGS_INIT "${_omnitraj_arm_flags}")
 set(CMAKE_ASM_FLAGS_INIT "${_omnitraj_arm_flags}")

@@ -10,7 +10,8 @@
 // Lines that start with "result" hold what was computed, at full precision (%.17g): every board
 // must print them alike, to the last digit (make firmware compares them with the host's). Lines
 // that start with "measure" are the board's own: instructions on the emulated boards (nanoseconds
-// on the host), heap calls, stack. The exit status is 0 when every certificate could be computed.
+// on the host), heap calls, stack. The exit status is 0 when every certificate could be computed and
+// misuse was refused.
 
 #include "board.h"
 
@@ -137,6 +138,16 @@ int main() {
     char label[48];
     std::snprintf(label, sizeof label, "scenario 1 bent to degree %d", degree);
     computed = run(label, s.problem, s.published_x, s.published_y, degree) && computed;
+  }
+  // Misuse is refused with a message naming the field (InvalidInput), on a board as on the host.
+  try {
+    omnitraj::Problem late = s.problem;
+    late.tf = -1.0;
+    omnitraj::validate(late);
+    std::printf("result misuse: tf = -1 s accepted\n");
+    computed = false;
+  } catch (const omnitraj::InvalidInput& e) {
+    std::printf("result misuse: %s\n", e.what());
   }
   std::printf("measure memory: heap high water %ld bytes, stack high water %ld bytes\n", board_heap_high_water(),
               std::max(deepest_stack, board_stack_high_water()));
