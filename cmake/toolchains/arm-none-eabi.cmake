@@ -19,8 +19,8 @@ set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
 # drop what the program does not reach (--gc-sections).
 # -ffp-contract=off: no a * b + c fused into one rounding (the Cortex-M7's VFMA.F64), so that the
 # board computes the IEEE operations the host does and its certificates equal the host's to the
-# last digit; fused, 14 of the 29 result lines of examples/firmware differ in their last one or
-# two digits, for 0.2 % fewer instructions (measured on the Cortex-M7 at -Os).
+# last digit; fused, 14 of the 30 result lines of examples/firmware differ in their last one or
+# two digits, and it saves no instructions (0.2 % more on the Cortex-M7 at -Os).
 # -Wno-psabi: GCC notes that GCC 7.1 changed how some of Eigen's arguments are passed, which
 # matters only to code built by an older compiler, and there is none here.
 # These flags initialize CMAKE_<LANG>_FLAGS: a -DCMAKE_CXX_FLAGS=... replaces them, so extra flags

@@ -39,8 +39,8 @@ ORIGINS = {
     "libomnitraj_trajectory.a": "omnitraj light layer, with Eigen's code",
     "libc_nano.a": "newlib-nano libc (printf, malloc, string)",
     "libm.a": "libm (pow, cos, sqrt)",
-    "libstdc++_nano.a": "libstdc++ (exceptions, std::string, new)",
-    "libsupc++_nano.a": "libstdc++ (exceptions, std::string, new)",
+    "libstdc++.a": "libstdc++ (exceptions, std::string, new)",
+    "libsupc++.a": "libstdc++ (exceptions, std::string, new)",
     "libgcc.a": "libgcc (unwinder, 64-bit division, soft double)",
 }
 
