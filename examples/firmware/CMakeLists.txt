@@ -2,7 +2,7 @@
 # project would: cross-compiled for an MPS2 board that QEMU emulates, or natively, where
 # board/host.cpp stands in for the board and the same programs print the same results.
 #
-#   cmake -S examples/firmware -B build/fw -DCMAKE_TOOLCHAIN_FILE=cmake/toolchains/cortex-m7.cmake \
+#   cmake -S examples/firmware -B build/fw -DCMAKE_TOOLCHAIN_FILE=$PWD/cmake/toolchains/cortex-m7.cmake \
 #     -DCMAKE_FIND_ROOT_PATH=<prefix of an omnitraj built with that toolchain> -DOMNITRAJ_BOARD=mps2-an500
 #   qemu-system-arm -M mps2-an500 -nographic -semihosting-config enable=on,target=native \
 #     -icount shift=0 -kernel build/fw/certify

@@ -122,17 +122,20 @@ def main():
             ])
             parts[(board, build_type)] = composition(image.parent / "certify.map")
 
-    print("| board | core | build | text [B] | data [B] | bss [B] | heap high water [B] | stack high water [B] "
-          "| certify, degree 4: scenario 1 / 2 [instructions] | certify, degree 8 | certify, degree 12 "
-          "| heap calls per certificate (degree 4) | validate | build the trajectory | J | follow, per 1 kHz tick |")
+    print("| board | core | build | text [B] | data [B] | bss [B] | heap high water [B] "
+          "| stack high water [B] | certify, degree 4: scenario 1 / 2 [instructions] | certify, degree 8 "
+          "| certify, degree 12 | heap calls per certificate (degree 4) | validate | build the trajectory "
+          "| J | follow, per 1 kHz tick |")
     print("|" + "---|" * len(rows[0]))
     for row in rows:
         print("| " + " | ".join(row) + " |")
 
     print()
     columns = list(parts)
-    origins = sorted({o for p in parts.values() for o in p}, key=lambda o: -max(p[o] for p in parts.values()))
-    print("| in flash [B] | " + " | ".join(f"{board} {OPTIMIZATION.get(t, t)}" for board, t in columns) + " |")
+    origins = sorted({o for p in parts.values() for o in p},
+                     key=lambda o: -max(p[o] for p in parts.values()))
+    print("| in flash [B] | " + " | ".join(f"{board} {OPTIMIZATION.get(t, t)}" for board, t in columns)
+          + " |")
     print("|" + "---|" * (len(columns) + 1))
     for origin in origins:
         print(f"| {origin} | " + " | ".join(f"{parts[c][origin]:,}" for c in columns) + " |")
