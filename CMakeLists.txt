@@ -55,6 +55,7 @@ if(OMNITRAJ_BUILD_SOLVER)
   find_package(Threads REQUIRED)
   find_package(LAPACK REQUIRED)
   add_library(omnitraj STATIC
+    cpp/src/plan/shortest_path.cpp
     cpp/src/solver/dense_ma27.cpp
     cpp/src/solver/dense_qp.cpp
     cpp/src/solver/diagnosis.cpp

@@ -16,6 +16,8 @@ std::string to_string(HintCode code) {
     case HintCode::goal_inside_wall: return "goal_inside_wall";
     case HintCode::start_out_of_bounds: return "start_out_of_bounds";
     case HintCode::goal_out_of_bounds: return "goal_out_of_bounds";
+    case HintCode::shortest_path_exceeds_vmax_tf: return "shortest_path_exceeds_vmax_tf";
+    case HintCode::no_path: return "no_path";
     case HintCode::higher_degree_solves: return "higher_degree_solves";
     case HintCode::higher_degree_fails: return "higher_degree_fails";
     case HintCode::longer_tf_solves: return "longer_tf_solves";
@@ -39,7 +41,9 @@ bool is_proof(HintCode code) {
     case HintCode::start_inside_wall:
     case HintCode::goal_inside_wall:
     case HintCode::start_out_of_bounds:
-    case HintCode::goal_out_of_bounds: return true;
+    case HintCode::goal_out_of_bounds:
+    case HintCode::shortest_path_exceeds_vmax_tf:
+    case HintCode::no_path: return true;
     default: return false;
   }
 }

@@ -20,6 +20,8 @@ enum class HintCode {
   goal_inside_wall,                    ///< proof: the goal lies within a wall's clearance (value: its index)
   start_out_of_bounds,                 ///< proof: the start lies outside the bounds (value: how far [m])
   goal_out_of_bounds,                  ///< proof: the goal lies outside the bounds (value: how far [m])
+  shortest_path_exceeds_vmax_tf,       ///< proof: the shortest path around the static shapes exceeds vmax * tf (value: the least tf [s])
+  no_path,                             ///< proof: no path around the static shapes joins the start to the goal (the start enclosed)
   higher_degree_solves,                ///< a probe at a higher degree solves (value: the degree)
   higher_degree_fails,                 ///< a probe at a higher degree concluded without solving either (value: the degree)
   longer_tf_solves,                    ///< a probe with a longer tf solves (value: the smallest tf found [s])

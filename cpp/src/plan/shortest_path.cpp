@@ -1,0 +1,438 @@
+#include "plan/shortest_path.hpp"
+
+#include "trajectory/format.hpp"
+
+#include <omnitraj/trajectory/invalid_input.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <queue>
+#include <string>
+#include <tuple>
+#include <utility>
+
+namespace omnitraj::detail {
+namespace {
+
+using Eigen::Vector2d;
+
+constexpr double pi = 3.14159265358979323846, two_pi = 2.0 * pi;
+constexpr double infinity = std::numeric_limits<double>::infinity();
+// Rounding errors of tangent points, angles and distances are absolute, some 1e-16 of the scene's
+// size S (its largest coordinate), whatever a shape's radius. With tau = 1e-9 S, the search's
+// circles are the shapes shrunk by 2 tau and its collision tests take the shapes shrunk by 3 tau:
+// a segment tangent to one circle then grazes it tau (millions of rounding errors) outside, so it
+// never counts as entering it, and every path that stays out of the shapes shrunk by 2 tau passes
+// the tests. The shortest of those is in the graph, so the length found is at most the shortest
+// path's among the true shapes: rounding can only make it shorter.
+constexpr double relaxation = 1e-9;
+
+double wrap(double angle) {
+  angle = std::fmod(angle, two_pi);
+  return angle < 0.0 ? angle + two_pi : angle;
+}
+
+double cross(const Vector2d& a, const Vector2d& b) { return a(0) * b(1) - a(1) * b(0); }
+
+double point_segment_squared(const Vector2d& p, const Vector2d& a, const Vector2d& b) {
+  const Vector2d d = b - a;
+  const double length2 = d.squaredNorm();
+  const double s = length2 > 0.0 ? std::clamp((p - a).dot(d) / length2, 0.0, 1.0) : 0.0;
+  return (a + s * d - p).squaredNorm();
+}
+
+// The squared distance between segments pq and ab: 0 where they cross, else the least of each
+// end's distance to the other segment.
+double segment_segment_squared(const Vector2d& p, const Vector2d& q, const Vector2d& a, const Vector2d& b) {
+  const double o1 = cross(q - p, a - p), o2 = cross(q - p, b - p), o3 = cross(b - a, p - a), o4 = cross(b - a, q - a);
+  if (((o1 > 0.0 && o2 < 0.0) || (o1 < 0.0 && o2 > 0.0)) && ((o3 > 0.0 && o4 < 0.0) || (o3 < 0.0 && o4 > 0.0))) return 0.0;
+  return std::min({point_segment_squared(a, p, q), point_segment_squared(b, p, q), point_segment_squared(p, a, b),
+                   point_segment_squared(q, a, b)});
+}
+
+struct Box {
+  Eigen::Array2d lo, hi;
+  bool overlaps(const Box& o) const { return (lo <= o.hi).all() && (o.lo <= hi).all(); }
+  bool contains(const Vector2d& x) const { return (x.array() >= lo).all() && (x.array() <= hi).all(); }
+};
+
+Box box_of(const Vector2d& a, const Vector2d& b, double r) {
+  return {a.array().min(b.array()) - r, a.array().max(b.array()) + r};
+}
+
+// A shape at its test size: the points within `radius` of the segment ab (a disc where a = b).
+struct Shape {
+  Vector2d a, b;
+  double radius;
+  Box box;
+};
+
+// A circle of the graph (an obstacle or a wall's end at its search size): its tangent points are
+// the nodes, `free` its arcs outside every shape and inside the bounds as angle intervals
+// [lo, hi], lo in [0, 2 pi), hi - lo <= 2 pi.
+struct Circle {
+  Vector2d centre;
+  double radius;
+  ConstraintKind kind;
+  int index;
+  std::vector<int> near;  // the shapes whose boxes overlap the circle's
+  std::vector<std::pair<double, double>> free;
+  bool full = false;  // free all round
+  std::vector<std::pair<double, int>> nodes;  // (angle, node)
+
+  // The free interval holding the angle, -1 if none.
+  int interval(double angle) const {
+    for (std::size_t k = 0; k < free.size(); ++k)
+      if (full || wrap(angle - free[k].first) <= free[k].second - free[k].first) return static_cast<int>(k);
+    return -1;
+  }
+};
+
+struct Edge {
+  int from, to;
+  double length;
+  int circle;    // -1: a segment; else an arc along this circle
+  double sweep;  // an arc's signed angle [rad]
+};
+
+class Search {
+ public:
+  explicit Search(const Problem& p);
+  ShortestPath run();
+
+ private:
+  bool point_free(const Vector2d& x, const std::vector<int>& shapes) const;
+  bool segment_free(const Vector2d& p, const Vector2d& q) const;
+  void find_free_arcs(Circle& c) const;
+  void add_tangents(int i, int j);
+  int add_node(const Vector2d& x, int circle, double angle);
+  void add_arcs(int circle);
+
+  Vector2d start_, goal_;
+  double tau_ = 0.0;
+  Box bounds_;  // at its test size: shrunk by the robot's radius, widened by 3 tau
+  std::vector<Shape> shapes_;
+  std::vector<int> all_shapes_;
+  std::vector<Circle> circles_;
+  std::vector<Vector2d> position_;  // of each node: 0 the start, 1 the goal, then tangent points
+  std::vector<int> circle_of_;      // each node's circle, -1 for the start and the goal
+  std::vector<Edge> edges_;
+};
+
+Search::Search(const Problem& p) : start_(p.start.head<2>()), goal_(p.goal.head<2>()) {
+  const double r0 = p.robot_radius;
+  double size = std::max(start_.cwiseAbs().maxCoeff(), goal_.cwiseAbs().maxCoeff());
+  for (const Obstacle& o : p.obstacles)
+    if (!o.path && o.vx == 0.0 && o.vy == 0.0) size = std::max(size, std::max(std::abs(o.x), std::abs(o.y)) + o.radius + r0);
+  for (const Wall& w : p.walls)
+    size = std::max(size, std::max({std::abs(w.x1), std::abs(w.y1), std::abs(w.x2), std::abs(w.y2)}) + w.clearance + r0);
+  tau_ = relaxation * size;
+
+  const auto add = [&](const Vector2d& a, const Vector2d& b, double radius, ConstraintKind kind, int index) {
+    if (radius - 3.0 * tau_ <= 0.0) return;  // too small to keep: leaving a shape out keeps a lower bound
+    shapes_.push_back({a, b, radius - 3.0 * tau_, box_of(a, b, radius - 3.0 * tau_)});
+    circles_.push_back({a, radius - 2.0 * tau_, kind, index, {}, {}, false, {}});
+    if (b != a) circles_.push_back({b, radius - 2.0 * tau_, kind, index, {}, {}, false, {}});
+  };
+  for (std::size_t i = 0; i < p.obstacles.size(); ++i) {
+    const Obstacle& o = p.obstacles[i];
+    if (!o.path && o.vx == 0.0 && o.vy == 0.0)  // a growing one at its radius at t = 0
+      add(Vector2d(o.x, o.y), Vector2d(o.x, o.y), o.radius + r0, ConstraintKind::obstacle, static_cast<int>(i));
+  }
+  for (std::size_t i = 0; i < p.walls.size(); ++i) {
+    const Wall& w = p.walls[i];
+    add(Vector2d(w.x1, w.y1), Vector2d(w.x2, w.y2), w.clearance + r0, ConstraintKind::wall, static_cast<int>(i));
+  }
+  all_shapes_.resize(shapes_.size());
+  for (std::size_t i = 0; i < shapes_.size(); ++i) all_shapes_[i] = static_cast<int>(i);
+
+  // Walls meet at corners: circles that coincide within tau become one, contained in both.
+  std::vector<Circle> distinct;
+  for (Circle& c : circles_) {
+    const auto same = std::find_if(distinct.begin(), distinct.end(), [&](const Circle& d) {
+      return (d.centre - c.centre).norm() <= tau_ && std::abs(d.radius - c.radius) <= tau_;
+    });
+    if (same == distinct.end()) distinct.push_back(std::move(c));
+    else same->radius = std::min(same->radius, c.radius) - (same->centre - c.centre).norm();
+  }
+  circles_ = std::move(distinct);
+
+  bounds_ = {Eigen::Array2d::Constant(-infinity), Eigen::Array2d::Constant(infinity)};
+  if (p.bounds) {
+    const Eigen::Vector4d& b = *p.bounds;
+    bounds_ = {Eigen::Array2d(b(0), b(1)) + r0 - 3.0 * tau_, Eigen::Array2d(b(2), b(3)) - r0 + 3.0 * tau_};
+  }
+  for (Circle& c : circles_) find_free_arcs(c);
+}
+
+bool Search::point_free(const Vector2d& x, const std::vector<int>& shapes) const {
+  if (!bounds_.contains(x)) return false;
+  for (int i : shapes) {
+    const Shape& s = shapes_[i];
+    if (s.box.contains(x) && point_segment_squared(x, s.a, s.b) < s.radius * s.radius) return false;
+  }
+  return true;
+}
+
+bool Search::segment_free(const Vector2d& p, const Vector2d& q) const {
+  if (!bounds_.contains(p) || !bounds_.contains(q)) return false;  // the bounds are convex
+  const Box box = box_of(p, q, 0.0);
+  for (const Shape& s : shapes_)
+    if (s.box.overlaps(box) && segment_segment_squared(p, q, s.a, s.b) < s.radius * s.radius) return false;
+  return true;
+}
+
+// The circle's free arcs: it is cut where it crosses a shape's boundary (a disc's circle, a
+// capsule's end circles and side lines) or the bounds' sides; each piece between cuts is free or
+// not as its midpoint is.
+void Search::find_free_arcs(Circle& c) const {
+  const Box reach = box_of(c.centre, c.centre, c.radius);
+  for (std::size_t i = 0; i < shapes_.size(); ++i)
+    if (shapes_[i].box.overlaps(reach)) c.near.push_back(static_cast<int>(i));
+  std::vector<double> cuts;
+  const auto circle_cuts = [&](const Vector2d& centre, double radius) {
+    const Vector2d v = centre - c.centre;
+    const double d = v.norm();
+    if (d >= c.radius + radius || d <= std::abs(c.radius - radius)) return;
+    const double phi = std::atan2(v(1), v(0));
+    const double alpha = std::acos(std::clamp((c.radius * c.radius + d * d - radius * radius) / (2.0 * c.radius * d), -1.0, 1.0));
+    cuts.push_back(wrap(phi - alpha));
+    cuts.push_back(wrap(phi + alpha));
+  };
+  const auto line_cuts = [&](const Vector2d& normal, double offset) {  // the line normal . x = offset
+    const double cosine = (offset - normal.dot(c.centre)) / c.radius;
+    if (!(std::abs(cosine) < 1.0)) return;
+    const double psi = std::atan2(normal(1), normal(0)), alpha = std::acos(cosine);
+    cuts.push_back(wrap(psi - alpha));
+    cuts.push_back(wrap(psi + alpha));
+  };
+  for (int i : c.near) {
+    const Shape& s = shapes_[i];
+    circle_cuts(s.a, s.radius);
+    if (s.a == s.b) continue;
+    circle_cuts(s.b, s.radius);
+    const Vector2d normal = Vector2d(s.a(1) - s.b(1), s.b(0) - s.a(0)).normalized();
+    line_cuts(normal, normal.dot(s.a) + s.radius);
+    line_cuts(normal, normal.dot(s.a) - s.radius);
+  }
+  for (int axis = 0; axis < 2; ++axis) {
+    line_cuts(Vector2d::Unit(axis), bounds_.lo(axis));
+    line_cuts(Vector2d::Unit(axis), bounds_.hi(axis));
+  }
+  const auto at = [&](double angle) { return Vector2d(c.centre + c.radius * Vector2d(std::cos(angle), std::sin(angle))); };
+  if (cuts.empty()) {
+    c.full = point_free(at(0.0), c.near);
+    if (c.full) c.free = {{0.0, two_pi}};
+    return;
+  }
+  std::sort(cuts.begin(), cuts.end());
+  c.full = true;
+  for (std::size_t k = 0; k < cuts.size(); ++k) {
+    const double lo = cuts[k], hi = k + 1 < cuts.size() ? cuts[k + 1] : cuts[0] + two_pi;
+    if (!point_free(at(0.5 * (lo + hi)), c.near)) {
+      c.full = false;
+      continue;
+    }
+    if (!c.free.empty() && c.free.back().second == lo) c.free.back().second = hi;
+    else c.free.emplace_back(lo, hi);
+  }
+  // The piece that ends at the first cut joins the one that starts there.
+  if (c.free.size() > 1 && c.free.front().first == cuts[0] && c.free.back().second == cuts[0] + two_pi) {
+    c.free.front() = {c.free.back().first, c.free.front().second + two_pi};
+    c.free.pop_back();
+  }
+}
+
+int Search::add_node(const Vector2d& x, int circle, double angle) {
+  position_.push_back(x);
+  circle_of_.push_back(circle);
+  const int node = static_cast<int>(position_.size()) - 1;
+  if (circle >= 0) circles_[circle].nodes.emplace_back(angle, node);
+  return node;
+}
+
+// The tangent segments between graph discs i and j (-1: the start, -2: the goal, a point each;
+// else a circle) that stay free: the two outer ones and, between two disjoint circles, the two inner ones.
+void Search::add_tangents(int i, int j) {
+  const auto disc = [&](int k) {
+    return k == -1 ? std::pair{start_, 0.0} : k == -2 ? std::pair{goal_, 0.0} : std::pair{circles_[k].centre, circles_[k].radius};
+  };
+  const auto [ci, ri] = disc(i);
+  const auto [cj, rj] = disc(j);
+  const Vector2d v = cj - ci;
+  const double d = v.norm();
+  if (d == 0.0) return;
+  const Vector2d u = v / d;
+  // The tangent points ci + ri n and cj + sign rj n, n at an angle acos(k) either side of u.
+  const auto along = [&](double k, double sign) {
+    if (!(std::abs(k) <= 1.0)) return;
+    const double s = std::sqrt(std::max(0.0, 1.0 - k * k));
+    for (double turn : {1.0, -1.0}) {
+      const Vector2d n(k * u(0) - turn * s * u(1), k * u(1) + turn * s * u(0));
+      const Vector2d p = ci + ri * n, q = cj + sign * rj * n;
+      const double angle_i = wrap(std::atan2(n(1), n(0))), angle_j = wrap(std::atan2(sign * n(1), sign * n(0)));
+      if ((i >= 0 && circles_[i].interval(angle_i) < 0) || (j >= 0 && circles_[j].interval(angle_j) < 0)) continue;
+      if (!segment_free(p, q)) continue;
+      const int a = i >= 0 ? add_node(p, i, angle_i) : (i == -1 ? 0 : 1);
+      const int b = j >= 0 ? add_node(q, j, angle_j) : (j == -1 ? 0 : 1);
+      edges_.push_back({a, b, (q - p).norm(), -1, 0.0});
+      if (s == 0.0 || (ri == 0.0 && rj == 0.0)) return;  // the two coincide
+    }
+  };
+  along((ri - rj) / d, 1.0);
+  if (ri > 0.0 && rj > 0.0) along((ri + rj) / d, -1.0);
+}
+
+// Arcs between the circle's neighbouring nodes (counterclockwise) that lie within one free interval.
+void Search::add_arcs(int index) {
+  Circle& c = circles_[index];
+  std::sort(c.nodes.begin(), c.nodes.end());
+  const std::size_t count = c.nodes.size();
+  if (count < 2) return;
+  for (std::size_t k = 0; k < count; ++k) {
+    const auto [angle_a, a] = c.nodes[k];
+    const auto [angle_b, b] = c.nodes[(k + 1) % count];
+    const int m = c.interval(angle_a);
+    if (m < 0 || c.interval(angle_b) != m) continue;
+    const double lo = c.free[m].first;
+    if (!c.full && wrap(angle_a - lo) > wrap(angle_b - lo)) continue;  // the way round leaves the interval
+    const double sweep = k + 1 < count ? angle_b - angle_a : angle_b + two_pi - angle_a;
+    edges_.push_back({a, b, c.radius * sweep, index, sweep});
+  }
+}
+
+ShortestPath Search::run() {
+  ShortestPath path;
+  path.slack = 3.0 * tau_;
+  if (!point_free(start_, all_shapes_) || !point_free(goal_, all_shapes_)) return path;
+  if (start_ == goal_) {
+    path.found = true;
+    path.length = 0.0;
+    path.points = {start_, goal_};
+    return path;
+  }
+  position_ = {start_, goal_};
+  circle_of_ = {-1, -1};
+  const int circles = static_cast<int>(circles_.size());
+  add_tangents(-1, -2);
+  for (int i = 0; i < circles; ++i) {
+    if (circles_[i].free.empty()) continue;
+    add_tangents(-1, i);
+    add_tangents(i, -2);
+    for (int j = i + 1; j < circles; ++j)
+      if (!circles_[j].free.empty()) add_tangents(i, j);
+  }
+  for (int i = 0; i < circles; ++i) add_arcs(i);
+
+  // A* over the graph, each edge both ways; the heuristic, the straight distance to the goal, is consistent.
+  const int nodes = static_cast<int>(position_.size());
+  path.graph_nodes = nodes;
+  path.graph_edges = static_cast<int>(edges_.size());
+  std::vector<int> first(nodes + 1, 0), incident(2 * edges_.size());
+  for (const Edge& e : edges_) ++first[e.from + 1], ++first[e.to + 1];
+  for (int k = 0; k < nodes; ++k) first[k + 1] += first[k];
+  std::vector<int> fill(first.begin(), first.end() - 1);
+  for (std::size_t e = 0; e < edges_.size(); ++e) {
+    incident[fill[edges_[e].from]++] = static_cast<int>(e);
+    incident[fill[edges_[e].to]++] = static_cast<int>(e);
+  }
+  std::vector<double> cost(nodes, infinity);
+  std::vector<int> via(nodes, -1);
+  using Entry = std::tuple<double, double, int>;  // estimate, cost, node
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  const auto estimate = [&](int k) { return (position_[k] - goal_).norm(); };
+  cost[0] = 0.0;
+  open.emplace(estimate(0), 0.0, 0);
+  while (!open.empty()) {
+    const auto [f, g, k] = open.top();
+    open.pop();
+    if (k == 1) break;
+    if (g > cost[k]) continue;  // a stale entry
+    for (int m = first[k]; m < first[k + 1]; ++m) {
+      const Edge& e = edges_[incident[m]];
+      const int n = e.from == k ? e.to : e.from;
+      if (cost[k] + e.length < cost[n]) {
+        cost[n] = cost[k] + e.length;
+        via[n] = incident[m];
+        open.emplace(cost[n] + estimate(n), cost[n], n);
+      }
+    }
+  }
+  if (cost[1] == infinity) return path;
+
+  std::vector<std::pair<int, int>> steps;  // (edge, the node it leaves from), goal first
+  for (int k = 1; k != 0;) {
+    const Edge& e = edges_[via[k]];
+    const int from = e.from == k ? e.to : e.from;
+    steps.emplace_back(via[k], from);
+    k = from;
+  }
+  path.found = true;
+  path.length = cost[1];
+  path.points = {start_};
+  for (auto step = steps.rbegin(); step != steps.rend(); ++step) {
+    const Edge& e = edges_[step->first];
+    const int from = step->second, to = e.from == from ? e.to : e.from;
+    if (e.circle >= 0) {
+      path.arcs.back().sweep += e.from == from ? e.sweep : -e.sweep;
+      continue;
+    }
+    if (from != 0) path.points.push_back(position_[from]);  // the exit of the arc before
+    path.points.push_back(position_[to]);
+    if (to == 1) break;
+    const Circle* c = &circles_[circle_of_[to]];
+    const Vector2d at = position_[to], direction = at - position_[from];
+    const double from_angle = std::atan2(at(1) - c->centre(1), at(0) - c->centre(0));
+    path.arcs.push_back({c->centre, c->radius, from_angle, 0.0, cross(direction, c->centre - at) > 0.0 ? 1 : -1, c->kind, c->index});
+  }
+  for (PathArc& arc : path.arcs)
+    if (arc.sweep != 0.0) arc.side = arc.sweep > 0.0 ? 1 : -1;
+  return path;
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector2d> ShortestPath::polyline(double max_chord_error) const {
+  if (!(max_chord_error > 0.0 && max_chord_error < infinity))
+    throw InvalidInput("max_chord_error", "must be a positive finite length [m], not " + format(max_chord_error));
+  std::vector<Eigen::Vector2d> out;
+  if (!found) return out;
+  out.push_back(points.front());
+  for (std::size_t k = 0; k < arcs.size(); ++k) {
+    const PathArc& arc = arcs[k];
+    out.push_back(points[2 * k + 1]);
+    // A chord over the angle h strays r (1 - cos(h / 2)) from its arc.
+    const double step = max_chord_error >= arc.radius ? pi : 2.0 * std::acos(1.0 - max_chord_error / arc.radius);
+    const int pieces = static_cast<int>(std::ceil(std::abs(arc.sweep) / step));
+    for (int m = 1; m < pieces; ++m) {
+      const double angle = arc.from + arc.sweep * m / pieces;
+      out.push_back(arc.centre + arc.radius * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
+    }
+    out.push_back(points[2 * k + 2]);
+  }
+  out.push_back(points.back());
+  return out;
+}
+
+ShortestPath shortest_path(const Problem& problem) { return Search(problem).run(); }
+
+std::optional<Hint> shortest_path_proof(const Problem& p) {
+  const ShortestPath path = shortest_path(p);
+  const std::string ends = "from the start (" + format(p.start(0)) + ", " + format(p.start(1)) + ") to the goal (" +
+                           format(p.goal(0)) + ", " + format(p.goal(1)) + ")";
+  if (!path.found)
+    return Hint{HintCode::no_path,
+                "no path " + ends + " stays clear of the static obstacles, walls and bounds (the robot's radius included)",
+                std::numeric_limits<double>::quiet_NaN()};
+  // The length is a lower bound up to rounding far below the slack; the margin covers vmax * tf's.
+  if (path.length > p.vmax * p.tf * (1.0 + 1e-9) + path.slack)
+    return Hint{HintCode::shortest_path_exceeds_vmax_tf,
+                "the shortest path " + ends + " around the static shapes is " + format(path.length) +
+                    " m long, more than vmax * tf = " + format(p.vmax * p.tf) + " m; tf must be at least " +
+                    format(path.length / p.vmax) + " s",
+                path.length / p.vmax};
+  return std::nullopt;
+}
+
+}  // namespace omnitraj::detail
