@@ -108,6 +108,8 @@ class Search {
   void add_tangents(int i, int j);
   int add_node(const Vector2d& x, int circle, double angle);
   void add_arcs(int circle);
+  void build_graph();
+  std::vector<std::pair<int, int>> search(double& length) const;
 
   Vector2d start_, goal_;
   double tau_ = 0.0;
@@ -122,6 +124,7 @@ class Search {
 
 Search::Search(const Problem& p) : start_(p.start.head<2>()), goal_(p.goal.head<2>()) {
   const double r0 = p.robot_radius;
+  // The scene's size; the bounds take part only in comparisons, which do not round.
   double size = std::max(start_.cwiseAbs().maxCoeff(), goal_.cwiseAbs().maxCoeff());
   for (const Obstacle& o : p.obstacles)
     if (!o.path && o.vx == 0.0 && o.vy == 0.0) size = std::max(size, std::max(std::abs(o.x), std::abs(o.y)) + o.radius + r0);
@@ -147,15 +150,11 @@ Search::Search(const Problem& p) : start_(p.start.head<2>()), goal_(p.goal.head<
   all_shapes_.resize(shapes_.size());
   for (std::size_t i = 0; i < shapes_.size(); ++i) all_shapes_[i] = static_cast<int>(i);
 
-  // Walls meet at corners: circles that coincide within tau become one, contained in both.
+  // Walls meet at corners: the end circles they share count once.
   std::vector<Circle> distinct;
-  for (Circle& c : circles_) {
-    const auto same = std::find_if(distinct.begin(), distinct.end(), [&](const Circle& d) {
-      return (d.centre - c.centre).norm() <= tau_ && std::abs(d.radius - c.radius) <= tau_;
-    });
-    if (same == distinct.end()) distinct.push_back(std::move(c));
-    else same->radius = std::min(same->radius, c.radius) - (same->centre - c.centre).norm();
-  }
+  for (Circle& c : circles_)
+    if (std::none_of(distinct.begin(), distinct.end(), [&](const Circle& d) { return d.centre == c.centre && d.radius == c.radius; }))
+      distinct.push_back(std::move(c));
   circles_ = std::move(distinct);
 
   bounds_ = {Eigen::Array2d::Constant(-infinity), Eigen::Array2d::Constant(infinity)};
@@ -302,16 +301,7 @@ void Search::add_arcs(int index) {
   }
 }
 
-ShortestPath Search::run() {
-  ShortestPath path;
-  path.slack = 3.0 * tau_;
-  if (!point_free(start_, all_shapes_) || !point_free(goal_, all_shapes_)) return path;
-  if (start_ == goal_) {
-    path.found = true;
-    path.length = 0.0;
-    path.points = {start_, goal_};
-    return path;
-  }
+void Search::build_graph() {
   position_ = {start_, goal_};
   circle_of_ = {-1, -1};
   const int circles = static_cast<int>(circles_.size());
@@ -324,11 +314,12 @@ ShortestPath Search::run() {
       if (!circles_[j].free.empty()) add_tangents(i, j);
   }
   for (int i = 0; i < circles; ++i) add_arcs(i);
+}
 
-  // A* over the graph, each edge both ways; the heuristic, the straight distance to the goal, is consistent.
+// A* from the start to the goal, each edge both ways; the heuristic, the straight distance to the
+// goal, is consistent. The path's edges in order, each with the node it leaves; empty if none.
+std::vector<std::pair<int, int>> Search::search(double& length) const {
   const int nodes = static_cast<int>(position_.size());
-  path.graph_nodes = nodes;
-  path.graph_edges = static_cast<int>(edges_.size());
   std::vector<int> first(nodes + 1, 0), incident(2 * edges_.size());
   for (const Edge& e : edges_) ++first[e.from + 1], ++first[e.to + 1];
   for (int k = 0; k < nodes; ++k) first[k + 1] += first[k];
@@ -359,21 +350,43 @@ ShortestPath Search::run() {
       }
     }
   }
-  if (cost[1] == infinity) return path;
-
-  std::vector<std::pair<int, int>> steps;  // (edge, the node it leaves from), goal first
+  length = cost[1];
+  std::vector<std::pair<int, int>> steps;
+  if (length == infinity) return steps;
   for (int k = 1; k != 0;) {
     const Edge& e = edges_[via[k]];
     const int from = e.from == k ? e.to : e.from;
     steps.emplace_back(via[k], from);
     k = from;
   }
+  std::reverse(steps.begin(), steps.end());
+  return steps;
+}
+
+ShortestPath Search::run() {
+  ShortestPath path;
+  path.slack = 3.0 * tau_;
+  if (!point_free(start_, all_shapes_) || !point_free(goal_, all_shapes_)) return path;
+  if (start_ == goal_) {
+    path.found = true;
+    path.length = 0.0;
+    path.points = {start_, goal_};
+    return path;
+  }
+  build_graph();
+  path.graph_nodes = static_cast<int>(position_.size());
+  path.graph_edges = static_cast<int>(edges_.size());
+  double length = infinity;
+  const std::vector<std::pair<int, int>> steps = search(length);
+  if (steps.empty()) return path;
   path.found = true;
-  path.length = cost[1];
+  path.length = length;
+  // Segments and arcs alternate: every node but the start and the goal ends one segment, the
+  // tangent point of one circle, which the path follows (zero or more arcs) to the next segment.
   path.points = {start_};
-  for (auto step = steps.rbegin(); step != steps.rend(); ++step) {
-    const Edge& e = edges_[step->first];
-    const int from = step->second, to = e.from == from ? e.to : e.from;
+  for (const auto& [edge, from] : steps) {
+    const Edge& e = edges_[edge];
+    const int to = e.from == from ? e.to : e.from;
     if (e.circle >= 0) {
       path.arcs.back().sweep += e.from == from ? e.sweep : -e.sweep;
       continue;
@@ -381,10 +394,10 @@ ShortestPath Search::run() {
     if (from != 0) path.points.push_back(position_[from]);  // the exit of the arc before
     path.points.push_back(position_[to]);
     if (to == 1) break;
-    const Circle* c = &circles_[circle_of_[to]];
+    const Circle& c = circles_[circle_of_[to]];
     const Vector2d at = position_[to], direction = at - position_[from];
-    const double from_angle = std::atan2(at(1) - c->centre(1), at(0) - c->centre(0));
-    path.arcs.push_back({c->centre, c->radius, from_angle, 0.0, cross(direction, c->centre - at) > 0.0 ? 1 : -1, c->kind, c->index});
+    const double angle = std::atan2(at(1) - c.centre(1), at(0) - c.centre(0));
+    path.arcs.push_back({c.centre, c.radius, angle, 0.0, cross(direction, c.centre - at) > 0.0 ? 1 : -1, c.kind, c.index});
   }
   for (PathArc& arc : path.arcs)
     if (arc.sweep != 0.0) arc.side = arc.sweep > 0.0 ? 1 : -1;
