@@ -1,2 +1,5 @@
 add_executable(bench_solve bench_solve.cpp)
 target_link_libraries(bench_solve PRIVATE omnitraj::omnitraj)
+add_executable(bench_shortest_path bench_shortest_path.cpp)
+target_link_libraries(bench_shortest_path PRIVATE omnitraj::omnitraj)
+target_include_directories(bench_shortest_path PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src ${PROJECT_SOURCE_DIR}/tests/cpp)

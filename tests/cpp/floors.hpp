@@ -66,7 +66,7 @@ inline void finish(Floor& f) {
   p.goal << f.witness.back(), 0.0, 0.0;
   p.vmax = 1.0;
   p.amax = 1.0;
-  p.tf = 1.1 * stop_and_go_time(f.witness, p.vmax, p.amax);
+  p.tf = 1.3 * stop_and_go_time(f.witness, p.vmax, p.amax);
 }
 
 /// A maze of nx x ny square cells [m] from (0, 0): a random spanning tree of the cells, a wall
