@@ -34,6 +34,20 @@ double quantile(std::vector<double> values, double q) {
   return values[static_cast<std::size_t>(q * (values.size() - 1) + 0.5)];
 }
 
+// Clutter as in bench_clutter.py: `count` static circles of radius 2-8 cm in the unit square,
+// from (0, 0) to (1, 1), each at least 1 cm clear of both ends.
+floors::Floor clutter(std::uint64_t seed, int count) {
+  floors::Random random(seed);
+  floors::Floor f;
+  f.problem.goal << 1.0, 1.0, 0.0, 0.0;
+  while (static_cast<int>(f.problem.obstacles.size()) < count) {
+    const Eigen::Vector2d c(random.uniform(-0.15, 1.15), random.uniform(-0.15, 1.15));
+    const double r = random.uniform(0.02, 0.08);
+    if (c.norm() > r + 0.01 && (c - Eigen::Vector2d(1.0, 1.0)).norm() > r + 0.01) f.problem.obstacles.push_back({c(0), c(1), r});
+  }
+  return f;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -49,8 +63,12 @@ int main(int argc, char** argv) {
       {"warehouse, 5 racks", [](std::uint64_t s) { return floors::warehouse(s); }},
       {"warehouse, 10 racks", [](std::uint64_t s) { return floors::warehouse(s, 10); }},
       {"corridors, 4 doors", [](std::uint64_t s) { return floors::corridors(s); }},
+      {"clutter, 32 circles", [](std::uint64_t s) { return clutter(s, 32); }},
+      {"clutter, 64 circles", [](std::uint64_t s) { return clutter(s, 64); }},
+      {"clutter, 128 circles", [](std::uint64_t s) { return clutter(s, 128); }},
+      {"clutter, 256 circles", [](std::uint64_t s) { return clutter(s, 256); }},
   };
-  std::printf("| floors (%d each, median of %d calls) | walls | graph nodes | graph edges | exact median [ms] | exact p95 [ms] "
+  std::printf("| floors (%d each, median of %d calls) | shapes | graph nodes | graph edges | exact median [ms] | exact p95 [ms] "
               "| grid median [ms] | grid way / exact length |\n|---|---|---|---|---|---|---|---|\n",
               seeds, runs);
   for (const Kind& kind : kinds) {
@@ -63,7 +81,7 @@ int main(int argc, char** argv) {
       grid.push_back(median_ms([&] { ways = omnitraj::detail::roadmap_ways(p, 1); }, runs));
       if (!path.found) std::printf("seed %d: no path\n", seed);
       if (!ways.empty() && path.found) ratio.push_back(floors::polyline_length(ways[0]) / path.length);
-      walls.push_back(static_cast<double>(p.walls.size()));
+      walls.push_back(static_cast<double>(p.walls.size() + p.obstacles.size()));
       nodes.push_back(path.graph_nodes);
       edges.push_back(path.graph_edges);
     }

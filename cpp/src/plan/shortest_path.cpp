@@ -28,10 +28,8 @@ constexpr double infinity = std::numeric_limits<double>::infinity();
 // path's among the true shapes: rounding can only make it shorter.
 constexpr double relaxation = 1e-9;
 
-double wrap(double angle) {
-  angle = std::fmod(angle, two_pi);
-  return angle < 0.0 ? angle + two_pi : angle;
-}
+// The angle in [0, 2 pi), for angles in [-2 pi, 4 pi) (sums and differences of two in [-pi, 2 pi)).
+double wrap(double angle) { return angle < 0.0 ? angle + two_pi : angle >= two_pi ? angle - two_pi : angle; }
 
 double cross(const Vector2d& a, const Vector2d& b) { return a(0) * b(1) - a(1) * b(0); }
 
@@ -78,7 +76,9 @@ struct Circle {
   int index;
   std::vector<int> near;  // the shapes whose boxes overlap the circle's
   std::vector<std::pair<double, double>> free;
+  std::vector<std::pair<Vector2d, Vector2d>> ends;  // each free interval's ends, unit vectors
   bool full = false;  // free all round
+  bool expanded = false;  // its tangents and arcs are in the graph
   std::vector<std::pair<double, int>> nodes;  // (angle, node)
 
   // The free interval holding the angle, -1 if none.
@@ -87,7 +87,53 @@ struct Circle {
       if (full || wrap(angle - free[k].first) <= free[k].second - free[k].first) return static_cast<int>(k);
     return -1;
   }
+  // Whether the unit vector n points into a free interval: as interval(), without an angle.
+  bool holds(const Vector2d& n) const {
+    if (full) return true;
+    for (std::size_t k = 0; k < free.size(); ++k) {
+      const auto& [from, to] = ends[k];
+      const bool in = free[k].second - free[k].first <= pi ? cross(from, n) >= 0.0 && cross(n, to) >= 0.0
+                                                            : !(cross(to, n) > 0.0 && cross(n, from) > 0.0);
+      if (in) return true;
+    }
+    return false;
+  }
 };
+
+// A uniform grid over the shapes' boxes, each cell listing the shapes whose boxes overlap it: a
+// segment meets only the shapes of the cells it passes.
+struct Buckets {
+  Eigen::Array2d origin = Eigen::Array2d::Zero();
+  double h = 1.0;
+  int nx = 0, ny = 0;
+  std::vector<int> first, items;  // cell k's shapes: items[first[k] .. first[k + 1])
+
+  int column(double x) const { return std::clamp(static_cast<int>(std::floor((x - origin(0)) / h)), 0, nx - 1); }
+  int row(double y) const { return std::clamp(static_cast<int>(std::floor((y - origin(1)) / h)), 0, ny - 1); }
+};
+
+Buckets buckets_of(const std::vector<Shape>& shapes) {
+  Buckets b;
+  if (shapes.empty()) return b;
+  Box extent = shapes[0].box;
+  for (const Shape& s : shapes) extent = {extent.lo.min(s.box.lo), extent.hi.max(s.box.hi)};
+  // About two cells per shape, at most 256 a side.
+  const Eigen::Array2d size = (extent.hi - extent.lo).max(1e-300);
+  b.h = std::max({std::sqrt(size.prod() / (2.0 * shapes.size())), size.maxCoeff() / 256.0, 1e-300});
+  b.origin = extent.lo;
+  b.nx = std::min(256, static_cast<int>(std::ceil(size(0) / b.h)) + 1);
+  b.ny = std::min(256, static_cast<int>(std::ceil(size(1) / b.h)) + 1);
+  std::vector<std::vector<int>> cells(static_cast<std::size_t>(b.nx) * b.ny);
+  for (std::size_t i = 0; i < shapes.size(); ++i)
+    for (int y = b.row(shapes[i].box.lo(1)); y <= b.row(shapes[i].box.hi(1)); ++y)
+      for (int x = b.column(shapes[i].box.lo(0)); x <= b.column(shapes[i].box.hi(0)); ++x) cells[y * b.nx + x].push_back(static_cast<int>(i));
+  b.first.assign(cells.size() + 1, 0);
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    b.first[k + 1] = b.first[k] + static_cast<int>(cells[k].size());
+    b.items.insert(b.items.end(), cells[k].begin(), cells[k].end());
+  }
+  return b;
+}
 
 struct Edge {
   int from, to;
@@ -103,22 +149,29 @@ class Search {
 
  private:
   bool point_free(const Vector2d& x, const std::vector<int>& shapes) const;
-  bool segment_free(const Vector2d& p, const Vector2d& q) const;
+  bool segment_free(const Vector2d& p, const Vector2d& q);
   void find_free_arcs(Circle& c) const;
   void add_tangents(int i, int j);
   int add_node(const Vector2d& x, int circle, double angle);
   void add_arcs(int circle);
-  void build_graph();
-  std::vector<std::pair<int, int>> search(double& length) const;
+  bool on_free_arc(int k, const Vector2d& n) const;
+  void add_edge(const Edge& e);
+  void expand(int k);
+  std::vector<std::pair<int, int>> search(double& length);
 
   Vector2d start_, goal_;
   double tau_ = 0.0;
   Box bounds_;  // at its test size: shrunk by the robot's radius, widened by 3 tau
   std::vector<Shape> shapes_;
-  std::vector<int> all_shapes_;
+  Buckets buckets_;
+  std::vector<int> tested_;  // the last segment_free call that tested each shape
+  int calls_ = 0;
   std::vector<Circle> circles_;
   std::vector<Vector2d> position_;  // of each node: 0 the start, 1 the goal, then tangent points
   std::vector<int> circle_of_;      // each node's circle, -1 for the start and the goal
+  std::vector<std::vector<int>> incident_;  // each node's edges
+  std::vector<double> cost_;        // the least cost found to each node
+  std::vector<int> via_;            // the edge it came by
   std::vector<Edge> edges_;
 };
 
@@ -135,8 +188,8 @@ Search::Search(const Problem& p) : start_(p.start.head<2>()), goal_(p.goal.head<
   const auto add = [&](const Vector2d& a, const Vector2d& b, double radius, ConstraintKind kind, int index) {
     if (radius - 3.0 * tau_ <= 0.0) return;  // too small to keep: leaving a shape out keeps a lower bound
     shapes_.push_back({a, b, radius - 3.0 * tau_, box_of(a, b, radius - 3.0 * tau_)});
-    circles_.push_back({a, radius - 2.0 * tau_, kind, index, {}, {}, false, {}});
-    if (b != a) circles_.push_back({b, radius - 2.0 * tau_, kind, index, {}, {}, false, {}});
+    circles_.push_back({a, radius - 2.0 * tau_, kind, index, {}, {}, {}, false, false, {}});
+    if (b != a) circles_.push_back({b, radius - 2.0 * tau_, kind, index, {}, {}, {}, false, false, {}});
   };
   for (std::size_t i = 0; i < p.obstacles.size(); ++i) {
     const Obstacle& o = p.obstacles[i];
@@ -147,8 +200,8 @@ Search::Search(const Problem& p) : start_(p.start.head<2>()), goal_(p.goal.head<
     const Wall& w = p.walls[i];
     add(Vector2d(w.x1, w.y1), Vector2d(w.x2, w.y2), w.clearance + r0, ConstraintKind::wall, static_cast<int>(i));
   }
-  all_shapes_.resize(shapes_.size());
-  for (std::size_t i = 0; i < shapes_.size(); ++i) all_shapes_[i] = static_cast<int>(i);
+  buckets_ = buckets_of(shapes_);
+  tested_.assign(shapes_.size(), -1);
 
   // Walls meet at corners: the end circles they share count once.
   std::vector<Circle> distinct;
@@ -174,11 +227,36 @@ bool Search::point_free(const Vector2d& x, const std::vector<int>& shapes) const
   return true;
 }
 
-bool Search::segment_free(const Vector2d& p, const Vector2d& q) const {
+// The shapes of the cells the segment passes, column by column from p's, each tested once.
+bool Search::segment_free(const Vector2d& p, const Vector2d& q) {
   if (!bounds_.contains(p) || !bounds_.contains(q)) return false;  // the bounds are convex
-  const Box box = box_of(p, q, 0.0);
-  for (const Shape& s : shapes_)
-    if (s.box.overlaps(box) && segment_segment_squared(p, q, s.a, s.b) < s.radius * s.radius) return false;
+  if (shapes_.empty()) return true;
+  ++calls_;
+  const Buckets& b = buckets_;
+  const double margin = 1e-6 * b.h;  // rounding in the segment's heights at the columns' sides
+  const double x_lo = std::min(p(0), q(0)), x_hi = std::max(p(0), q(0));
+  const int last = b.column(q(0)), step = last >= b.column(p(0)) ? 1 : -1;
+  for (int x = b.column(p(0));; x += step) {
+    // The segment's heights where it enters and leaves the column.
+    const double a = std::max(x_lo, b.origin(0) + x * b.h), c = std::min(x_hi, b.origin(0) + (x + 1) * b.h);
+    double y_lo = std::min(p(1), q(1)), y_hi = std::max(p(1), q(1));
+    if (p(0) != q(0)) {
+      const double ya = p(1) + (a - p(0)) / (q(0) - p(0)) * (q(1) - p(1)), yc = p(1) + (c - p(0)) / (q(0) - p(0)) * (q(1) - p(1));
+      y_lo = std::max(y_lo, std::min(ya, yc)), y_hi = std::min(y_hi, std::max(ya, yc));
+    }
+    const int low = b.row(y_lo - margin), high = b.row(y_hi + margin);
+    for (int m = 0; m <= high - low; ++m) {
+      const int y = q(1) >= p(1) ? low + m : high - m;
+      for (int k = b.first[y * b.nx + x]; k < b.first[y * b.nx + x + 1]; ++k) {
+        const int i = b.items[k];
+        if (tested_[i] == calls_) continue;
+        tested_[i] = calls_;
+        const Shape& s = shapes_[i];
+        if (segment_segment_squared(p, q, s.a, s.b) < s.radius * s.radius) return false;
+      }
+    }
+    if (x == last) break;
+  }
   return true;
 }
 
@@ -241,11 +319,27 @@ void Search::find_free_arcs(Circle& c) const {
     c.free.front() = {c.free.back().first, c.free.front().second + two_pi};
     c.free.pop_back();
   }
+  for (const auto& [lo, hi] : c.free)
+    c.ends.emplace_back(Vector2d(std::cos(lo), std::sin(lo)), Vector2d(std::cos(hi), std::sin(hi)));
+}
+
+// Whether the point of graph disc k in the direction n lies on a free arc (the start and the goal: yes).
+bool Search::on_free_arc(int k, const Vector2d& n) const {
+  return k < 0 || circles_[k].holds(n);
+}
+
+void Search::add_edge(const Edge& e) {
+  edges_.push_back(e);
+  incident_[e.from].push_back(static_cast<int>(edges_.size()) - 1);
+  incident_[e.to].push_back(static_cast<int>(edges_.size()) - 1);
 }
 
 int Search::add_node(const Vector2d& x, int circle, double angle) {
   position_.push_back(x);
   circle_of_.push_back(circle);
+  incident_.emplace_back();
+  cost_.push_back(infinity);
+  via_.push_back(-1);
   const int node = static_cast<int>(position_.size()) - 1;
   if (circle >= 0) circles_[circle].nodes.emplace_back(angle, node);
   return node;
@@ -270,12 +364,10 @@ void Search::add_tangents(int i, int j) {
     for (double turn : {1.0, -1.0}) {
       const Vector2d n(k * u(0) - turn * s * u(1), k * u(1) + turn * s * u(0));
       const Vector2d p = ci + ri * n, q = cj + sign * rj * n;
-      const double angle_i = wrap(std::atan2(n(1), n(0))), angle_j = wrap(std::atan2(sign * n(1), sign * n(0)));
-      if ((i >= 0 && circles_[i].interval(angle_i) < 0) || (j >= 0 && circles_[j].interval(angle_j) < 0)) continue;
-      if (!segment_free(p, q)) continue;
-      const int a = i >= 0 ? add_node(p, i, angle_i) : (i == -1 ? 0 : 1);
-      const int b = j >= 0 ? add_node(q, j, angle_j) : (j == -1 ? 0 : 1);
-      edges_.push_back({a, b, (q - p).norm(), -1, 0.0});
+      if (!on_free_arc(i, n) || !on_free_arc(j, sign * n) || !segment_free(p, q)) continue;
+      const int a = i >= 0 ? add_node(p, i, wrap(std::atan2(n(1), n(0)))) : (i == -1 ? 0 : 1);
+      const int b = j >= 0 ? add_node(q, j, wrap(std::atan2(sign * n(1), sign * n(0)))) : (j == -1 ? 0 : 1);
+      add_edge({a, b, (q - p).norm(), -1, 0.0});
       if (s == 0.0 || (ri == 0.0 && rj == 0.0)) return;  // the two coincide
     }
   };
@@ -297,66 +389,59 @@ void Search::add_arcs(int index) {
     const double lo = c.free[m].first;
     if (!c.full && wrap(angle_a - lo) > wrap(angle_b - lo)) continue;  // the way round leaves the interval
     const double sweep = k + 1 < count ? angle_b - angle_a : angle_b + two_pi - angle_a;
-    edges_.push_back({a, b, c.radius * sweep, index, sweep});
+    add_edge({a, b, c.radius * sweep, index, sweep});
   }
 }
 
-void Search::build_graph() {
-  position_ = {start_, goal_};
-  circle_of_ = {-1, -1};
-  const int circles = static_cast<int>(circles_.size());
-  add_tangents(-1, -2);
-  for (int i = 0; i < circles; ++i) {
-    if (circles_[i].free.empty()) continue;
-    add_tangents(-1, i);
-    add_tangents(i, -2);
-    for (int j = i + 1; j < circles; ++j)
-      if (!circles_[j].free.empty()) add_tangents(i, j);
+// Circle k's part of the graph (k = -1: the start's), built the first time the search reaches it:
+// its tangents to the goal and to every circle not built yet (those built have theirs to it
+// already), then the arcs between its tangent points, which are all there now.
+void Search::expand(int k) {
+  if (k >= 0) {
+    if (circles_[k].expanded) return;
+    circles_[k].expanded = true;
   }
-  for (int i = 0; i < circles; ++i) add_arcs(i);
+  add_tangents(k, -2);
+  for (int j = 0; j < static_cast<int>(circles_.size()); ++j)
+    if (j != k && !circles_[j].free.empty() && !circles_[j].expanded) add_tangents(k, j);
+  if (k >= 0) add_arcs(k);
 }
 
-// A* from the start to the goal, each edge both ways; the heuristic, the straight distance to the
-// goal, is consistent. The path's edges in order, each with the node it leaves; empty if none.
-std::vector<std::pair<int, int>> Search::search(double& length) const {
-  const int nodes = static_cast<int>(position_.size());
-  std::vector<int> first(nodes + 1, 0), incident(2 * edges_.size());
-  for (const Edge& e : edges_) ++first[e.from + 1], ++first[e.to + 1];
-  for (int k = 0; k < nodes; ++k) first[k + 1] += first[k];
-  std::vector<int> fill(first.begin(), first.end() - 1);
-  for (std::size_t e = 0; e < edges_.size(); ++e) {
-    incident[fill[edges_[e].from]++] = static_cast<int>(e);
-    incident[fill[edges_[e].to]++] = static_cast<int>(e);
-  }
-  std::vector<double> cost(nodes, infinity);
-  std::vector<int> via(nodes, -1);
+// A* from the start to the goal over the graph as it is built, each edge both ways; the heuristic,
+// the straight distance to the goal, is consistent, so a node's cost is final when it is taken.
+// The path's edges in order, each with the node it leaves; empty if none.
+std::vector<std::pair<int, int>> Search::search(double& length) {
+  add_node(start_, -1, 0.0);
+  add_node(goal_, -1, 0.0);
   using Entry = std::tuple<double, double, int>;  // estimate, cost, node
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
   const auto estimate = [&](int k) { return (position_[k] - goal_).norm(); };
-  cost[0] = 0.0;
+  cost_[0] = 0.0;
   open.emplace(estimate(0), 0.0, 0);
+  expand(-1);
   while (!open.empty()) {
     const auto [f, g, k] = open.top();
     open.pop();
     if (k == 1) break;
-    if (g > cost[k]) continue;  // a stale entry
-    for (int m = first[k]; m < first[k + 1]; ++m) {
-      const Edge& e = edges_[incident[m]];
+    if (g > cost_[k]) continue;  // a stale entry
+    if (circle_of_[k] >= 0) expand(circle_of_[k]);
+    for (int edge : incident_[k]) {
+      const Edge& e = edges_[edge];
       const int n = e.from == k ? e.to : e.from;
-      if (cost[k] + e.length < cost[n]) {
-        cost[n] = cost[k] + e.length;
-        via[n] = incident[m];
-        open.emplace(cost[n] + estimate(n), cost[n], n);
+      if (cost_[k] + e.length < cost_[n]) {
+        cost_[n] = cost_[k] + e.length;
+        via_[n] = edge;
+        open.emplace(cost_[n] + estimate(n), cost_[n], n);
       }
     }
   }
-  length = cost[1];
+  length = cost_[1];
   std::vector<std::pair<int, int>> steps;
   if (length == infinity) return steps;
   for (int k = 1; k != 0;) {
-    const Edge& e = edges_[via[k]];
+    const Edge& e = edges_[via_[k]];
     const int from = e.from == k ? e.to : e.from;
-    steps.emplace_back(via[k], from);
+    steps.emplace_back(via_[k], from);
     k = from;
   }
   std::reverse(steps.begin(), steps.end());
@@ -366,18 +451,17 @@ std::vector<std::pair<int, int>> Search::search(double& length) const {
 ShortestPath Search::run() {
   ShortestPath path;
   path.slack = 3.0 * tau_;
-  if (!point_free(start_, all_shapes_) || !point_free(goal_, all_shapes_)) return path;
+  if (!segment_free(start_, start_) || !segment_free(goal_, goal_)) return path;
   if (start_ == goal_) {
     path.found = true;
     path.length = 0.0;
     path.points = {start_, goal_};
     return path;
   }
-  build_graph();
-  path.graph_nodes = static_cast<int>(position_.size());
-  path.graph_edges = static_cast<int>(edges_.size());
   double length = infinity;
   const std::vector<std::pair<int, int>> steps = search(length);
+  path.graph_nodes = static_cast<int>(position_.size());
+  path.graph_edges = static_cast<int>(edges_.size());
   if (steps.empty()) return path;
   path.found = true;
   path.length = length;
