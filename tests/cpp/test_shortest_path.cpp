@@ -340,6 +340,18 @@ Problem transformed(const Problem& p, const Vector2d& shift, double angle) {
   return q;
 }
 
+// The problem scaled by s about the origin: every length, the robot's radius included.
+Problem scaled(const Problem& p, double s) {
+  Problem q = p;
+  q.start.head<2>() *= s;
+  q.goal.head<2>() *= s;
+  q.robot_radius *= s;
+  for (Obstacle& o : q.obstacles) o.x *= s, o.y *= s, o.radius *= s;
+  for (Wall& w : q.walls) w = {s * w.x1, s * w.y1, s * w.x2, s * w.y2, s * w.clearance};
+  if (p.bounds) q.bounds = s * *p.bounds;
+  return q;
+}
+
 // The one-circle closed form: from distance a on one side of a circle of radius R to distance a on
 // the other, two tangents of sqrt(a^2 - R^2) and the arc between their points, R (pi - 2 acos(R / a)).
 double around_one(double a, double R) { return 2.0 * std::sqrt(a * a - R * R) + R * (pi - 2.0 * std::acos(R / a)); }
@@ -432,11 +444,13 @@ void test_closed_forms() {
   floors::Random random(7);
   for (int k = 0; k < cases(40); ++k) {
     const double R = random.uniform(0.1, 2.0), r0 = random.below(2) == 0 ? 0.0 : random.uniform(0.0, 0.5);
-    const double a = (R + r0) * random.uniform(1.01, 6.0), angle = random.uniform(0.0, 2.0 * pi);
+    // Now and then start and goal on the grown circle itself: the path is half of it.
+    const double a = (R + r0) * (k % 5 == 0 ? 1.0 : random.uniform(1.01, 6.0)), angle = random.uniform(0.0, 2.0 * pi);
     const Vector2d c(random.uniform(-50.0, 50.0), random.uniform(-50.0, 50.0)), e(std::cos(angle), std::sin(angle));
     Problem p;
     p.robot_radius = r0;
-    p.obstacles = {{c(0), c(1), R}};
+    if (k % 2 == 0) p.obstacles = {{c(0), c(1), R}};
+    else p.walls = {{c(0), c(1), c(0), c(1), R}};  // a wall of zero length: the same circle
     p.start.head<2>() = c - a * e;
     p.goal.head<2>() = c + a * e;
     const ShortestPath path = detail::shortest_path(p);
@@ -444,7 +458,10 @@ void test_closed_forms() {
     // The radius the search shrank changes the length by at most pi per unit of shrinking
     // (d/dR of the closed form is pi - 2 acos(R / a)).
     CHECK_NEAR(path.length, around_one(a, R + r0), pi * path.slack + 1e-12 * a);
-    CHECK(path.arcs.size() == 1 && std::abs(std::abs(path.arcs[0].sweep) - (pi - 2.0 * std::acos((R + r0) / a))) <= 1e-6);
+    // From a start on the circle, the tangents to the shrunk circle (2/3 of the slack smaller) touch
+    // it sqrt(4/3 slack / R) away: the arc is short by twice that.
+    const double turn = k % 5 == 0 ? 3.0 * std::sqrt(path.slack / (R + r0)) : 1e-6;
+    CHECK(path.arcs.size() == 1 && std::abs(std::abs(path.arcs[0].sweep) - (pi - 2.0 * std::acos((R + r0) / a))) <= turn);
   }
 
   // A room 10 m x 6 m, a wall of circles of radius 0.4 spaced 0.6 m at x = 5 up from the floor.
@@ -527,13 +544,15 @@ void test_invariance() {
     const double angle = quarter ? (pi / 2) * random.below(4) : random.uniform(0.0, 2.0 * pi);
     const Vector2d shift(random.uniform(-100.0, 100.0), random.uniform(-100.0, 100.0));
     const Problem q = transformed(p, shift, angle);
+    const double s = std::pow(10.0, random.uniform(-3.0, 3.0));
+    const ShortestPath large = detail::shortest_path(scaled(p, s));
     Problem shuffled = p;
     std::reverse(shuffled.obstacles.begin(), shuffled.obstacles.end());
     std::reverse(shuffled.walls.begin(), shuffled.walls.end());
     const ShortestPath moved = detail::shortest_path(q), reordered = detail::shortest_path(shuffled);
     const std::string name = "invariance " + std::to_string(seed);
-    CHECK_MESSAGE(moved.found == path.found && reordered.found == path.found, name + ": found alike");
-    if (!path.found || !moved.found || !reordered.found) continue;
+    CHECK_MESSAGE(moved.found == path.found && reordered.found == path.found && large.found == path.found, name + ": found alike");
+    if (!path.found || !moved.found || !reordered.found || !large.found) continue;
     const double wraps = static_cast<double>(std::max(path.arcs.size(), moved.arcs.size()) + 1);
     // Rounding of the turned coordinates, 1e-15 of the larger field, counts as much as the slack.
     const double tolerance = 2.0 * pi * wraps * (path.slack + moved.slack) + 1e-12 * path.length;
@@ -541,6 +560,9 @@ void test_invariance() {
       std::printf("  %s: %.15g moved %.15g\n", name.c_str(), path.length, moved.length);
     CHECK_MESSAGE(std::abs(moved.length - path.length) <= tolerance, name + ": moved and turned");
     CHECK_MESSAGE(std::abs(reordered.length - path.length) <= 1e-12 * (path.length + scene_size(p)), name + ": reordered");
+    const double wraps_scaled = static_cast<double>(std::max(path.arcs.size(), large.arcs.size()) + 1);
+    CHECK_MESSAGE(std::abs(large.length - s * path.length) <= 2.0 * pi * wraps_scaled * (s * path.slack + large.slack) + 1e-12 * s * path.length,
+                  name + ": scaled");
     check_path(q, moved, name + " moved");
   }
 }
