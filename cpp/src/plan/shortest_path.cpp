@@ -83,8 +83,9 @@ struct Circle {
 
   // The free interval holding the angle, -1 if none.
   int interval(double angle) const {
+    if (full) return 0;
     for (std::size_t k = 0; k < free.size(); ++k)
-      if (full || wrap(angle - free[k].first) <= free[k].second - free[k].first) return static_cast<int>(k);
+      if (wrap(angle - free[k].first) <= free[k].second - free[k].first) return static_cast<int>(k);
     return -1;
   }
   // Whether the unit vector n points into a free interval: as interval(), without an angle.
@@ -361,14 +362,15 @@ void Search::add_tangents(int i, int j) {
   const auto along = [&](double k, double sign) {
     if (!(std::abs(k) <= 1.0)) return;
     const double s = std::sqrt(std::max(0.0, 1.0 - k * k));
-    for (double turn : {1.0, -1.0}) {
+    const int count = s == 0.0 || (ri == 0.0 && rj == 0.0) ? 1 : 2;  // one where the two coincide
+    for (int m = 0; m < count; ++m) {
+      const double turn = m == 0 ? 1.0 : -1.0;
       const Vector2d n(k * u(0) - turn * s * u(1), k * u(1) + turn * s * u(0));
       const Vector2d p = ci + ri * n, q = cj + sign * rj * n;
       if (!on_free_arc(i, n) || !on_free_arc(j, sign * n) || !segment_free(p, q)) continue;
       const int a = i >= 0 ? add_node(p, i, wrap(std::atan2(n(1), n(0)))) : (i == -1 ? 0 : 1);
       const int b = j >= 0 ? add_node(q, j, wrap(std::atan2(sign * n(1), sign * n(0)))) : (j == -1 ? 0 : 1);
       add_edge({a, b, (q - p).norm(), -1, 0.0});
-      if (s == 0.0 || (ri == 0.0 && rj == 0.0)) return;  // the two coincide
     }
   };
   along((ri - rj) / d, 1.0);

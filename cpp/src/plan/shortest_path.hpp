@@ -35,10 +35,12 @@ struct ShortestPath {
   /// points[2k] to points[2k + 1], arc k from points[2k + 1] to points[2k + 2].
   std::vector<Eigen::Vector2d> points;
   std::vector<PathArc> arcs;
-  /// How far [m] the path may enter a shape or leave the bounds: the search ran on every shape
-  /// shrunk by this much, so that rounding can only make the path shorter (1e-9 of the scene's size, times 3).
+  /// How far [m] the path may enter a shape or leave the bounds: 3e-9 of the field's largest
+  /// coordinate. The search's collision tests take every shape shrunk by this much (the bounds
+  /// widened), its circles by 2/3 of it, so that rounding can only make the path shorter.
   double slack = 0.0;
-  /// The size of the graph searched: nodes (start, goal, tangent points) and edges (segments, arcs).
+  /// The size of the graph built, as far as the search reached: nodes (start, goal, tangent
+  /// points) and edges (segments, arcs).
   int graph_nodes = 0, graph_edges = 0;
 
   /// The path as points with the arcs flattened to chords that stray at most max_chord_error [m]
@@ -49,10 +51,10 @@ struct ShortestPath {
 /// The exact shortest path among the problem's static shapes, each grown by the robot's radius:
 /// circles of the obstacles that do not move (a growing one at its radius at t = 0), walls as
 /// capsules of radius clearance + robot_radius, the bounds shrunk by robot_radius. Obstacles that
-/// move are left out, so the length stays a lower bound on any feasible trajectory's path. The
-/// search runs over the tangent (visibility) graph: the start, the goal and the tangent points of
-/// the circles (obstacles and walls' ends), joined by collision-free tangent segments and free arcs,
-/// by A*. The problem must be valid (validate).
+/// move are left out, so the length stays a lower bound on any feasible trajectory's path. A*
+/// runs over the tangent (visibility) graph, built as it reaches each circle: the start, the goal
+/// and the tangent points of the circles (obstacles and walls' ends), joined by collision-free
+/// tangent segments and by arcs where they stay free. The problem must be valid (validate).
 ShortestPath shortest_path(const Problem& problem);
 
 /// A proof that no trajectory reaches the goal in tf, from the shortest path: no path at all
