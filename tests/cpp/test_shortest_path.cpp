@@ -577,7 +577,8 @@ void test_proofs() {
   p.vmax = 1.0;
   const double around = around_one(2.0, 1.0);  // 4.5113 m, the straight distance 4 m
   p.tf = 0.5 * (4.0 + around);
-  CHECK(detail::infeasibility_proofs(p).empty());  // the straight distance proves nothing
+  // The straight distance and the limits prove nothing (the proofs may hold this one, none other).
+  for (const Hint& h : detail::infeasibility_proofs(p)) CHECK(h.code == HintCode::shortest_path_exceeds_vmax_tf);
   const std::optional<Hint> proof = detail::shortest_path_proof(p);
   CHECK(proof && proof->code == HintCode::shortest_path_exceeds_vmax_tf && is_proof(proof->code));
   if (proof) {
