@@ -44,7 +44,7 @@ for file in libomnitraj_trajectory.a cmake/omnitraj/omnitrajConfigVersion.cmake;
   [ -f "$libdir/$file" ] || fail "not installed: $libdir/$file"
 done
 if [ "$layers" = light ]; then
-  [ ! -e "$prefix/include/omnitraj/solver" ] && [ ! -e "$libdir/libomnitraj.a" ] ||
+  [ ! -e "$prefix/include/omnitraj/ipopt.hpp" ] && [ ! -e "$libdir/libomnitraj.a" ] ||
     fail "a light-layer install holds the solver layer"
   step "the light layer alone: COMPONENTS trajectory builds, the solver is refused by name"
   rm -rf "$work/consumer-light" "$work/consumer-full"
