@@ -627,6 +627,7 @@ void test_infeasibility_proofs() {
   // Not the other way round: a problem just inside the limits is not called infeasible.
   Problem close = base;
   close.amax = no_limit;
+  close.obstacles.clear();  // with them the way round is longer than vmax tf, which is proven
   close.tf = std::sqrt(2.0) / base.vmax * 1.001;  // the distance at 99.9% of vmax tf: not proven
   CHECK(solve(close).status != Status::infeasible);
 }

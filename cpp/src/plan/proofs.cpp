@@ -1,5 +1,7 @@
 #include "proofs.hpp"
 
+#include "shortest_path.hpp"
+
 #include "trajectory/format.hpp"
 
 #include <omnitraj/trajectory/certificate.hpp>
@@ -101,6 +103,11 @@ std::vector<Hint> infeasibility_proofs(const Problem& p) {
                       "the straight distance " + format(distance) + " m exceeds vmax * tf = " + format(vmax * tf) +
                           " m; tf must be at least " + format(distance / vmax) + " s",
                       distance / vmax});
+    return proofs;
+  }
+  // The shortest way round the static shapes is no shorter than any collision-free path.
+  if (const std::optional<Hint> proof = shortest_path_proof(p)) {
+    proofs.push_back(*proof);
     return proofs;
   }
   // From rest to rest the motion along the chord is a double integrator with |a| <= amax: it

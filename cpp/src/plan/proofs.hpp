@@ -11,9 +11,11 @@ namespace omnitraj::detail {
 /// Hint whose code is a proof (is_proof): a boundary speed above vmax or a given boundary
 /// acceleration above amax; the start or goal inside an obstacle or a wall's clearance (at t = 0
 /// and tf, with the robot's radius) or outside the bounds;
-/// the distance beyond vmax tf; a rest-to-rest move beyond what amax allows in tf; and, along each
+/// the distance beyond vmax tf; the shortest way round the static shapes beyond vmax tf, or none
+/// at all (shortest_path.hpp); a rest-to-rest move beyond what amax allows in tf; and, along each
 /// of a set of directions, the start state that cannot reach the goal's in tf with |v| <= vmax and
-/// |a| <= amax. Empty where none holds. Costs microseconds: it runs before any solve.
+/// |a| <= amax. Empty where none holds. Runs before any solve: microseconds among a few shapes, a
+/// few milliseconds among hundreds.
 std::vector<Hint> infeasibility_proofs(const Problem& problem);
 
 /// The largest displacement [m] of a motion along a line in time T [s] from velocity u0 to u1
