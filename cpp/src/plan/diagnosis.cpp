@@ -16,7 +16,8 @@ namespace {
 // A probe solve: local, quiet, without hints of its own.
 bool solves(const Problem& problem, const Options& options, Deadline deadline) {
   ReducedNlp nlp(problem, options.minima_per_constraint);
-  return solve_local(options, nlp, starting_points(nlp), deadline).result.success();
+  StartingPoints starts(nlp);
+  return solve_local(options, nlp, starts, deadline).result.success();
 }
 
 }  // namespace

@@ -64,7 +64,7 @@ namespace {
 // The global search in clutter, where the side assignments are too many to enumerate: the local
 // solve from `starts` (which begin with the first ways of roadmap_ways), then local solves from the
 // further ways in parallel, each given as long as that first solve took; the cheapest certified kept.
-LocalSolve roadmap_search(ReducedNlp& nlp, const Options& options, const std::vector<Eigen::VectorXd>& starts,
+LocalSolve roadmap_search(ReducedNlp& nlp, const Options& options, StartingPoints& starts,
                           Deadline deadline) {
   const Problem& problem = nlp.problem();
   const auto begin = std::chrono::steady_clock::now();
@@ -92,7 +92,7 @@ LocalSolve roadmap_search(ReducedNlp& nlp, const Options& options, const std::ve
 
 }  // namespace
 
-LocalSolve global_search(ReducedNlp& nlp, const Options& options, const std::vector<Eigen::VectorXd>& starts,
+LocalSolve global_search(ReducedNlp& nlp, const Options& options, StartingPoints& starts,
                          Deadline deadline) {
   const Problem& problem = nlp.problem();
   if (is_clutter(problem) && !starts.empty())

@@ -19,7 +19,7 @@ namespace omnitraj::detail {
 /// the local solve from `starts` and local solves from further ways through the field found on a
 /// grid (roadmap.hpp, clutter_ways in all), each given as long as the first took, so that the
 /// search costs about two local solves however many obstacles there are.
-LocalSolve global_search(ReducedNlp& nlp, const Options& options, const std::vector<Eigen::VectorXd>& starts,
+LocalSolve global_search(ReducedNlp& nlp, const Options& options, StartingPoints& starts,
                          Deadline deadline);
 
 inline constexpr int max_global_solves = 512;

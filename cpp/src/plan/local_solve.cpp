@@ -60,13 +60,17 @@ Deadline deadline_after(double max_time, Deadline start) {
   return start + std::chrono::duration_cast<Deadline::duration>(std::chrono::duration<double>(max_time));
 }
 
-LocalSolve solve_local(const Options& options, ReducedNlp& nlp, const std::vector<Eigen::VectorXd>& starts,
-                       Deadline deadline) {
+LocalSolve solve_local(const Options& options, ReducedNlp& nlp, std::vector<Eigen::VectorXd> starts, Deadline deadline) {
+  StartingPoints list(std::move(starts));
+  return solve_local(options, nlp, list, deadline);
+}
+
+LocalSolve solve_local(const Options& options, ReducedNlp& nlp, StartingPoints& starts, Deadline deadline) {
   const Problem& problem = nlp.problem();
   const bool exchanging = static_cast<int>(problem.obstacles.size()) >= exchange_from;
   // In clutter a good start converges in some ten iterations and a poor one wanders for hundreds:
   // every start gets a short run first, and the best of them the rest of the iterations.
-  const bool racing = starts.size() > 1 && is_clutter(problem);
+  const bool racing = is_clutter(problem) && starts.size() > 1;
   Options first = options;
   if (racing) first.max_iterations = std::min(options.max_iterations, race_iterations);
   const auto attempt = [&](const Options& o, const Eigen::VectorXd& z0) {
@@ -74,7 +78,8 @@ LocalSolve solve_local(const Options& options, ReducedNlp& nlp, const std::vecto
   };
   LocalSolve best;
   int iterations = 0;
-  for (std::size_t i = 0; i < starts.size(); ++i) {
+  // The rest of the starts are made only where the first does not solve.
+  for (std::size_t i = 0; !starts.empty() && (i == 0 || i < starts.size()); ++i) {
     if (i > 0 && std::chrono::steady_clock::now() >= deadline) break;
     LocalSolve tried = attempt(first, starts[i]);
     iterations += tried.result.iterations;

@@ -23,10 +23,12 @@ MinimumTime shortest_tf(const Problem& problem, const Options& options, double t
     Problem q = problem;
     q.tf = tf;
     ReducedNlp nlp(std::move(q), quiet.minima_per_constraint);
-    std::vector<Eigen::VectorXd> starts = starting_points(nlp);
-    if (best.z.size() > 0) starts.insert(starts.begin(), best.z);
+    StartingPoints defaults(nlp);
     ++out.solves;
-    return solve_local(quiet, nlp, starts, deadline);
+    if (best.z.size() == 0) return solve_local(quiet, nlp, defaults, deadline);
+    std::vector<Eigen::VectorXd> starts{best.z};
+    for (std::size_t i = 0; i < defaults.size(); ++i) starts.push_back(defaults[i]);
+    return solve_local(quiet, nlp, std::move(starts), deadline);
   };
   const auto finish = [&](Result result, double tf) {
     out.tf = tf;

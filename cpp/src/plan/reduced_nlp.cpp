@@ -20,6 +20,11 @@ namespace {
 // value is -1 and its derivative that of the floor.
 constexpr double distance_floor = 1e-8;
 
+// far_from_path's pieces of [0, 1]: with n their cost is a few evaluations of p, far below one
+// root finding, and the bound on the path's motion over a piece is tight enough to clear
+// obstacles a few radii away.
+constexpr int far_pieces = 16;
+
 // How near an end (in tau) a critical point counts as the end itself: the eigenvalues' tolerance
 // for the interval (extrema.cpp).
 constexpr double end_tolerance = 1e-9;
@@ -283,7 +288,8 @@ bool ReducedNlp::evaluate(const Eigen::Ref<const Eigen::VectorXd>& z, bool skip_
     candidates_.clear();
     double at_ends = std::numeric_limits<double>::infinity();
     Candidate lowest{at_ends, 0.0, -1, 0.0};
-    for (std::size_t q = 0; q < spec.parts.size(); ++q) {
+    const bool far = skip_slack && far_from_path(spec);
+    for (std::size_t q = 0; q < spec.parts.size() && !far; ++q) {
       const ConstraintPart& part = spec.parts[q];
       const PartCache& cache = parts_[j][q];
       auto px = x_part_.head(length), py = y_part_.head(length);
@@ -426,6 +432,32 @@ void ReducedNlp::fill_crossing(int s, double tau, int part_index) {
   slot.active = true;
   slot.crossing = true;
   values_(s) = -(std::min(w, length - w) + clearance) / clearance;
+}
+
+bool ReducedNlp::far_from_path(const ConstraintSpec& spec) const {
+  if (spec.kind != ConstraintKind::obstacle && spec.kind != ConstraintKind::wall) return false;
+  if (spec.kind == ConstraintKind::obstacle)
+    for (const ConstraintPart& part : spec.parts)
+      if ((part.centre_x.tail(part.centre_x.size() - 1).array() != 0.0).any() ||
+          (part.centre_y.tail(part.centre_y.size() - 1).array() != 0.0).any())
+        return false;  // a moving centre
+  // |p'| <= (sum_k |x'_k|, sum_k |y'_k|) over [0, 1]: on a piece of length h the path stays within
+  // that times h / 2 of its middle.
+  const double speed = std::hypot(x_[1].cwiseAbs().sum(), y_[1].cwiseAbs().sum());
+  const double reach = 0.5 * speed / far_pieces, needed = std::sqrt((1.0 + slack_bound) * spec.scale);
+  const ConstraintPart& part = spec.parts.front();
+  const Eigen::Vector2d centre(part.centre_x(0), part.centre_y(0));
+  for (int i = 0; i < far_pieces; ++i) {
+    const Eigen::Vector2d p = position((i + 0.5) / far_pieces);
+    Eigen::Vector2d nearest = centre;
+    if (spec.kind == ConstraintKind::wall) {
+      const Eigen::Vector2d& d = part.segment_direction;
+      const double s = d.squaredNorm() > 0.0 ? std::clamp((p - part.segment_start).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+      nearest = part.segment_start + s * d;
+    }
+    if ((p - nearest).norm() - reach < needed) return false;
+  }
+  return true;
 }
 
 Extremum ReducedNlp::lowest(int constraint) const {

@@ -84,8 +84,10 @@ class ReducedNlp {
 
   /// Computes every slot's value, gradient and curvature at z; false where a constraint
   /// polynomial's extrema cannot be computed (z too large for double precision). skip_slack: a
-  /// constraint whose polynomial's Chebyshev bound c_0 - sum_k |c_k| proves it met with room
-  /// (slack_bound of its scale) gets no root finding; its interior slots are padding. Exact: the
+  /// constraint proven met with room (slack_bound of its scale) gets no root finding and its
+  /// interior slots are padding: by its polynomial's Chebyshev bound c_0 - sum_k |c_k|, or, for a
+  /// static circle or a wall, by the path's distance to it at the middles of pieces of [0, 1] less
+  /// how far the path can move over half a piece (far_from_path). Exact: the
   /// bound is a true lower bound, so its violation is 0; but its slots carry no model, which suits
   /// an engine that judges steps by violation alone (the SQP), not one whose barrier follows the
   /// slots' values (Ipopt).
@@ -134,6 +136,9 @@ class ReducedNlp {
     bool operator<(const Candidate& other) const { return value < other.value; }
   };
   void fill_slot(int s, double tau, int part, double curvature);
+  // Whether a static circle or a wall stays at least sqrt(1 + slack_bound) times its radius from
+  // the path evaluated last, by a bound (exact) rather than its extrema.
+  bool far_from_path(const ConstraintSpec& spec) const;
   // A slot where the path crosses a wall's line between its ends. There the distance is 0 whatever
   // small change z makes, which gives Ipopt no direction; the slot measures instead how far the
   // crossing point must move along the wall to pass its nearer end, -(min(w, L - w) + c) / c, w

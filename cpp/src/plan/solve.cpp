@@ -101,15 +101,16 @@ detail::LocalSolve auto_degree(const Problem& problem, const Options& options, d
     if (std::chrono::steady_clock::now() >= deadline) return s;
     degree = std::min(degree + step, options.max_auto_degree);
     detail::ReducedNlp nlp(at_degree(problem, degree), options.minima_per_constraint);
-    const std::vector<Eigen::VectorXd> starts = {nlp.from_trajectory(s.result.trajectory), detail::starting_points(nlp).front()};
-    detail::LocalSolve attempt = detail::solve_local(climb, nlp, starts, deadline);
+    detail::LocalSolve attempt = detail::solve_local(
+        climb, nlp, {nlp.from_trajectory(s.result.trajectory), detail::StartingPoints(nlp).front()}, deadline);
     attempt.result.iterations += s.result.iterations;
     s = std::move(attempt);
   }
   if (!s.result.success()) return s;
   s = continue_degree(problem, options, std::move(s), deadline);
   detail::ReducedNlp nlp(at_degree(problem, s.result.trajectory.degree()), options.minima_per_constraint);
-  detail::LocalSolve cold = detail::solve_local(options, nlp, detail::starting_points(nlp), deadline);
+  detail::StartingPoints starts(nlp);
+  detail::LocalSolve cold = detail::solve_local(options, nlp, starts, deadline);
   cold.result.iterations += s.result.iterations;
   if (cold.result.success() && cold.result.cost < s.result.cost) return cold;
   s.result.iterations = cold.result.iterations;
@@ -120,7 +121,7 @@ detail::LocalSolve auto_degree(const Problem& problem, const Options& options, d
 // violating default starting point, its certificate, the proofs and the violations.
 detail::LocalSolve proven_infeasible(detail::ReducedNlp& nlp, std::vector<Hint> proofs, const Trajectory* guess) {
   detail::LocalSolve s;
-  s.z = guess ? nlp.from_trajectory(*guess) : detail::starting_points(nlp).front();
+  s.z = guess ? nlp.from_trajectory(*guess) : detail::StartingPoints(nlp).front();
   Result& r = s.result;
   r.status = Status::infeasible;
   r.trajectory = nlp.trajectory(s.z);
@@ -155,8 +156,7 @@ LocalSolve solve_validated(const Problem& problem, const Options& options, const
   } else {
     // A user's guess is honoured alone; without one, further starting points are tried only while
     // none has solved, so the first success (usually the first try) returns at once.
-    const std::vector<Eigen::VectorXd> starts =
-        guess ? std::vector<Eigen::VectorXd>{nlp.from_trajectory(*guess)} : starting_points(nlp);
+    StartingPoints starts = guess ? StartingPoints({nlp.from_trajectory(*guess)}) : StartingPoints(nlp);
     s = options.search == Search::global ? global_search(nlp, options, starts, deadline)
                                          : solve_local(options, nlp, starts, deadline);
     if (options.auto_degree) s = auto_degree(problem, options, std::move(s), deadline);

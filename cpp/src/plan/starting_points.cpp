@@ -9,8 +9,15 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace omnitraj::detail {
+namespace {
+
+// A pushing round is worth another where it left at most this part of the violation.
+constexpr double push_progress = 0.9;
+
+}  // namespace
 
 Closest approach(const Problem& problem, ConstraintKind kind, int index, double tau, const Eigen::Vector2d& p) {
   const double t = tau * problem.tf;
@@ -92,20 +99,17 @@ Problem with_items(const Problem& problem, const std::vector<Closest>& items) {
   return sub;
 }
 
-std::vector<Eigen::VectorXd> starting_points(ReducedNlp& nlp) {
-  const Problem& problem = nlp.problem();
-  const Eigen::VectorXd straight = nlp.unconstrained_optimum();
-  std::vector<Eigen::VectorXd> points;
-  std::vector<std::pair<double, int>> order;  // violation, index into points
-  const Crossings crossed = crossings(nlp, straight);
+StartingPoints::StartingPoints(std::vector<Eigen::VectorXd> points) : points_(std::move(points)) {}
 
+StartingPoints::StartingPoints(ReducedNlp& nlp) : nlp_(&nlp), straight_(nlp.unconstrained_optimum()), crossed_(crossings(nlp, straight_)) {
   // First: the unconstrained path pushed out of every obstacle it enters, each on the side it
   // already leans to. Anchors on the line from the centre through the closest point accumulate
-  // over a few rounds, as pushing one obstacle's crossing may create another's.
+  // over rounds, as pushing one obstacle's crossing may create another's, while a round removes a
+  // fair part of the violation (a low degree cannot follow many anchors: more rounds only cost).
   std::vector<Anchor> anchors;
-  Eigen::VectorXd pushed = straight;
-  Crossings current = crossed;
-  for (int round = 0; round < 4 && !current.items.empty(); ++round) {
+  Eigen::VectorXd pushed;
+  double pushed_violation = std::numeric_limits<double>::infinity();
+  for (Crossings current = crossed_; !current.items.empty() && anchors.size() < 4 * crossed_.items.size();) {
     for (std::size_t i = 0; i < current.items.size(); ++i) {
       const Closest& c = current.items[i];
       const Eigen::Vector2d& v = current.motion[i];
@@ -120,22 +124,46 @@ std::vector<Eigen::VectorXd> starting_points(ReducedNlp& nlp) {
       if (direction.norm() < 1e-9 * c.radius) direction = left;
       anchors.emplace_back(c.tau, c.centre + anchor_clearance * c.radius * direction.normalized());
     }
-    pushed = nlp.through_points(anchors);
-    current = crossings(nlp, pushed);
+    Eigen::VectorXd next = nlp.through_points(anchors);
+    current = crossings(nlp, next);
+    const bool fair = current.violation <= push_progress * pushed_violation;
+    if (current.violation < pushed_violation) {
+      pushed = std::move(next);
+      pushed_violation = current.violation;
+    }
+    if (!fair) break;
   }
-  if (!anchors.empty()) {
-    points.push_back(pushed);
-    order.emplace_back(current.violation, 0);
-  }
-  points.push_back(straight);
-  order.emplace_back(crossed.violation, static_cast<int>(points.size() - 1));
+  pushed_ = pushed.size() > 0;
+  points_.push_back(pushed_ ? pushed : straight_);
+  first_violation_ = pushed_ ? pushed_violation : crossed_.violation;
+  if (first_violation_ > 0.0) complete();
+}
+
+const Eigen::VectorXd& StartingPoints::operator[](std::size_t i) {
+  if (i > 0) complete();
+  return points_[i];
+}
+
+std::size_t StartingPoints::size() {
+  complete();
+  return points_.size();
+}
+
+void StartingPoints::complete() {
+  if (!nlp_) return;
+  ReducedNlp& nlp = *nlp_;
+  nlp_ = nullptr;
+  const Problem& problem = nlp.problem();
+  std::vector<std::pair<double, Eigen::VectorXd>> candidates;  // violation, point
+  candidates.emplace_back(first_violation_, points_.front());
+  if (pushed_) candidates.emplace_back(crossed_.violation, straight_);
 
   // Then the unconstrained path bent to either side of the motion as a whole.
   const Eigen::Vector2d chord = problem.goal.head<2>() - problem.start.head<2>();
   const Eigen::Vector2d along = chord.norm() > 0.0 ? Eigen::Vector2d(chord.normalized()) : Eigen::Vector2d::UnitX();
   const Eigen::Vector2d normal(-along(1), along(0));
   double height[2] = {0.0, 0.0};  // bump needed on the side of +normal and of -normal
-  for (const Closest& c : crossed.items) {
+  for (const Closest& c : crossed_.items) {
     // How far the item reaches to either side (a wall's ends, an obstacle's centre), from the path.
     const double reach_plus = std::max((c.ends[0] - c.point).dot(normal), (c.ends[1] - c.point).dot(normal));
     const double reach_minus = std::min((c.ends[0] - c.point).dot(normal), (c.ends[1] - c.point).dot(normal));
@@ -147,23 +175,24 @@ std::vector<Eigen::VectorXd> starting_points(ReducedNlp& nlp) {
   }
   for (int side = 0; side < 2; ++side)
     if (height[side] > 0.0) {
-      points.push_back(nlp.bend(straight, (side == 0 ? 1.0 : -1.0) * height[side] * normal));
-      order.emplace_back(crossings(nlp, points.back()).violation, static_cast<int>(points.size() - 1));
+      Eigen::VectorXd bent = nlp.bend(straight_, (side == 0 ? 1.0 : -1.0) * height[side] * normal);
+      const double violation = crossings(nlp, bent).violation;
+      candidates.emplace_back(violation, std::move(bent));
     }
   // In clutter, where pushing and bending a straight path seldom finds the passages (none of
   // those starts is feasible): the ways a grid search finds through the field.
-  const bool feasible_start = std::any_of(order.begin(), order.end(), [](const auto& o) { return o.first == 0.0; });
+  const bool feasible_start = std::any_of(candidates.begin(), candidates.end(), [](const auto& c) { return c.first == 0.0; });
   if (is_clutter(problem) && !feasible_start)
     for (const std::vector<Eigen::Vector2d>& way : roadmap_ways(problem, 3)) {
-      points.push_back(along_way(nlp, way));
-      order.emplace_back(crossings(nlp, points.back()).violation, static_cast<int>(points.size() - 1));
+      Eigen::VectorXd start = along_way(nlp, way);
+      const double violation = crossings(nlp, start).violation;
+      candidates.emplace_back(violation, std::move(start));
     }
   // Least violation first: an engine converges in a few iterations from a nearly feasible point,
   // but from deep inside an obstacle its linearized constraints conflict and it needs many.
-  std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::vector<Eigen::VectorXd> sorted;
-  for (const auto& [violation, i] : order) sorted.push_back(points[i]);
-  return sorted;
+  std::stable_sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  points_.clear();
+  for (auto& [violation, point] : candidates) points_.push_back(std::move(point));
 }
 
 }  // namespace omnitraj::detail

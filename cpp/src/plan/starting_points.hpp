@@ -62,11 +62,36 @@ Problem with_items(const Problem& problem, const std::vector<Closest>& items);
 inline constexpr int clutter = 32;
 inline bool is_clutter(const Problem& p) { return static_cast<int>(p.obstacles.size() + p.walls.size()) >= clutter; }
 
-/// Starting points for a solve without a user's guess, least violating first: the unconstrained
-/// optimum, that path pushed out of the obstacles it crosses (if any), that path bent to each side
-/// of the motion (ReducedNlp::bend), just far enough to clear every obstacle it crosses on that
-/// side, and in clutter, where none of those is feasible, three ways through the field found on a
-/// grid (roadmap.hpp).
-std::vector<Eigen::VectorXd> starting_points(ReducedNlp& nlp);
+/// Starting points in the order a local solve tries them, least violating first. The default ones
+/// (for a solve without a user's guess): the unconstrained optimum, that path pushed out of the
+/// obstacles it crosses (if any), that path bent to each side of the motion (ReducedNlp::bend),
+/// just far enough to clear every obstacle it crosses on that side, and in clutter, where none of
+/// those is feasible, three ways through the field found on a grid (roadmap.hpp). They are made as
+/// they are needed: the first one tried (the pushed path, or the unconstrained one where nothing is
+/// crossed) comes first without the others wherever it is feasible, since a feasible start is the
+/// least violating; the others are made and sorted when a second one is asked for.
+class StartingPoints {
+ public:
+  /// A given list, tried in its order.
+  StartingPoints(std::vector<Eigen::VectorXd> points);
+  /// The default starting points of the NLP, which must outlive this (evaluated in place).
+  explicit StartingPoints(ReducedNlp& nlp);
+
+  bool empty() const { return points_.empty(); }
+  const Eigen::VectorXd& front() { return points_.front(); }
+  const Eigen::VectorXd& operator[](std::size_t i);
+  /// How many there are, all of them made.
+  std::size_t size();
+
+ private:
+  void complete();
+
+  ReducedNlp* nlp_ = nullptr;  // null: complete
+  std::vector<Eigen::VectorXd> points_;
+  Eigen::VectorXd straight_;
+  Crossings crossed_;
+  double first_violation_ = 0.0;
+  bool pushed_ = false;
+};
 
 }  // namespace omnitraj::detail
