@@ -66,6 +66,7 @@ find_package(Threads)
 add_library(omnitraj_plan STATIC
   cpp/src/plan/dense_qp.cpp
   cpp/src/plan/diagnosis.cpp
+  cpp/src/plan/distance_bound.cpp
   cpp/src/plan/global_search.cpp
   cpp/src/plan/hint.cpp
   cpp/src/plan/local_engine.cpp

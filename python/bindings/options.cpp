@@ -33,11 +33,12 @@ inline constexpr std::array options_fields{
 
 void bind_options(nb::module_& m) {
   nb::enum_<Engine> engine(m, "Engine", "The local NLP engine; also given by name, 'auto', 'sqp' or 'ipopt'.");
-  engine.value("auto", Engine::automatic, "The SQP first within dense_size_limit, Ipopt where it does not solve and beyond.")
+  engine.value("auto", Engine::automatic, "The SQP within sqp_size_limit, Ipopt where it fails numerically and beyond.")
       .value("sqp", Engine::sqp, "omnitraj's own dense SQP: exact Hessians, no allocation per iteration.")
       .value("ipopt", Engine::ipopt, "Ipopt with exact derivatives.");
   named(engine);
   m.attr("automatic_sqp_iterations") = automatic_sqp_iterations;
+  m.attr("sqp_size_limit") = sqp_size_limit;
 
   nb::enum_<LinearSolver> linear_solver(m, "LinearSolver", "The linear solver Ipopt factorizes its KKT systems with.");
   linear_solver.value("automatic", LinearSolver::automatic, "Dense up to dense_size_limit variables plus constraints, MUMPS beyond.")

@@ -35,6 +35,7 @@ from ._core import (
     peak_norm,
     solve,
     solve_many,
+    sqp_size_limit,
     trajectory_cost,
 )
 from .result_json import result_to_dict, result_to_json
@@ -108,5 +109,6 @@ __all__ = [
     "scenario_to_dict",
     "solve",
     "solve_many",
+    "sqp_size_limit",
     "trajectory_cost",
 ]

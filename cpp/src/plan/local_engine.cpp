@@ -59,15 +59,25 @@ LocalSolve minimize(const Options& options, ReducedNlp& nlp, const Eigen::Vector
     case Engine::ipopt: return run(*ipopt, options, nlp, z0, multipliers0, deadline);  // validate() checked it is there
     case Engine::automatic: break;
   }
-  if (ipopt && nlp.num_free() + nlp.num_slots() > dense_size_limit) return run(*ipopt, options, nlp, z0, multipliers0, deadline);
+  if (ipopt && nlp.num_free() + nlp.num_slots() > sqp_size_limit) return run(*ipopt, options, nlp, z0, multipliers0, deadline);
   Options first = options;
-  if (ipopt) first.max_iterations = std::min(options.max_iterations, automatic_sqp_iterations);
+  first.max_iterations = std::min(options.max_iterations, automatic_sqp_iterations);
   LocalSolve s = run(sqp_engine(), first, nlp, z0, multipliers0, deadline);
-  if (s.result.success() || !ipopt || std::chrono::steady_clock::now() >= deadline) return s;
-  // Not solved: Ipopt from the same start (the SQP's end point may have wandered), in what is left.
+  const Status status = s.result.status;
+  if ((status != Status::numerical_error && status != Status::uncertified) || !ipopt ||
+      std::chrono::steady_clock::now() >= deadline)
+    return s;
+  // Ipopt from the same start (the SQP's end point may have wandered), in what is left.
   LocalSolve fallback = run(*ipopt, options, nlp, z0, multipliers0, deadline);
   fallback.result.iterations += s.result.iterations;
   return fallback;
+}
+
+bool ipopt_fallback(const Options& options, const Result& best) {
+  const ConstraintMargin* worst = best.certificate.worst();
+  return options.engine == Engine::automatic && ipopt_engine() && best.engine == Engine::sqp &&
+         (best.status == Status::no_solution_found || best.status == Status::max_iterations) && worst &&
+         worst->kind == ConstraintKind::wall;
 }
 
 }  // namespace detail

@@ -34,11 +34,22 @@ const LocalEngine* ipopt_engine();
 void set_ipopt_engine(const LocalEngine* engine);
 
 /// The local solve of Options::engine from z0: Engine::sqp or Engine::ipopt alone, or
-/// Engine::automatic: the SQP first where the NLP is within dense_size_limit (variables plus
-/// slots) and, where it does not solve, Ipopt from z0 in the rest of the time; Ipopt alone beyond
-/// the limit; the SQP alone where Ipopt is not built in. Result::engine names the engine whose
-/// run is returned, and the iterations are those of both.
+/// Engine::automatic: the SQP (at most automatic_sqp_iterations) where the NLP is within
+/// sqp_size_limit and, where it fails numerically or converges to a point the certificate refutes,
+/// Ipopt from z0 in the rest of the time; Ipopt alone beyond the limit; the SQP alone where Ipopt
+/// is not built in. Not after local infeasibility or the iteration limit: of 200 random problems
+/// Ipopt from the same start solved none of those, and took seconds failing. Result::engine names
+/// the engine whose run is returned, and the iterations are those of both.
 LocalSolve minimize(const Options& options, ReducedNlp& nlp, const Eigen::VectorXd& z0,
                     const Eigen::VectorXd& multipliers0, Deadline deadline);
+
+/// Whether a local solve whose every start's run ended as `best` takes Engine::automatic's last
+/// resort: Ipopt once, from the start of the best run, for at most automatic_fallback_iterations
+/// (Engine::automatic with Ipopt built in, the SQP's runs ended in local infeasibility or their
+/// iteration limit, and the worst constraint there is a wall). Ipopt's interior point finds other
+/// paths round a wall's end or through a door than the SQP's trust region, which a crossing's
+/// slot (a jump where the path starts to cross) can stall; elsewhere, measured on random problems,
+/// Ipopt from the same start solved none of what the SQP did not, and took seconds failing.
+bool ipopt_fallback(const Options& options, const Result& best);
 
 }  // namespace omnitraj::detail

@@ -1,10 +1,31 @@
 #include "local_solve.hpp"
 
+#include "distance_bound.hpp"
 #include "local_engine.hpp"
 #include "starting_points.hpp"
 
+#include <omnitraj/trajectory/certificate.hpp>
+
 namespace omnitraj::detail {
 namespace {
+
+// Per obstacle, whether the path comes within `reach` [m] of it (its radius and the robot's
+// included): a static one that stays_farther places beyond needs no exact minimum.
+std::vector<char> near_obstacles(const Problem& problem, const Trajectory& path, double reach) {
+  const std::vector<ConstraintSpec> specs = constraint_specs(problem);
+  std::vector<char> near(problem.obstacles.size(), 0);
+  for (std::size_t i = 0; i < near.size(); ++i) {
+    const Obstacle& o = problem.obstacles[i];
+    const Eigen::Vector2d centre(o.x, o.y);
+    if (!o.moves() && stays_farther(path.x_chebyshev(0), path.y_chebyshev(0), path.x_chebyshev(1), path.y_chebyshev(1),
+                                    centre, centre, o.radius + problem.robot_radius + reach))
+      continue;
+    const double tau = constraint_minimum(specs[i], path).tau;  // constraint_specs lists the obstacles first
+    const Closest c = approach(problem, ConstraintKind::obstacle, static_cast<int>(i), tau, path.position(tau * problem.tf));
+    near[i] = c.distance - c.radius < reach;
+  }
+  return near;
+}
 
 // In clutter only the obstacles near the path are in the NLP (the exchange of an active-set
 // method): those within exchange_reach of the start, then after each solve those the certificate
@@ -19,20 +40,18 @@ LocalSolve solve_exchanging(const Options& options, const ReducedNlp& nlp, const
   std::vector<char> kept(problem.obstacles.size(), 0);
   LocalSolve s;
   s.z = z0;
+  kept = near_obstacles(problem, nlp.trajectory(z0), reach);
   int iterations = 0;
   for (int round = 0;; ++round) {
-    bool added = false;
-    std::vector<Closest> near;  // every wall, and the obstacles kept so far
-    for (const Closest& c : closest_approaches(nlp.trajectory(s.z), problem)) {
-      const bool obstacle = c.kind == ConstraintKind::obstacle;
-      if (obstacle && !kept[c.index] && c.distance - c.radius < (round ? 0.5 : 1.0) * reach) {
-        kept[c.index] = 1;
-        added = true;
-      }
-      if (!obstacle || kept[c.index]) near.push_back(c);
-    }
+    bool added = round == 0;
+    if (round > 0)  // the last round's certificate of the whole problem: every closest approach, exact
+      for (const Closest& c : closest_approaches(s.result.certificate, s.result.trajectory, problem))
+        if (c.kind == ConstraintKind::obstacle && !kept[c.index] && c.distance - c.radius < 0.5 * reach) {
+          kept[c.index] = 1;
+          added = true;
+        }
     if (round > 0 && !added) break;
-    ReducedNlp sub(with_items(problem, near), options.minima_per_constraint);
+    ReducedNlp sub(with_obstacles(problem, kept), options.minima_per_constraint);
     s = minimize(options, sub, s.z, Eigen::VectorXd(), deadline);
     iterations += s.result.iterations;
     // Converged on its part of the field: judged against the whole, and resumed if it falls short.
@@ -77,13 +96,17 @@ LocalSolve solve_local(const Options& options, ReducedNlp& nlp, StartingPoints& 
     return exchanging ? solve_exchanging(o, nlp, z0, deadline) : minimize(o, nlp, z0, Eigen::VectorXd(), deadline);
   };
   LocalSolve best;
+  std::size_t best_start = 0;
   int iterations = 0;
   // The rest of the starts are made only where the first does not solve.
   for (std::size_t i = 0; !starts.empty() && (i == 0 || i < starts.size()); ++i) {
     if (i > 0 && std::chrono::steady_clock::now() >= deadline) break;
     LocalSolve tried = attempt(first, starts[i]);
     iterations += tried.result.iterations;
-    if (i == 0 || better(tried.result, best.result)) best = std::move(tried);
+    if (i == 0 || better(tried.result, best.result)) {
+      best = std::move(tried);
+      best_start = i;
+    }
     if (best.result.success()) break;
   }
   if (racing && !best.result.success() && best.result.status == Status::max_iterations &&
@@ -91,6 +114,14 @@ LocalSolve solve_local(const Options& options, ReducedNlp& nlp, StartingPoints& 
     LocalSolve resumed = attempt(options, best.z);
     iterations += resumed.result.iterations;
     best = std::move(resumed);
+  }
+  if (!starts.empty() && ipopt_fallback(options, best.result) && std::chrono::steady_clock::now() < deadline) {
+    Options ipopt = options;
+    ipopt.engine = Engine::ipopt;
+    ipopt.max_iterations = std::min(options.max_iterations, automatic_fallback_iterations);
+    LocalSolve tried = attempt(ipopt, starts[best_start]);
+    iterations += tried.result.iterations;
+    if (better(tried.result, best.result)) best = std::move(tried);
   }
   best.result.iterations = iterations;
   return best;

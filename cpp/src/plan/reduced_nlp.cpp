@@ -1,5 +1,7 @@
 #include "reduced_nlp.hpp"
 
+#include "distance_bound.hpp"
+
 #include <omnitraj/trajectory/cost.hpp>
 #include <omnitraj/trajectory/chebyshev.hpp>
 
@@ -19,11 +21,6 @@ namespace {
 // The least distance (relative to the radius) the distance form resolves: below it the slot's
 // value is -1 and its derivative that of the floor.
 constexpr double distance_floor = 1e-8;
-
-// far_from_path's pieces of [0, 1]: with n their cost is a few evaluations of p, far below one
-// root finding, and the bound on the path's motion over a piece is tight enough to clear
-// obstacles a few radii away.
-constexpr int far_pieces = 16;
 
 // How near an end (in tau) a critical point counts as the end itself: the eigenvalues' tolerance
 // for the interval (extrema.cpp).
@@ -436,28 +433,15 @@ void ReducedNlp::fill_crossing(int s, double tau, int part_index) {
 
 bool ReducedNlp::far_from_path(const ConstraintSpec& spec) const {
   if (spec.kind != ConstraintKind::obstacle && spec.kind != ConstraintKind::wall) return false;
-  if (spec.kind == ConstraintKind::obstacle)
-    for (const ConstraintPart& part : spec.parts)
-      if ((part.centre_x.tail(part.centre_x.size() - 1).array() != 0.0).any() ||
-          (part.centre_y.tail(part.centre_y.size() - 1).array() != 0.0).any())
-        return false;  // a moving centre
-  // |p'| <= (sum_k |x'_k|, sum_k |y'_k|) over [0, 1]: on a piece of length h the path stays within
-  // that times h / 2 of its middle.
-  const double speed = std::hypot(x_[1].cwiseAbs().sum(), y_[1].cwiseAbs().sum());
-  const double reach = 0.5 * speed / far_pieces, needed = std::sqrt((1.0 + slack_bound) * spec.scale);
   const ConstraintPart& part = spec.parts.front();
-  const Eigen::Vector2d centre(part.centre_x(0), part.centre_y(0));
-  for (int i = 0; i < far_pieces; ++i) {
-    const Eigen::Vector2d p = position((i + 0.5) / far_pieces);
-    Eigen::Vector2d nearest = centre;
-    if (spec.kind == ConstraintKind::wall) {
-      const Eigen::Vector2d& d = part.segment_direction;
-      const double s = d.squaredNorm() > 0.0 ? std::clamp((p - part.segment_start).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
-      nearest = part.segment_start + s * d;
-    }
-    if ((p - nearest).norm() - reach < needed) return false;
-  }
-  return true;
+  if (spec.kind == ConstraintKind::obstacle)
+    for (const ConstraintPart& p : spec.parts)
+      if ((p.centre_x.tail(p.centre_x.size() - 1).array() != 0.0).any() ||
+          (p.centre_y.tail(p.centre_y.size() - 1).array() != 0.0).any())
+        return false;  // a moving centre
+  const Eigen::Vector2d a = spec.kind == ConstraintKind::wall ? part.segment_start : Eigen::Vector2d(part.centre_x(0), part.centre_y(0));
+  const Eigen::Vector2d b = spec.kind == ConstraintKind::wall ? Eigen::Vector2d(a + part.segment_direction) : a;
+  return stays_farther(x_[0], y_[0], x_[1], y_[1], a, b, std::sqrt((1.0 + slack_bound) * spec.scale));
 }
 
 Extremum ReducedNlp::lowest(int constraint) const {

@@ -86,8 +86,7 @@ class ReducedNlp {
   /// polynomial's extrema cannot be computed (z too large for double precision). skip_slack: a
   /// constraint proven met with room (slack_bound of its scale) gets no root finding and its
   /// interior slots are padding: by its polynomial's Chebyshev bound c_0 - sum_k |c_k|, or, for a
-  /// static circle or a wall, by the path's distance to it at the middles of pieces of [0, 1] less
-  /// how far the path can move over half a piece (far_from_path). Exact: the
+  /// static circle or a wall, by distance_bound.hpp's stays_farther. Exact: the
   /// bound is a true lower bound, so its violation is 0; but its slots carry no model, which suits
   /// an engine that judges steps by violation alone (the SQP), not one whose barrier follows the
   /// slots' values (Ipopt).

@@ -38,12 +38,14 @@ Closest approach(const Problem& problem, ConstraintKind kind, int index, double 
 }
 
 std::vector<Closest> closest_approaches(const Trajectory& path, const Problem& problem) {
+  return closest_approaches(certify(problem, path), path, problem);
+}
+
+std::vector<Closest> closest_approaches(const Certificate& certificate, const Trajectory& path, const Problem& problem) {
   std::vector<Closest> out;
-  for (const ConstraintSpec& spec : constraint_specs(problem)) {
-    if (spec.kind != ConstraintKind::obstacle && spec.kind != ConstraintKind::wall) continue;
-    const double tau = constraint_minimum(spec, path).tau;
-    out.push_back(approach(problem, spec.kind, spec.index, tau, path.position(tau * problem.tf)));
-  }
+  for (const ConstraintMargin& c : certificate.constraints)
+    if (c.kind == ConstraintKind::obstacle || c.kind == ConstraintKind::wall)
+      out.push_back(approach(problem, c.kind, c.index, c.time / path.duration(), path.position(c.time)));
   return out;
 }
 
@@ -96,6 +98,14 @@ Problem with_items(const Problem& problem, const std::vector<Closest>& items) {
     if (c.kind == ConstraintKind::obstacle) sub.obstacles.push_back(problem.obstacles[c.index]);
     else sub.walls.push_back(problem.walls[c.index]);
   }
+  return sub;
+}
+
+Problem with_obstacles(const Problem& problem, const std::vector<char>& kept) {
+  Problem sub = problem;
+  sub.obstacles.clear();
+  for (std::size_t i = 0; i < kept.size(); ++i)
+    if (kept[i]) sub.obstacles.push_back(problem.obstacles[i]);
   return sub;
 }
 

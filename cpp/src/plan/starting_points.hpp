@@ -2,6 +2,7 @@
 
 #include "reduced_nlp.hpp"
 
+#include <omnitraj/trajectory/certificate.hpp>
 #include <omnitraj/trajectory/constraint.hpp>
 #include <omnitraj/trajectory/problem.hpp>
 #include <omnitraj/trajectory/trajectory.hpp>
@@ -42,6 +43,8 @@ Closest approach(const Problem& problem, ConstraintKind kind, int index, double 
 
 /// Every obstacle's, then every wall's closest approach along the path, exact.
 std::vector<Closest> closest_approaches(const Trajectory& path, const Problem& problem);
+/// The same from the path's certificate for the problem, where it is known already.
+std::vector<Closest> closest_approaches(const Certificate& certificate, const Trajectory& path, const Problem& problem);
 
 /// What the path of z enters, from the NLP's own evaluation (its slots' exact minima, constraints
 /// proven slack skipped): the obstacles and walls crossed with the path's dp/dtau there, and the
@@ -56,6 +59,8 @@ Crossings crossings(ReducedNlp& nlp, const Eigen::VectorXd& z);
 
 /// The problem with only the listed obstacles and walls (bounds and limits kept), in that order.
 Problem with_items(const Problem& problem, const std::vector<Closest>& items);
+/// The problem with only the obstacles flagged in `kept` (walls, bounds and limits kept).
+Problem with_obstacles(const Problem& problem, const std::vector<char>& kept);
 
 /// From this many obstacles and walls on, a field is clutter: the starting points include the
 /// ways of roadmap_ways.

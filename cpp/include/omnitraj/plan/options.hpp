@@ -6,8 +6,7 @@
 
 namespace omnitraj {
 
-/// Variables plus constraints of the NLP up to which LinearSolver::automatic factorizes densely
-/// and Engine::automatic starts with the SQP.
+/// Variables plus constraints of the NLP up to which LinearSolver::automatic factorizes densely.
 /// Measured crossover: below it the dense factorization wins by its lower overhead, above it the
 /// sparsity of the constraint rows (1000 obstacles: 51 s dense, 0.08 s MUMPS).
 inline constexpr int dense_size_limit = 64;
@@ -31,8 +30,8 @@ struct Options {
   Engine engine = Engine::automatic;
   /// The engines' convergence tolerance (Ipopt's option tol; the SQP's in the same scaled units), > 0.
   double tolerance = 1e-8;
-  /// The iteration limit of each local solve, >= 0 (in Engine::automatic, the SQP's own is at most
-  /// automatic_sqp_iterations before Ipopt takes over).
+  /// The iteration limit of each local solve, >= 0 (in Engine::automatic, the SQP's is at most
+  /// automatic_sqp_iterations).
   int max_iterations = 500;
   /// Wall-time limit of the whole call [s], > 0 (infinity: none); the best point reached returns
   /// with its certificate and Status::time_limit.
