@@ -50,12 +50,34 @@ double polish(cheb::ConstRef q, cheb::ConstRef q_tau, double tau) {
   return best;
 }
 
+// c (degree m >= 1, Chebyshev in s) divided by (s - e) into b (m values): from
+// (s - e) sum_k b_k T_k = sum_j c_j T_j with s T_0 = T_1, s T_k = (T_{k+1} + T_{k-1}) / 2, solved from
+// the top; the remainder, c's value at e, is left out.
+void divide_by_root(cheb::ConstRef c, Eigen::Index m, double e, Eigen::Ref<Eigen::VectorXd> b) {
+  if (m == 1) {
+    b(0) = c(1);
+    return;
+  }
+  b(m - 1) = 2.0 * c(m);
+  for (Eigen::Index j = m - 1; j >= 2; --j) b(j - 1) = 2.0 * (c(j) + e * b(j)) - (j + 1 < m ? b(j + 1) : 0.0);
+  b(0) = c(1) + e * b(1) - (m >= 3 ? 0.5 * b(2) : 0.0);
+}
+
+// A Chebyshev series' value at s = 1 or s = -1: T_k(1) = 1, T_k(-1) = (-1)^k.
+double at_end(cheb::ConstRef c, double e) {
+  double value = 0.0, sign = 1.0;
+  for (Eigen::Index k = 0; k < c.size(); ++k, sign *= e) value += sign * c(k);
+  return value;
+}
+
 }  // namespace
 
 IntervalMinimizer::IntervalMinimizer(int max_degree)
     : max_degree_(max_degree),
       derivative_(std::max(1, max_degree)),
       curvature_(std::max(1, max_degree)),
+      deflated_(std::max(1, max_degree)),
+      quotient_(std::max(1, max_degree)),
       colleague_(std::max(1, max_degree - 1), std::max(1, max_degree - 1)),
       real_(colleague_.rows()),
       imaginary_(colleague_.rows()),
@@ -86,8 +108,21 @@ int IntervalMinimizer::find_critical_points(const Eigen::Ref<const Eigen::Vector
     critical_(count_++) = polish(q, q_tau, std::clamp(0.5 * (s + 1.0), 0.0, 1.0));
   };
   if (m == 0) return 0;
+  // A root of p' at an end of the interval (a boundary state at rest makes it one of a distance's
+  // or a speed's) is divided out: the QR iteration costs the cube of the matrix's order, and the
+  // ends are every caller's candidates anyway. Dropping the remainder moves the other roots by
+  // rounding only; each is polished on p' itself below.
+  auto r = deflated_.head(m + 1);
+  r = q.head(m + 1);
+  for (const double end : {-1.0, 1.0})
+    while (m >= 2 && std::abs(at_end(r.head(m + 1), end)) <= 1e-13 * size) {
+      divide_by_root(r.head(m + 1), m, end, quotient_.head(m));
+      r.head(m) = quotient_.head(m);
+      --m;
+      add(end);
+    }
   if (m == 1) {
-    add(-q(0) / q(1));
+    add(-r(0) / r(1));
     return count_;
   }
   // The colleague matrix A has s A's rows from s T_0 = T_1, s T_k = (T_{k+1} + T_{k-1}) / 2 and,
@@ -101,7 +136,7 @@ int IntervalMinimizer::find_critical_points(const Eigen::Ref<const Eigen::Vector
     c(k + 1, k) = 0.5;
   }
   c(m - 2, m - 1) += 0.5;
-  for (Eigen::Index j = 0; j < m; ++j) c(j, m - 1) -= q(j) / (2.0 * q(m));
+  for (Eigen::Index j = 0; j < m; ++j) c(j, m - 1) -= r(j) / (2.0 * r(m));
   balance(c);
   if (!detail::hessenberg_eigenvalues(c.data(), static_cast<int>(m), static_cast<int>(colleague_.rows()), real_.data(),
                                       imaginary_.data()))

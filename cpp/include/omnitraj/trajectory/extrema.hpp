@@ -40,6 +40,7 @@ class IntervalMinimizer {
   int max_degree_;
   Eigen::VectorXd derivative_;   // p'
   Eigen::VectorXd curvature_;    // p'', for Newton's method on p'
+  Eigen::VectorXd deflated_, quotient_;  // p' with its roots at the ends divided out
   Eigen::MatrixXd colleague_;    // its top-left m x m block holds the matrix of a p' of degree m
   Eigen::VectorXd real_, imaginary_;  // the eigenvalues
   Eigen::VectorXd critical_;
