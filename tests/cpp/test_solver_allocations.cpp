@@ -6,6 +6,8 @@
 #include "check.hpp"
 
 #include "plan/reduced_nlp.hpp"
+#include "plan/sqp.hpp"
+#include "plan/starting_points.hpp"
 
 #include <omnitraj/trajectory/paper.hpp>
 #include <omnitraj/trajectory/problem.hpp>
@@ -97,6 +99,37 @@ void test_reduced_nlp() {
   }
 }
 
+// ---- (d) the SQP engine's iterations after construction ----
+
+void test_sqp() {
+  std::printf("(d) detail::Sqp::run after construction (its workspace and the NLP's made beforehand):\n");
+  for (const int degree : {4, 9, 16}) {
+    for (const int number : {1, 2}) {
+      Problem p = omnitraj::paper_scenario(number).problem;
+      p.degree = degree;
+      omnitraj::detail::ReducedNlp nlp(p, 2);
+      omnitraj::detail::Sqp sqp(nlp);
+      omnitraj::detail::StartingPoints starts(nlp);
+      const VectorXd z0 = starts.front(), none;
+      // A cold run, then a warm one from its optimum with its multipliers (the Planner's replan).
+      Count cold;
+      const omnitraj::detail::SqpStatus first = sqp.run(nlp, z0, none, false, 1e-8, 100, omnitraj::detail::Deadline::max());
+      cold.stop();
+      const VectorXd z = sqp.z(), multipliers = sqp.multipliers();
+      const int iterations = sqp.iterations();
+      Count warm;
+      const omnitraj::detail::SqpStatus second = sqp.run(nlp, z, multipliers, true, 1e-8, 100, omnitraj::detail::Deadline::max());
+      warm.stop();
+      char what[96];
+      std::snprintf(what, sizeof what, "scenario %d, degree %2d: cold run, %d iterations", number, degree, iterations);
+      CHECK(first == omnitraj::detail::SqpStatus::converged && second == omnitraj::detail::SqpStatus::converged);
+      CHECK(report_region(what, cold, 1));
+      std::snprintf(what, sizeof what, "scenario %d, degree %2d: warm run from its optimum", number, degree);
+      CHECK(report_region(what, warm, 1));
+    }
+  }
+}
+
 }  // namespace
 
 int main() {
@@ -105,5 +138,6 @@ int main() {
     return 77;
   }
   test_reduced_nlp();
+  test_sqp();
   return check::report();
 }
