@@ -241,3 +241,12 @@ def test_animate_of_an_unsolved_scenario_writes_the_least_violating_trajectory(c
     code, _, _ = run(capsys, "solve", write(tmp_path, INFEASIBLE), "--animate", str(out_path))
     assert code == 1
     assert out_path.read_bytes()[:4] == b"GIF8"
+
+
+@pytest.mark.parametrize("engine", ["sqp", "ipopt"])
+def test_engine_flag(capsys, tmp_path, engine):
+    out_path = tmp_path / "solution.json"
+    code, out, err = run(capsys, "solve", PAPER_1, "--engine", engine, "--json", str(out_path))
+    assert code == 0, err
+    assert f"engine {engine}" in err and f"(engine {engine})" in out
+    assert json.loads(out_path.read_text())["engine"] == engine

@@ -25,6 +25,7 @@ For every case:
 Environment: OMNITRAJ_CASES (default 20) examples of the main test (a quarter and an eighth of
 that for the other two); OMNITRAJ_SEED (default: derandomized) seeds hypothesis;
 OMNITRAJ_MAX_ITERATIONS (60) and OMNITRAJ_MAX_TIME (3 s, Options.max_time) bound each solve;
+OMNITRAJ_ENGINE (auto) chooses its engine;
 OMNITRAJ_REPORT=path writes the statistics as JSON; OMNITRAJ_SWEEP=1 records failing cases and goes
 on instead of stopping at the first; OMNITRAJ_PROGRESS=path logs every case before it is solved
 (a crash leaves its case behind); OMNITRAJ_SHRINK=1 lets hypothesis shrink a failure (slow).
@@ -72,7 +73,9 @@ MAX_ITERATIONS = int(os.environ.get("OMNITRAJ_MAX_ITERATIONS", "60"))
 # A wall-time bound per solve (Options.max_time), so that one hard case
 # cannot stall the suite; a solve stopped by it has Status.time_limit and is checked as a failure.
 MAX_TIME = float(os.environ.get("OMNITRAJ_MAX_TIME", "3"))
-MAX_STARTS = 4  # starting_points(): pushed, straight, bent left, bent right
+MAX_STARTS = 4  # StartingPoints: pushed, straight, bent left, bent right
+# OMNITRAJ_ENGINE: the local NLP engine of every solve (Options.engine; default "auto").
+ENGINE = os.environ.get("OMNITRAJ_ENGINE", "auto")
 HINT_CODES = set(ot.HintCode.__members__)
 STATUS_HINTS = {"max_iterations": "iteration_limit", "time_limit": "time_limit"}
 STATS = collections.Counter()
@@ -232,7 +235,9 @@ def check_result(problem, r, options):
     status = str(r.status)
     assert r.status in ot.Status.__members__.values()
     assert r.success == (r.status == ot.Status.solved)
-    assert 0 <= r.iterations <= MAX_STARTS * options.max_iterations, (
+    # Each start's run of the SQP and, where it fails numerically, Ipopt's from the same start; once
+    # Ipopt's last resort (Engine.auto).
+    assert 0 <= r.iterations <= (2 * MAX_STARTS + 1) * options.max_iterations, (
         r.iterations,
         ref.describe_problem(problem),
     )
@@ -327,7 +332,7 @@ def sweep_report():
 
 
 def options(**changes):
-    return ot.Options(max_iterations=MAX_ITERATIONS, max_time=MAX_TIME, **changes)
+    return ot.Options(max_iterations=MAX_ITERATIONS, max_time=MAX_TIME, engine=ENGINE, **changes)
 
 
 OPTIONS = options()
