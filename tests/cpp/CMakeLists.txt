@@ -1,5 +1,5 @@
 # The light layer's tests: Eigen only, so they build and run with OMNITRAJ_BUILD_SOLVER=OFF.
-foreach(name polynomial extrema)
+foreach(name polynomial extrema pieces)
   add_executable(test_${name} test_${name}.cpp)
   target_link_libraries(test_${name} PRIVATE omnitraj::trajectory)
   add_test(NAME cpp.${name} COMMAND test_${name})

@@ -37,21 +37,35 @@ double problem_size(const Problem& p) {
 namespace {
 
 // The boundary conditions' residuals in the length units of normalized time: positions, tf times
-// velocities and, where given, tf^2 times accelerations.
+// velocities and, where given, tf^2 times accelerations; for pieces, those of their joins too
+// (position, velocity and acceleration continuous), each in the normalized time of the shorter of
+// the two pieces that meet there, in which the join is made.
 double boundary_error(const Problem& p, const Trajectory& t) {
   const double tf = t.duration();
-  double error = std::max({(t.position(0.0) - p.start.head<2>()).cwiseAbs().maxCoeff(),
-                           tf * (t.velocity(0.0) - p.start.tail<2>()).cwiseAbs().maxCoeff(),
-                           (t.position(tf) - p.goal.head<2>()).cwiseAbs().maxCoeff(),
-                           tf * (t.velocity(tf) - p.goal.tail<2>()).cwiseAbs().maxCoeff()});
-  if (p.start_acceleration) error = std::max(error, tf * tf * (t.acceleration(0.0) - *p.start_acceleration).cwiseAbs().maxCoeff());
-  if (p.goal_acceleration) error = std::max(error, tf * tf * (t.acceleration(tf) - *p.goal_acceleration).cwiseAbs().maxCoeff());
+  const std::vector<Trajectory> pieces = t.pieces();
+  const Trajectory &first = pieces.front(), &last = pieces.back();
+  const double end = last.duration();
+  double error = std::max({(first.position(0.0) - p.start.head<2>()).cwiseAbs().maxCoeff(),
+                           tf * (first.velocity(0.0) - p.start.tail<2>()).cwiseAbs().maxCoeff(),
+                           (last.position(end) - p.goal.head<2>()).cwiseAbs().maxCoeff(),
+                           tf * (last.velocity(end) - p.goal.tail<2>()).cwiseAbs().maxCoeff()});
+  if (p.start_acceleration) error = std::max(error, tf * tf * (first.acceleration(0.0) - *p.start_acceleration).cwiseAbs().maxCoeff());
+  if (p.goal_acceleration) error = std::max(error, tf * tf * (last.acceleration(end) - *p.goal_acceleration).cwiseAbs().maxCoeff());
+  for (std::size_t k = 1; k < pieces.size(); ++k) {
+    const Trajectory &before = pieces[k - 1], &after = pieces[k];
+    const double span = std::min(before.duration(), after.duration());
+    double scale = 1.0;
+    for (int d = 0; d <= 2; ++d, scale *= span)
+      error = std::max(error, scale * (before.derivative(before.duration(), d) - after.derivative(0.0, d)).cwiseAbs().maxCoeff());
+  }
   return error / problem_size(p);
 }
 
 }  // namespace
 
 Extremum constraint_minimum(const ConstraintSpec& spec, const Trajectory& trajectory) {
+  if (trajectory.piece_count() > 1)
+    throw InvalidInput("trajectory", "must be a single polynomial: a constraint of pieces is of each piece's time window");
   const int n = trajectory.degree(), k = spec.order;
   const double tf = trajectory.duration();
   if (k > n) return {spec.value(0.0, Eigen::Vector2d::Zero(), trajectory.position(0.0)), 0.0};  // the derivative vanishes
@@ -92,10 +106,26 @@ Certificate certify(const Problem& problem, const Trajectory& trajectory) {
   // The limits are judged on the trajectory's own duration, which is what its speeds follow from.
   Problem judged = problem;
   judged.tf = trajectory.duration();
-  for (const ConstraintSpec& spec : constraint_specs(judged)) {
-    const Extremum worst = constraint_minimum(spec, trajectory);
-    certificate.constraints.push_back(
-        {spec.name(), spec.kind, spec.index, worst.value, spec.scale, worst.tau * trajectory.duration()});
+  const std::vector<ConstraintSpec> specs = constraint_specs(judged);
+  for (const ConstraintSpec& spec : specs)
+    certificate.constraints.push_back({spec.name(), spec.kind, spec.index, std::numeric_limits<double>::infinity(),
+                                       spec.scale, 0.0});
+  // Pieces: each constraint's worst over every piece, each judged in its own time window (where
+  // the obstacles are then); margins are absolute, relative to the whole's scale.
+  const std::vector<Trajectory> pieces = trajectory.pieces();
+  const Eigen::VectorXd knots = trajectory.knots();
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    const Trajectory& piece = pieces[k];
+    const std::vector<ConstraintSpec> window =
+        pieces.size() == 1 ? specs : constraint_specs(time_window(judged, knots(k), piece.duration()));
+    for (std::size_t j = 0; j < window.size(); ++j) {
+      const Extremum worst = constraint_minimum(window[j], piece);
+      ConstraintMargin& c = certificate.constraints[j];
+      if (worst.value < c.margin || std::isnan(worst.value)) {
+        c.margin = worst.value;
+        c.time = knots(k) + worst.tau * piece.duration();
+      }
+    }
   }
   return certificate;
 }

@@ -113,13 +113,15 @@ std::vector<ConstraintSpec> constraint_specs(const Problem& p) {
     // NLP's distance form needs.
     const double largest = r0 + o.growth * p.tf;
     ConstraintSpec spec{ConstraintKind::obstacle, static_cast<int>(i), 0, 1.0, Eigen::Vector2d::Zero(), largest * largest, {}};
-    // A followed path that ends within tf: its polynomial up to its end, then its continuation.
-    const double end = o.path ? o.path->duration() / p.tf : 1.0;
-    if (end < 1.0) {
-      spec.parts = {circle(o, r0, p.tf, 0.0, end), circle(o, r0, p.tf, end, 1.0)};
-    } else {
-      spec.parts = {circle(o, r0, p.tf, 0.0, 1.0)};
+    // A followed path: a part for each of its pieces within tf (each a polynomial of its degree),
+    // then, if it ends within tf, its continuation.
+    std::vector<double> cuts{0.0};
+    if (o.path) {
+      const Eigen::VectorXd knots = o.path->knots();
+      for (Eigen::Index i = 1; i < knots.size() && knots(i) < p.tf; ++i) cuts.push_back(knots(i) / p.tf);
     }
+    cuts.push_back(1.0);
+    for (std::size_t c = 0; c + 1 < cuts.size(); ++c) spec.parts.push_back(circle(o, r0, p.tf, cuts[c], cuts[c + 1]));
     specs.push_back(std::move(spec));
   }
   for (std::size_t i = 0; i < p.walls.size(); ++i) {

@@ -37,6 +37,11 @@ Eigen::MatrixXd cost_matrix(int degree, double tf, const Eigen::Matrix4d& Q, con
 }
 
 double trajectory_cost(const Problem& problem, const Trajectory& trajectory) {
+  if (trajectory.piece_count() > 1) {  // the pieces' costs, each measured from the same start
+    double cost = 0.0;
+    for (const Trajectory& piece : trajectory.pieces()) cost += trajectory_cost(problem, piece);
+    return cost;
+  }
   const Eigen::MatrixXd P = cost_matrix(trajectory.degree(), trajectory.duration(), problem.Q, problem.R);
   const int m = trajectory.degree() + 1;
   Eigen::VectorXd c(2 * m);

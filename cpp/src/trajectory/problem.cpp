@@ -73,6 +73,32 @@ Eigen::Vector2d Wall::nearest(const Eigen::Vector2d& p) const {
   return a + s * d;
 }
 
+Problem time_window(const Problem& problem, double t0, double duration) {
+  Problem out = problem;
+  out.tf = duration;
+  for (Obstacle& o : out.obstacles) {
+    if (o.path) {
+      const Trajectory& path = *o.path;
+      if (t0 < path.duration()) {
+        o.path = std::make_shared<const Trajectory>(path.tail(t0));
+      } else {  // past the path's end: its end state continued at its end velocity
+        const Eigen::Vector2d v = path.velocity(path.duration());
+        o.vx = v(0);
+        o.vy = v(1);
+        o.path = nullptr;
+      }
+      const Eigen::Vector2d at = path.position(t0);
+      o.x = at(0);
+      o.y = at(1);
+    } else {
+      o.x += o.vx * t0;
+      o.y += o.vy * t0;
+    }
+    o.radius += o.growth * t0;
+  }
+  return out;
+}
+
 void validate(const Problem& p) {
   require_state(p.start, "start");
   require_state(p.goal, "goal");

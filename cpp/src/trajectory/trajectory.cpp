@@ -2,8 +2,10 @@
 #include <omnitraj/trajectory/invalid_input.hpp>
 #include <omnitraj/trajectory/trajectory.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 namespace omnitraj {
 namespace {
@@ -58,7 +60,55 @@ Trajectory::Trajectory(Eigen::VectorXd x_coeffs, Eigen::VectorXd y_coeffs, Eigen
   y_derivatives_ = derivative_table(y_chebyshev);
 }
 
+Trajectory Trajectory::from_pieces(std::vector<Trajectory> pieces) {
+  if (pieces.empty()) throw InvalidInput("pieces", "must hold at least one trajectory");
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    if (pieces[k].pieces_)
+      throw InvalidInput("pieces[" + std::to_string(k) + "]", "must be a single polynomial, not itself pieces");
+    if (pieces[k].degree() != pieces[0].degree())
+      throw InvalidInput("pieces[" + std::to_string(k) + "]", "has degree " + std::to_string(pieces[k].degree()) +
+                                                             ", the first " + std::to_string(pieces[0].degree()) +
+                                                             ": the pieces must be of one degree");
+  }
+  if (pieces.size() == 1) return std::move(pieces.front());
+  Trajectory out = pieces.front();
+  out.knots_.resize(static_cast<Eigen::Index>(pieces.size()) + 1);
+  out.knots_(0) = 0.0;
+  for (std::size_t k = 0; k < pieces.size(); ++k) out.knots_(k + 1) = out.knots_(k) + pieces[k].duration();
+  out.tf_ = out.knots_(out.knots_.size() - 1);
+  out.pieces_ = std::make_shared<const std::vector<Trajectory>>(std::move(pieces));
+  return out;
+}
+
+std::vector<Trajectory> Trajectory::pieces() const {
+  if (pieces_) return *pieces_;
+  Trajectory one = *this;
+  return {std::move(one)};
+}
+
+Eigen::VectorXd Trajectory::knots() const {
+  if (pieces_) return knots_;
+  return (Eigen::VectorXd(2) << 0.0, tf_).finished();
+}
+
+const Trajectory& Trajectory::piece_at(double t, double& local) const {
+  if (!pieces_) {
+    local = t;
+    return *this;
+  }
+  // The last knot at or before t; before 0 and after tf the end pieces continue their ends.
+  const Eigen::Index interior = knots_.size() - 2;
+  const Eigen::Index k = std::upper_bound(knots_.data() + 1, knots_.data() + 1 + interior, t) - (knots_.data() + 1);
+  local = t - knots_(k);
+  return (*pieces_)[static_cast<std::size_t>(k)];
+}
+
 Eigen::Vector2d Trajectory::derivative(double t, int k) const {
+  if (pieces_) {
+    double local = 0.0;
+    const Trajectory& piece = piece_at(t, local);
+    return piece.derivative(local, k);
+  }
   if (k < 0 || k > degree()) return Eigen::Vector2d::Zero();
   if (t < 0.0 || t > tf_) {  // the end state continued at its velocity
     const double end = t < 0.0 ? 0.0 : tf_;
@@ -80,6 +130,16 @@ Eigen::Vector4d Trajectory::state(double t) const {
 Trajectory Trajectory::tail(double t0) const {
   if (!(t0 >= 0.0 && t0 < tf_))
     throw InvalidInput("t0", "must be in [0, tf) = [0, " + std::to_string(tf_) + ") s (got " + std::to_string(t0) + ")");
+  if (pieces_) {
+    double local = 0.0;
+    const Trajectory& first = piece_at(t0, local);
+    std::vector<Trajectory> rest;
+    // A tail that starts within rounding of its piece's end begins with the next piece.
+    const bool last = &first == &pieces_->back();
+    if (last || local < first.duration() * (1.0 - 1e-12)) rest.push_back(first.tail(std::min(local, first.duration() * (1.0 - 1e-12))));
+    for (const Trajectory* piece = &first + 1; piece != pieces_->data() + pieces_->size(); ++piece) rest.push_back(*piece);
+    return from_pieces(std::move(rest));
+  }
   const Eigen::MatrixXd restrict = cheb::restriction(x_.size(), t0 / tf_, 1.0);
   Trajectory out = from_chebyshev(restrict * x_derivatives_.col(0), restrict * y_derivatives_.col(0), tf_ - t0);
   // Each derivative restricted from this trajectory's own series (d/dsigma = span d/dtau), not

@@ -99,6 +99,12 @@ struct Problem {
   static constexpr double max_tf = 1e6;
 };
 
+/// The problem's world from t0 [s] on, for `duration` [s] (tf): every obstacle where and as large as
+/// it is at t0 (one that follows a path: the path's tail from t0, or past its end the end state
+/// continued), walls, bounds, limits and weights as they are; start and goal as given. What a piece
+/// of a route from t0 must keep clear of, in its own time.
+Problem time_window(const Problem& problem, double t0, double duration);
+
 /// Throws InvalidInput naming the first field out of its domain; returns if the problem is valid.
 /// A start or goal inside an obstacle is valid input, for which a solve returns Status::infeasible.
 void validate(const Problem& problem);
