@@ -11,6 +11,7 @@
 #include <nanobind/stl/string.h>
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -146,47 +147,47 @@ void def_entry(Target& target, const char* name, Entry&& entry, std::index_seque
 }  // namespace detail
 
 /// Defines module function `name` of N parameters; body(values) receives resolve()'s values.
-// The parameters and signature live as long as the process: nanobind keeps pointers to the names
-// and the signature, and the defaults are Python objects, which must not be destroyed after the
-// interpreter at exit.
+// The parameters belong to the function: nanobind copies the names and the signature, and the
+// defaults, Python objects, go with the function while the interpreter lives. (Held past its end,
+// an enum member default would keep its type alive, which nanobind reports as a leak at exit.)
 template <std::size_t N, class Body>
 void def_function(nb::module_& m, const char* name, std::vector<Parameter> parameters, std::size_t positional,
                   const std::string& returns, const char* doc, Body body, std::vector<Alias> aliases = {}) {
-  const auto* kept = new std::vector<Parameter>(std::move(parameters));
-  const auto* text = new std::string(signature(name, false, *kept, positional, returns));
+  const auto kept = std::make_shared<const std::vector<Parameter>>(std::move(parameters));
   const auto entry = detail::function_entry(std::make_index_sequence<N>{},
                                             [=](const nb::args& args, const nb::kwargs& kwargs, const nb::handle* given) {
                                               return body(resolve(name, *kept, positional, args, kwargs, given, aliases));
                                             });
-  detail::def_entry(m, name, entry, std::make_index_sequence<N>{}, *kept, nb::sig(text->c_str()), doc);
+  detail::def_entry(m, name, entry, std::make_index_sequence<N>{}, *kept,
+                    nb::sig(signature(name, false, *kept, positional, returns).c_str()), doc);
 }
 
 /// Defines the constructor of C from N parameters; build(self, values) constructs *self in place.
 template <class C, std::size_t N, class Build>
 void def_init(nb::class_<C>& cls, std::vector<Parameter> parameters, std::size_t positional, Build build,
               std::vector<Alias> aliases = {}) {
-  const auto* kept = new std::vector<Parameter>(std::move(parameters));  // kept as in def_function
-  const auto* text = new std::string(signature("__init__", true, *kept, positional, "None"));
+  const auto kept = std::make_shared<const std::vector<Parameter>>(std::move(parameters));  // as in def_function
   const std::string function = nb::cast<std::string>(cls.attr("__name__"));
   const auto entry = detail::init_entry<C>(
       std::make_index_sequence<N>{}, [=](C* self, const nb::args& args, const nb::kwargs& kwargs, const nb::handle* given) {
         build(self, resolve(function, *kept, positional, args, kwargs, given, aliases));
       });
-  detail::def_entry(cls, "__init__", entry, std::make_index_sequence<N>{}, *kept, nb::sig(text->c_str()));
+  detail::def_entry(cls, "__init__", entry, std::make_index_sequence<N>{}, *kept,
+                    nb::sig(signature("__init__", true, *kept, positional, "None").c_str()));
 }
 
 /// Defines method `name` of C from N parameters; body(self, values) receives resolve()'s values.
 template <class C, std::size_t N, class Body>
 void def_method(nb::class_<C>& cls, const char* name, std::vector<Parameter> parameters, std::size_t positional,
                 const std::string& returns, const char* doc, Body body) {
-  const auto* kept = new std::vector<Parameter>(std::move(parameters));  // kept as in def_function
-  const auto* text = new std::string(signature(name, true, *kept, positional, returns));
+  const auto kept = std::make_shared<const std::vector<Parameter>>(std::move(parameters));  // as in def_function
   const std::string function = nb::cast<std::string>(cls.attr("__name__")) + "." + name;
   const auto entry = detail::method_entry<C>(
       std::make_index_sequence<N>{}, [=](C& self, const nb::args& args, const nb::kwargs& kwargs, const nb::handle* given) {
         return body(self, resolve(function, *kept, positional, args, kwargs, given));
       });
-  detail::def_entry(cls, name, entry, std::make_index_sequence<N>{}, *kept, nb::sig(text->c_str()), doc);
+  detail::def_entry(cls, name, entry, std::make_index_sequence<N>{}, *kept,
+                    nb::sig(signature(name, true, *kept, positional, returns).c_str()), doc);
 }
 
 }  // namespace omnitraj::python

@@ -224,8 +224,6 @@ MISUSE = [
     ({"obstacles": [(1, 1, 0.1, 0.0)]}, ot.InvalidInput, "obstacles[0]"),
     ({"obstacles": [{"x": 1, "y": 1, "radius": 0.1, "growth": -1}]}, ot.InvalidInput, "obstacles[0].growth"),
     ({"obstacles": [{"x": 1, "y": 1, "radius": 0.1, "path": "A"}]}, TypeError, "obstacles[0].path"),
-    ({"obstacles": [ot.Obstacle.following(ot.Trajectory(np.ones(40), np.ones(40), 1.0), 0.1)]}, ot.InvalidInput,
-     "obstacles[0].path"),
 ]
 
 
@@ -234,6 +232,16 @@ def test_misuse_names_the_field(changes, error, field):
     with pytest.raises(error) as info:
         ot.Problem(goal=(5, 5), tf=5.0, **changes)
     assert str(info.value).startswith(field + ": "), str(info.value)
+
+
+def test_a_followed_path_of_too_high_a_degree_is_named():
+    # Made here, not in MISUSE: parametrize values live as long as pytest's session, which pytest
+    # and hypothesis together keep past the interpreter's last garbage collection, so nanobind
+    # would report this Obstacle as leaked at exit.
+    obstacle = ot.Obstacle.following(ot.Trajectory(np.ones(40), np.ones(40), 1.0), 0.1)
+    with pytest.raises(ot.InvalidInput) as info:
+        ot.Problem(goal=(5, 5), tf=5.0, obstacles=[obstacle])
+    assert str(info.value).startswith("obstacles[0].path: "), str(info.value)
 
 
 @pytest.mark.parametrize(
