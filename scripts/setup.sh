@@ -15,7 +15,8 @@ if ((${#missing[@]})); then
 fi
 
 python=${PYTHON:-python3}
-requirements=(numpy pytest hypothesis mpmath matplotlib "dask[distributed]" "scikit-build-core>=0.10" "nanobind>=2.0")
+# pyproject.toml's build requirements and its test extra, for pip install --no-build-isolation.
+requirements=(numpy pytest hypothesis "mpmath>=1.4" matplotlib "dask[distributed]" "scikit-build-core>=1.0" "nanobind>=2.0")
 command -v cmake >/dev/null 2>&1 || requirements+=(cmake)
 command -v ninja >/dev/null 2>&1 || requirements+=(ninja)
 "$python" -m pip install -q --disable-pip-version-check "${requirements[@]}"

@@ -365,7 +365,7 @@ def mp_minimum(g, dps=REFERENCE_DPS, grid=4001):
                 d.pop()
             if len(d) - 1 <= 24:
                 with mp.workdps(dps * 2):
-                    roots = mpmath.polyroots(d[::-1], maxsteps=500, extraprec=4 * dps)
+                    roots = mpmath.polyroots(d, maxsteps=500, extraprec=4 * dps, asc=True)
                 cands += [mpmath.re(z) for z in roots if abs(mpmath.im(z)) < mpmath.mpf(10) ** (-dps // 4)]
             else:
                 series = np.array([float(v) for v in _mp_monomial_to_chebyshev01(d)])

@@ -41,7 +41,7 @@ def mp_margin(problem, trajectory, name, t):
     t = mpmath.mpf(t)
 
     def poly(coeffs, k=0):
-        return mpmath.polyval(list(reversed(np.polynomial.polynomial.polyder(coeffs, k).tolist())), t)
+        return mpmath.polyval(np.polynomial.polynomial.polyder(coeffs, k).tolist(), t, asc=True)
 
     px, py = poly(trajectory.x_coeffs), poly(trajectory.y_coeffs)
     kind, _, index = name.partition(" ")
@@ -54,8 +54,8 @@ def mp_margin(problem, trajectory, name, t):
             end = mpmath.mpf(o.path.duration)
             inside, beyond = min(t, end), max(t - end, 0)
             cx, cy = (
-                mpmath.polyval(list(reversed(c.tolist())), inside)
-                + beyond * mpmath.polyval(list(reversed(np.polynomial.polynomial.polyder(c, 1).tolist())), end)
+                mpmath.polyval(c.tolist(), inside, asc=True)
+                + beyond * mpmath.polyval(np.polynomial.polynomial.polyder(c, 1).tolist(), end, asc=True)
                 for c in (o.path.x_coeffs, o.path.y_coeffs)
             )
         r0 = o.radius + grown
