@@ -205,17 +205,20 @@ def _read_items(cls, value, path):
 
 
 def _write_items(items):
-    """Each item as the list of its positional fields where the others keep their defaults, else an
-    object of the fields that differ from their defaults (the required ones always)."""
+    """Each item as the list of its required fields, or of all its positional ones, where the others
+    keep their defaults (the two lengths _read_items takes), else an object of the fields that differ
+    from their defaults (the required ones always)."""
     rows = []
     for item in items:
         fields = _write_fields(item)
         table = type(item)._fields
         shown = [name for name, _, needed, default, _ in table if needed or fields[name] != default]
+        required = [name for name, _, needed, *_ in table if needed]
         positional = [name for name, *_, by_position in table if by_position]
-        if set(shown) <= set(positional):
-            last = max(positional.index(name) for name in shown)
-            rows.append([fields[name] for name in positional[: last + 1]])
+        if set(shown) <= set(required):
+            rows.append([fields[name] for name in required])
+        elif set(shown) <= set(positional):
+            rows.append([fields[name] for name in positional])
         else:
             rows.append({name: fields[name] for name in shown})
     return rows

@@ -74,6 +74,14 @@ def test_obstacles_as_objects_equal_obstacles_as_lists():
     assert_same_problem(as_lists, as_objects)
 
 
+@pytest.mark.parametrize("motion", [{"vx": 0.5}, {"vy": -0.5}, {"vx": 0.5, "vy": 0.25}, {"growth": 0.1}])
+def test_moving_and_growing_obstacles_round_trip(motion):
+    # A row of (x, y, radius, vx) is none the reader takes (rows carry 3 or 5 numbers): an obstacle
+    # moving along x alone is written with its vy.
+    problem = ot.Problem(goal=(1, 1), tf=3.0, obstacles=[ot.Obstacle(0.3, 0.4, 0.1, **motion)])
+    assert ot.Problem.from_json(problem.to_json()) == problem
+
+
 def test_options_are_read():
     _, options, _ = ot.scenario_from_json(
         {
