@@ -3,7 +3,7 @@
 PYTHON ?= python3
 BUILD ?= build/cpp
 
-.PHONY: setup cpp python demo test light sanitize tsan
+.PHONY: setup cpp python demo test sdist-check light sanitize tsan
 
 setup:
 	bash scripts/setup.sh
@@ -21,6 +21,11 @@ demo: python
 test: cpp python
 	ctest --test-dir $(BUILD) --output-on-failure
 	$(PYTHON) -m pytest
+
+# As Python users install: the sdist, a wheel built from it with build isolation, and that wheel with
+# its test extra in a new virtual environment, where the example, the console script and pytest run.
+sdist-check: setup
+	PYTHON=$(PYTHON) bash scripts/check_sdist.sh
 
 # The light layer alone, where Ipopt cannot be found (pkg-config pointed at an empty folder): it
 # must configure, build, pass its tests and install with Eigen only.
