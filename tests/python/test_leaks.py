@@ -40,17 +40,17 @@ EVERY_TYPE = """
                          threads=2)
     shortest = ot.minimum_time(ot.paper_scenario(1).problem, tf_tolerance=1e-2)
     certificate = ot.certify(problem, result.trajectory)
-    assert result.status == ot.Status.solved and found.optima and infeasible.hints and failed.hints
+    assert result.status == ot.Status.solved and found.optima and failed.hints and len(many) == 2
     assert certificate.worst() is not None and certificate[0].kind in ot.ConstraintKind.__members__.values()
     assert ot.trajectory_cost(problem, result.trajectory) > 0 and ot.peak_norm(result.trajectory, 1) > 0
-    assert all(h.code.is_proof for h in infeasible.hints if h.code == ot.HintCode.distance_exceeds_vmax_tf)
+    assert any(h.code.is_proof for h in infeasible.hints)
 
     planner = ot.Planner(ot.Planner.default_options())
     first = planner.plan(problem)
-    replan = planner.plan(ot.Problem(**{**{n: getattr(problem, n) for n, *_ in ot.Problem._fields},
-                                        "start": first.trajectory.state(0.1)}), elapsed=0.1)
+    fields = {name: getattr(problem, name) for name, *_ in ot.Problem._fields}
+    replan = planner.plan(ot.Problem(**{**fields, "start": first.trajectory.state(0.1)}), elapsed=0.1)
     planner.options = ot.Options(max_time=0.1)
-    assert planner.last_success is not None and planner.age >= 0
+    assert replan.certificate is not None and planner.last_success is not None and planner.age >= 0
     planner.reset()
 
     for value in [obstacles[0], obstacles[2], walls[0], problem, options, result, found, found.optima[0],
