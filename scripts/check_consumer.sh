@@ -2,10 +2,11 @@
 # Checks the installed C++ package: builds and installs omnitraj into a temporary prefix, builds
 # examples/consumer against that prefix alone, and runs its programs. Exits nonzero on any failure.
 #
-#   bash scripts/check_consumer.sh [work-dir [layers]]   (default: build/install-check both)
+#   bash scripts/check_consumer.sh [work-dir [layers [build-dir]]]   (default: build/install-check both)
 #
 # layers: both (the default build) or light (built with OMNITRAJ_BUILD_SOLVER=OFF: only the light
-# layer is installed, and asking for the solver must fail naming that option).
+# layer is installed, and asking for the solver must fail naming that option). build-dir: a build
+# tree of those layers, already built, to install from (ctest's own) instead of building anew.
 #
 # Also checks that the light layer needs no Ipopt: omnitraj::trajectory's program links neither
 # Ipopt nor LAPACK nor Threads, and `find_package(omnitraj COMPONENTS trajectory)` configures where
@@ -15,6 +16,7 @@ set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 work=${1:-build/install-check}
 layers=${2:-both}
+built=${3:-}
 case "$layers" in
   both) solver=ON ;;
   light) solver=OFF ;;
@@ -28,12 +30,16 @@ prefix=$work/prefix
 step() { printf '\n== %s\n' "$*"; }
 fail() { printf 'check_consumer: FAILED: %s\n' "$*" >&2; exit 1; }
 
-step "build and install omnitraj into $prefix"
-cmake -S . -B "$work" -G Ninja -DOMNITRAJ_BUILD_TESTS=OFF -DOMNITRAJ_BUILD_EXAMPLES=OFF \
-  -DOMNITRAJ_BUILD_BENCHMARKS=OFF -DOMNITRAJ_BUILD_SOLVER=$solver
-cmake --build "$work"
+if [ -z "$built" ]; then
+  step "build omnitraj in $work"
+  cmake -S . -B "$work" -G Ninja -DOMNITRAJ_BUILD_TESTS=OFF -DOMNITRAJ_BUILD_EXAMPLES=OFF \
+    -DOMNITRAJ_BUILD_BENCHMARKS=OFF -DOMNITRAJ_BUILD_SOLVER=$solver
+  cmake --build "$work"
+  built=$work
+fi
+step "install omnitraj from $built into $prefix"
 rm -rf "$prefix"  # nothing left from an earlier install may stand in for a missing file
-cmake --install "$work" --prefix "$prefix"
+cmake --install "$built" --prefix "$prefix"
 for file in include/omnitraj/trajectory.hpp include/omnitraj/version_config.hpp; do
   [ -f "$prefix/$file" ] || fail "not installed: $file"
 done

@@ -12,14 +12,16 @@ target_link_libraries(test_allocations PRIVATE omnitraj::trajectory)
 add_test(NAME cpp.allocations COMMAND test_allocations)
 set_tests_properties(cpp.allocations PROPERTIES SKIP_RETURN_CODE 77)
 
-# The installed package: install into a prefix of this build tree, build examples/consumer against it.
+# The installed package: install this build tree into a prefix inside it, build examples/consumer
+# against that prefix.
 if(OMNITRAJ_BUILD_SOLVER)
   set(layers both)
 else()
   set(layers light)
 endif()
 add_test(NAME package.consumer
-         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_consumer.sh ${PROJECT_BINARY_DIR}/install-check ${layers})
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_consumer.sh ${PROJECT_BINARY_DIR}/install-check ${layers}
+                 ${PROJECT_BINARY_DIR})
 set_tests_properties(package.consumer PROPERTIES LABELS package TIMEOUT 900)
 
 if(NOT OMNITRAJ_BUILD_SOLVER)
