@@ -692,7 +692,10 @@ def test_minimum_time_with_tolerance_below_rounding_returns():
         except ValueError as e:
             print("VALUEERROR", e)
     """
-    rc, out, seconds = in_subprocess(code, timeout=3)  # tolerance=1e-15 returns in about 1 s
+    # A check that it ends, not a timing: about 1 s on a quiet machine (tolerance=1e-15 too), but
+    # 2.6 s and once more than 3 s on a loaded 2-core one, so the bound is 15 s, which a bisection
+    # that never ends still exceeds.
+    rc, out, seconds = in_subprocess(code, timeout=15)
     assert rc == 0, f"no answer in {seconds:.0f} s"
     assert "TF" in out or "VALUEERROR tf_tolerance" in out, out
 
