@@ -41,7 +41,7 @@ def mp_margin(problem, trajectory, name, t):
     t = mpmath.mpf(t)
 
     def poly(coeffs, k=0):
-        return mpmath.polyval(list(reversed(np.polynomial.polynomial.polyder(coeffs, k).tolist())), t)
+        return mpmath.polyval(np.polynomial.polynomial.polyder(coeffs, k).tolist(), t, asc=True)
 
     px, py = poly(trajectory.x_coeffs), poly(trajectory.y_coeffs)
     kind, _, index = name.partition(" ")
@@ -54,8 +54,8 @@ def mp_margin(problem, trajectory, name, t):
             end = mpmath.mpf(o.path.duration)
             inside, beyond = min(t, end), max(t - end, 0)
             cx, cy = (
-                mpmath.polyval(list(reversed(c.tolist())), inside)
-                + beyond * mpmath.polyval(list(reversed(np.polynomial.polynomial.polyder(c, 1).tolist())), end)
+                mpmath.polyval(c.tolist(), inside, asc=True)
+                + beyond * mpmath.polyval(np.polynomial.polynomial.polyder(c, 1).tolist(), end, asc=True)
                 for c in (o.path.x_coeffs, o.path.y_coeffs)
             )
         r0 = o.radius + grown
@@ -224,8 +224,6 @@ MISUSE = [
     ({"obstacles": [(1, 1, 0.1, 0.0)]}, ot.InvalidInput, "obstacles[0]"),
     ({"obstacles": [{"x": 1, "y": 1, "radius": 0.1, "growth": -1}]}, ot.InvalidInput, "obstacles[0].growth"),
     ({"obstacles": [{"x": 1, "y": 1, "radius": 0.1, "path": "A"}]}, TypeError, "obstacles[0].path"),
-    ({"obstacles": [ot.Obstacle.following(ot.Trajectory(np.ones(40), np.ones(40), 1.0), 0.1)]}, ot.InvalidInput,
-     "obstacles[0].path"),
 ]
 
 
@@ -234,6 +232,16 @@ def test_misuse_names_the_field(changes, error, field):
     with pytest.raises(error) as info:
         ot.Problem(goal=(5, 5), tf=5.0, **changes)
     assert str(info.value).startswith(field + ": "), str(info.value)
+
+
+def test_a_followed_path_of_too_high_a_degree_is_named():
+    # Made here, not in MISUSE: parametrize values live as long as pytest's session, which pytest
+    # and hypothesis together keep past the interpreter's last garbage collection, so nanobind
+    # would report this Obstacle as leaked at exit.
+    obstacle = ot.Obstacle.following(ot.Trajectory(np.ones(40), np.ones(40), 1.0), 0.1)
+    with pytest.raises(ot.InvalidInput) as info:
+        ot.Problem(goal=(5, 5), tf=5.0, obstacles=[obstacle])
+    assert str(info.value).startswith("obstacles[0].path: "), str(info.value)
 
 
 @pytest.mark.parametrize(
