@@ -87,11 +87,6 @@ void test_boundary_conditions() {
       worst = std::max(worst, error);
       CHECK(error <= 1e-12);
       CHECK(omnitraj::certify(p, t).boundary_error <= 1e-12);
-      // coefficients() and trajectory() describe the same polynomials (Chebyshev series in tau).
-      VectorXd x(degree + 1), y(degree + 1);
-      nlp.coefficients(z, x, y);
-      CHECK(x == t.x_chebyshev());
-      CHECK(y == t.y_chebyshev());
       // z is an affine parametrization of all trajectories that meet the conditions: distinct z,
       // distinct trajectories (the basis has full rank).
       VectorXd other = z;

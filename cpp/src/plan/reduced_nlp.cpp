@@ -67,74 +67,147 @@ void differentiate(const Eigen::Ref<const Eigen::VectorXd>& c, Eigen::Ref<Eigen:
   cheb::derivative(c, out.head(std::max<Eigen::Index>(1, c.size() - 1)));
 }
 
+
+// tau^a (1 - tau)^b in powers of tau as a Chebyshev series, by the binomial theorem.
+Eigen::VectorXd bubble_series(int a, int b) {
+  Eigen::VectorXd monomial = Eigen::VectorXd::Zero(a + b + 1);
+  for (int k = 0, binomial = 1; k <= b; binomial = binomial * (b - k) / (k + 1), ++k) monomial(a + k) = (k % 2 ? -1.0 : 1.0) * binomial;
+  return cheb::from_monomial(monomial);
+}
+
 }  // namespace
 
 ReducedNlp::ReducedNlp(Problem problem, int minima_per_constraint)
     : problem_(std::move(problem)),
       n_(problem_.degree),
-      order0_(problem_.start_acceleration ? 3 : 2),
-      order1_(problem_.goal_acceleration ? 3 : 2),
-      nf_(problem_.degree + 1 - order0_ - order1_),
       tf_(problem_.tf),
       // A constraint polynomial of degree 2n has at most n local minima: more slots stay padding.
       minima_per_constraint_(std::min(minima_per_constraint, problem_.degree)) {
-  // tau^a (1 - tau)^b in powers of tau, by the binomial theorem.
-  Eigen::VectorXd bubble_monomial = Eigen::VectorXd::Zero(order0_ + order1_ + 1);
-  for (int k = 0, binomial = 1; k <= order1_; binomial = binomial * (order1_ - k) / (k + 1), ++k)
-    bubble_monomial(order0_ + k) = (k % 2 ? -1.0 : 1.0) * binomial;
-  const Eigen::VectorXd bubble = cheb::from_monomial(bubble_monomial);
-  basis_[0] = Eigen::MatrixXd::Zero(n_ + 1, nf_);
-  for (int j = 0; j < nf_; ++j)
-    cheb::multiply_add(bubble, Eigen::VectorXd::Unit(j + 1, j), 1.0, basis_[0].col(j).head(j + bubble.size()));
   const Problem& p = problem_;
-  x_offset_[0] = hermite(boundary_values(p.start, p.start_acceleration, 0, tf_),
-                         boundary_values(p.goal, p.goal_acceleration, 0, tf_), n_);
-  y_offset_[0] = hermite(boundary_values(p.start, p.start_acceleration, 1, tf_),
-                         boundary_values(p.goal, p.goal_acceleration, 1, tf_), n_);
-  basis_qr_.compute(basis_[0]);
-  for (int k = 1; k < 4; ++k) {
-    basis_[k].resize(n_ + 1, nf_);
-    for (int j = 0; j < nf_; ++j) differentiate(basis_[k - 1].col(j), basis_[k].col(j));
-    x_offset_[k].resize(n_ + 1);
-    y_offset_[k].resize(n_ + 1);
-    differentiate(x_offset_[k - 1], x_offset_[k]);
-    differentiate(y_offset_[k - 1], y_offset_[k]);
-  }
+  Piece piece;
+  piece.duration = tf_;
+  piece.order0 = p.start_acceleration ? 3 : 2;
+  piece.order1 = p.goal_acceleration ? 3 : 2;
+  piece.nf = piece.cols = n_ + 1 - piece.order0 - piece.order1;
+  const Eigen::VectorXd bubble = bubble_series(piece.order0, piece.order1);
+  piece.basis[0] = Eigen::MatrixXd::Zero(n_ + 1, piece.nf);
+  for (int j = 0; j < piece.nf; ++j)
+    cheb::multiply_add(bubble, Eigen::VectorXd::Unit(j + 1, j), 1.0, piece.basis[0].col(j).head(j + bubble.size()));
+  piece.x_offset[0] = hermite(boundary_values(p.start, p.start_acceleration, 0, tf_),
+                              boundary_values(p.goal, p.goal_acceleration, 0, tf_), n_);
+  piece.y_offset[0] = hermite(boundary_values(p.start, p.start_acceleration, 1, tf_),
+                              boundary_values(p.goal, p.goal_acceleration, 1, tf_), n_);
+  piece.specs = constraint_specs(p);
+  columns_ = piece.nf;
+  add_piece(std::move(piece), true);
+  finish();
+}
 
-  const Eigen::MatrixXd P = cost_matrix(n_, tf_, problem_.Q, problem_.R);
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * (n_ + 1), 2 * nf_);
-  A.topLeftCorner(n_ + 1, nf_) = basis_[0];
-  A.bottomRightCorner(n_ + 1, nf_) = basis_[0];
-  // The cost measures the position from the start (cost.hpp): c0 is the offset less the start.
-  Eigen::VectorXd c0(2 * (n_ + 1));
-  c0 << x_offset_[0], y_offset_[0];
-  c0(0) -= p.start(0);
-  c0(n_ + 1) -= p.start(1);
-  H_ = A.transpose() * P * A;
-  H_ = (0.5 * (H_ + H_.transpose())).eval();  // eval: H_ is read and written in one expression
-  g_ = A.transpose() * (P * c0);
-  c_ = 0.5 * c0.dot(P * c0);
-  hz_.resize(2 * nf_);
-
-  const double motion = std::max({(p.goal.head<2>() - p.start.head<2>()).norm(), p.start.tail<2>().norm() * tf_,
-                                  p.goal.tail<2>().norm() * tf_});
-  double largest_radius = 0.0;
-  for (const Obstacle& o : problem_.obstacles) largest_radius = std::max(largest_radius, o.radius);
-  length_scale_ = motion > 0.0 ? motion : largest_radius > 0.0 ? largest_radius : 1.0;
-
-  specs_ = constraint_specs(problem_);
-  int largest = 1;
-  for (std::size_t j = 0; j < specs_.size(); ++j) {
-    const ConstraintSpec& spec = specs_[j];
-    first_slot_.push_back(static_cast<int>(slots_.size()));
-    for (int k = 0; k < minima_per_constraint_; ++k) slots_.push_back({static_cast<int>(j), false, 0.0});
-    // Position and velocity at the ends are fixed by the boundary conditions; an acceleration is
-    // free unless given.
-    if (spec.order >= 2) {
-      if (!p.start_acceleration) slots_.push_back({static_cast<int>(j), true, 0.0});
-      if (!p.goal_acceleration) slots_.push_back({static_cast<int>(j), true, 1.0});
+ReducedNlp::ReducedNlp(Problem problem, const std::vector<double>& durations, const std::vector<Items>& near,
+                       int minima_per_constraint)
+    : problem_(std::move(problem)),
+      n_(problem_.degree),
+      tf_(problem_.tf),
+      minima_per_constraint_(std::min(minima_per_constraint, problem_.degree)) {
+  const Problem& p = problem_;
+  const int count = static_cast<int>(durations.size());
+  // The joins: position, velocity and acceleration continuous, and jerk where a middle piece
+  // keeps a free coefficient with four conditions at each end.
+  const int joins = n_ >= 7 ? 4 : 3;
+  // A join's variables in length units: its state's k-th derivative times tf^k.
+  std::vector<int> order0(count), order1(count), free(count);
+  int next = 0;
+  std::vector<int> join_col(count, 0), free_col(count, 0);
+  for (int k = 0; k < count; ++k) {
+    order0[k] = k > 0 ? joins : (p.start_acceleration ? 3 : 2);
+    order1[k] = k + 1 < count ? joins : (p.goal_acceleration ? 3 : 2);
+    free[k] = n_ + 1 - order0[k] - order1[k];
+    if (k > 0) {
+      join_col[k] = next;
+      next += joins;
     }
-    parts_.emplace_back();
+    free_col[k] = next;
+    next += free[k];
+  }
+  columns_ = next;
+  double t0 = 0.0;
+  for (int k = 0; k < count; ++k) {
+    Piece piece;
+    piece.t0 = t0;
+    piece.duration = durations[k];
+    t0 += durations[k];
+    piece.order0 = order0[k];
+    piece.order1 = order1[k];
+    piece.nf = free[k];
+    piece.col = k > 0 ? join_col[k] : free_col[0];
+    piece.cols = (k > 0 ? joins : 0) + free[k] + (k + 1 < count ? joins : 0);
+    piece.free_col = free_col[k] - piece.col;
+    piece.basis[0] = Eigen::MatrixXd::Zero(n_ + 1, piece.cols);
+    const Eigen::VectorXd bubble = bubble_series(piece.order0, piece.order1);
+    for (int j = 0; j < piece.nf; ++j)
+      cheb::multiply_add(bubble, Eigen::VectorXd::Unit(j + 1, j), 1.0,
+                         piece.basis[0].col(piece.free_col + j).head(j + bubble.size()));
+    // A join's value of derivative d, in this piece's normalized time: the variable times (T / tf)^d.
+    const double ratio = piece.duration / tf_;
+    for (int d = 0; d < joins; ++d) {
+      if (k > 0)
+        piece.basis[0].col(d) = std::pow(ratio, d) * hermite(Eigen::VectorXd::Unit(piece.order0, d),
+                                                             Eigen::VectorXd::Zero(piece.order1), n_);
+      if (k + 1 < count)
+        piece.basis[0].col(piece.free_col + piece.nf + d) =
+            std::pow(ratio, d) * hermite(Eigen::VectorXd::Zero(piece.order0), Eigen::VectorXd::Unit(piece.order1, d), n_);
+    }
+    for (int axis = 0; axis < 2; ++axis) {
+      Eigen::VectorXd& offset = axis == 0 ? piece.x_offset[0] : piece.y_offset[0];
+      offset = Eigen::VectorXd::Zero(n_ + 1);
+      if (k == 0) offset += hermite(boundary_values(p.start, p.start_acceleration, axis, piece.duration),
+                                    Eigen::VectorXd::Zero(piece.order1), n_);
+      if (k + 1 == count) offset += hermite(Eigen::VectorXd::Zero(piece.order0),
+                                            boundary_values(p.goal, p.goal_acceleration, axis, piece.duration), n_);
+    }
+    // Its constraints: its items in its time window, their indices the problem's.
+    const Problem whole = time_window(p, piece.t0, piece.duration);
+    Problem window = whole;
+    window.obstacles.clear();
+    window.walls.clear();
+    for (int i : near[k].obstacles) window.obstacles.push_back(whole.obstacles[i]);
+    for (int i : near[k].walls) window.walls.push_back(whole.walls[i]);
+    piece.specs = constraint_specs(window);
+    for (ConstraintSpec& spec : piece.specs) {
+      if (spec.kind == ConstraintKind::obstacle) spec.index = near[k].obstacles[spec.index];
+      if (spec.kind == ConstraintKind::wall) spec.index = near[k].walls[spec.index];
+    }
+    add_piece(std::move(piece), k + 1 == count);
+  }
+  finish();
+}
+
+void ReducedNlp::add_piece(Piece piece, bool last) {
+  const Problem& p = problem_;
+  const int index = static_cast<int>(pieces_.size());
+  for (int k = 1; k < 4; ++k) {
+    piece.basis[k].resize(n_ + 1, piece.cols);
+    for (int j = 0; j < piece.cols; ++j) differentiate(piece.basis[k - 1].col(j), piece.basis[k].col(j));
+    piece.x_offset[k].resize(n_ + 1);
+    piece.y_offset[k].resize(n_ + 1);
+    differentiate(piece.x_offset[k - 1], piece.x_offset[k]);
+    differentiate(piece.y_offset[k - 1], piece.y_offset[k]);
+  }
+  piece.bubble_qr.compute(piece.basis[0].middleCols(piece.free_col, piece.nf));
+  for (int k = 0; k < 4; ++k) {
+    piece.x[k].resize(n_ + 1);
+    piece.y[k].resize(n_ + 1);
+  }
+  // A piece's ends: the route's start and goal fix position and velocity there, and an
+  // acceleration unless it is free; a join's state is free, a slot of every constraint there.
+  const bool first = index == 0;
+  for (std::size_t j = 0; j < piece.specs.size(); ++j) {
+    const ConstraintSpec& spec = piece.specs[j];
+    constraints_.push_back({index, static_cast<int>(j), static_cast<int>(slots_.size())});
+    for (int k = 0; k < minima_per_constraint_; ++k) slots_.push_back({static_cast<int>(j), false, 0.0, index});
+    if (!first || (spec.order >= 2 && !p.start_acceleration)) slots_.push_back({static_cast<int>(j), true, 0.0, index});
+    if (last && spec.order >= 2 && !p.goal_acceleration) slots_.push_back({static_cast<int>(j), true, 1.0, index});
+    piece.parts.emplace_back();
     const Eigen::Index length = n_ + 1 - spec.order;
     for (const ConstraintPart& part : spec.parts) {
       PartCache cache;
@@ -145,28 +218,59 @@ ReducedNlp::ReducedNlp(Problem problem, int minima_per_constraint)
       cheb::derivative(part.centre_y, cache.centre_y_sigma);
       cache.degree = static_cast<int>(constraint_length(spec, part, length)) - 1;
       cache.band = part.segment_direction.squaredNorm() > 0.0 && part.s_low == 0.0 && part.s_high == 1.0;
-      largest = std::max(largest, cache.degree);
       if (std::find(minimizer_degree_.begin(), minimizer_degree_.end(), cache.degree) == minimizer_degree_.end())
         minimizer_degree_.push_back(cache.degree);
-      parts_.back().push_back(std::move(cache));
+      piece.parts.back().push_back(std::move(cache));
     }
   }
+  pieces_.push_back(std::move(piece));
+}
+
+void ReducedNlp::finish() {
+  const Problem& p = problem_;
+  // The cost, the pieces' sum: each piece's Chebyshev coefficients are A_k z + c0_k, and the cost
+  // measures the position from the start (cost.hpp): c0 is the offset less the start.
+  const int N = columns_;
+  H_ = Eigen::MatrixXd::Zero(2 * N, 2 * N);
+  g_ = Eigen::VectorXd::Zero(2 * N);
+  c_ = 0.0;
+  for (const Piece& piece : pieces_) {
+    const Eigen::MatrixXd P = cost_matrix(n_, piece.duration, p.Q, p.R);
+    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * (n_ + 1), 2 * N);
+    A.block(0, piece.col, n_ + 1, piece.cols) = piece.basis[0];
+    A.block(n_ + 1, N + piece.col, n_ + 1, piece.cols) = piece.basis[0];
+    Eigen::VectorXd c0(2 * (n_ + 1));
+    c0 << piece.x_offset[0], piece.y_offset[0];
+    c0(0) -= p.start(0);
+    c0(n_ + 1) -= p.start(1);
+    H_ += A.transpose() * P * A;
+    g_ += A.transpose() * (P * c0);
+    c_ += 0.5 * c0.dot(P * c0);
+  }
+  H_ = (0.5 * (H_ + H_.transpose())).eval();  // eval: H_ is read and written in one expression
+  hz_.resize(2 * N);
+
+  const double motion = std::max({(p.goal.head<2>() - p.start.head<2>()).norm(), p.start.tail<2>().norm() * tf_,
+                                  p.goal.tail<2>().norm() * tf_});
+  double largest_radius = 0.0;
+  for (const Obstacle& o : problem_.obstacles) largest_radius = std::max(largest_radius, o.radius);
+  length_scale_ = motion > 0.0 ? motion : largest_radius > 0.0 ? largest_radius : 1.0;
+
+  int largest = 1, widest = 1;
+  for (int degree : minimizer_degree_) largest = std::max(largest, degree);
+  for (const Piece& piece : pieces_) widest = std::max(widest, piece.cols);
   const Eigen::Index count = static_cast<Eigen::Index>(slots_.size());
   values_ = Eigen::VectorXd::Ones(count);
-  jacobian_ = Eigen::MatrixXd::Zero(count, 2 * nf_);
-  grad_g_ = Eigen::MatrixXd::Zero(count, 2 * nf_);
-  u_ = Eigen::MatrixXd::Zero(count, nf_);
-  w_ = Eigen::MatrixXd::Zero(count, 2 * nf_);
-  for (int k = 0; k < 4; ++k) {
-    x_[k].resize(n_ + 1);
-    y_[k].resize(n_ + 1);
-  }
+  jacobian_ = Eigen::MatrixXd::Zero(count, 2 * N);
+  grad_g_ = Eigen::MatrixXd::Zero(count, 2 * N);
+  u_ = Eigen::MatrixXd::Zero(count, widest);
+  w_ = Eigen::MatrixXd::Zero(count, 2 * N);
   x_part_.resize(n_ + 1);
   y_part_.resize(n_ + 1);
   poly_.resize(largest + 1);
   poly_d1_.resize(largest + 1);
   poly_d2_.resize(largest + 1);
-  minimizers_.reserve(minimizer_degree_.size());  // constructed in place: RealSchur's copy reads its unset status
+  minimizers_.reserve(minimizer_degree_.size());
   for (int degree : minimizer_degree_) minimizers_.emplace_back(degree);
   candidates_.reserve(4 * (largest + 2));
 }
@@ -177,41 +281,62 @@ IntervalMinimizer& ReducedNlp::minimizer(int degree) {
   return minimizers_[i];
 }
 
-void ReducedNlp::coefficients(const Eigen::Ref<const Eigen::VectorXd>& z, Eigen::Ref<Eigen::VectorXd> x,
-                              Eigen::Ref<Eigen::VectorXd> y) const {
-  x.noalias() = x_offset_[0] + basis_[0] * z.head(nf_);
-  y.noalias() = y_offset_[0] + basis_[0] * z.tail(nf_);
+const ReducedNlp::Piece& ReducedNlp::piece_at(double tau, double& local) const {
+  const double t = tau * tf_;
+  std::size_t k = 0;
+  while (k + 1 < pieces_.size() && t >= pieces_[k + 1].t0) ++k;
+  const Piece& piece = pieces_[k];
+  local = pieces_.size() == 1 ? tau : (t - piece.t0) / piece.duration;
+  return piece;
+}
+
+int ReducedNlp::part_at(const Piece& piece, const ConstraintSpec& spec, double tau) const {
+  const Eigen::Vector2d position(cheb::evaluate(piece.x[0], tau), cheb::evaluate(piece.y[0], tau));
+  for (std::size_t q = 0; q < spec.parts.size(); ++q)
+    if (spec.parts[q].applies(tau, position)) return static_cast<int>(q);
+  return 0;
 }
 
 Trajectory ReducedNlp::trajectory(const Eigen::Ref<const Eigen::VectorXd>& z) const {
-  Eigen::VectorXd x(n_ + 1), y(n_ + 1);
-  coefficients(z, x, y);
-  return Trajectory::from_chebyshev(std::move(x), std::move(y), tf_);
+  std::vector<Trajectory> out;
+  for (const Piece& piece : pieces_) {
+    Eigen::VectorXd x(n_ + 1), y(n_ + 1);
+    x.noalias() = piece.x_offset[0] + piece.basis[0] * z.segment(piece.col, piece.cols);
+    y.noalias() = piece.y_offset[0] + piece.basis[0] * z.segment(columns_ + piece.col, piece.cols);
+    out.push_back(Trajectory::from_chebyshev(std::move(x), std::move(y), piece.duration));
+  }
+  return Trajectory::from_pieces(std::move(out));
 }
 
 Eigen::VectorXd ReducedNlp::from_trajectory(const Trajectory& guess) const {
-  const Eigen::VectorXd tau = cheb::nodes(n_);
-  Eigen::VectorXd x(n_ + 1), y(n_ + 1);
-  for (int j = 0; j <= n_; ++j) {
-    const Eigen::Vector2d p = guess.position(tau(j) * tf_);
-    x(j) = p(0);
-    y(j) = p(1);
-  }
-  Eigen::VectorXd z(2 * nf_);
-  const auto fit = [&](const Eigen::VectorXd& f, Eigen::Ref<Eigen::VectorXd> out) {
-    // f's own boundary values, as many as the boundary conditions fix at each end.
-    Eigen::VectorXd at0(order0_), at1(order1_), d = f;
-    for (int k = 0; k < std::max(order0_, order1_); ++k) {
-      if (k < order0_) at0(k) = cheb::evaluate(d, 0.0);
-      if (k < order1_) at1(k) = cheb::evaluate(d, 1.0);
-      Eigen::VectorXd next(std::max<Eigen::Index>(1, d.size() - 1));
-      cheb::derivative(d, next);
-      d = next;
+  const Eigen::VectorXd nodes = cheb::nodes(n_);
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(2 * columns_);
+  for (const Piece& piece : pieces_) {
+    for (int axis = 0; axis < 2; ++axis) {
+      Eigen::VectorXd f(n_ + 1);
+      for (int j = 0; j <= n_; ++j) f(j) = guess.position(piece.t0 + nodes(j) * piece.duration)(axis);
+      f = cheb::interpolate(f);
+      // The boundary values the piece's h meets: f's own at a route's start and goal (as many as
+      // the boundary conditions fix), the guess's state at a join, where it is a variable too.
+      Eigen::VectorXd at0(piece.order0), at1(piece.order1), d = f;
+      const bool first = piece.t0 == 0.0, last = &piece == &pieces_.back();
+      for (int k = 0; k < std::max(piece.order0, piece.order1); ++k) {
+        const double chain = std::pow(piece.duration, k);  // d^k/dtau^k = T^k d^k/dt^k
+        if (k < piece.order0) at0(k) = first ? cheb::evaluate(d, 0.0) : chain * guess.derivative(piece.t0, k)(axis);
+        if (k < piece.order1)
+          at1(k) = last ? cheb::evaluate(d, 1.0) : chain * guess.derivative(piece.t0 + piece.duration, k)(axis);
+        Eigen::VectorXd next(std::max<Eigen::Index>(1, d.size() - 1));
+        cheb::derivative(d, next);
+        d = next;
+      }
+      auto block = z.segment(axis * columns_ + piece.col, piece.cols);
+      block.segment(piece.free_col, piece.nf) = piece.bubble_qr.solve(f - hermite(at0, at1, n_));
+      // A join's variables: its k-th derivative times tf^k (its piece's value times (tf / T)^k).
+      const double ratio = tf_ / piece.duration;
+      for (int k = 0; k < piece.order0 && !first; ++k) block(k) = std::pow(ratio, k) * at0(k);
+      for (int k = 0; k < piece.order1 && !last; ++k) block(piece.free_col + piece.nf + k) = std::pow(ratio, k) * at1(k);
     }
-    out = basis_qr_.solve(f - hermite(at0, at1, n_));
-  };
-  fit(cheb::interpolate(x), z.head(nf_));
-  fit(cheb::interpolate(y), z.tail(nf_));
+  }
   return z;
 }
 
@@ -219,37 +344,42 @@ Eigen::VectorXd ReducedNlp::through_points(const std::vector<Anchor>& points) co
   const double mu = 1e3 * H_.diagonal().maxCoeff();
   Eigen::MatrixXd system = H_;
   Eigen::VectorXd rhs = -g_;
-  Eigen::VectorXd basis(nf_);
+  Eigen::VectorXd basis(columns_);
   Eigen::Vector2d offset;
   for (const auto& [tau, point] : points) {
     position_map(tau, basis, offset);
     const Eigen::MatrixXd outer = mu * basis * basis.transpose();
-    system.topLeftCorner(nf_, nf_) += outer;
-    system.bottomRightCorner(nf_, nf_) += outer;
-    rhs.head(nf_) += mu * (point(0) - offset(0)) * basis;
-    rhs.tail(nf_) += mu * (point(1) - offset(1)) * basis;
+    system.topLeftCorner(columns_, columns_) += outer;
+    system.bottomRightCorner(columns_, columns_) += outer;
+    rhs.head(columns_) += mu * (point(0) - offset(0)) * basis;
+    rhs.tail(columns_) += mu * (point(1) - offset(1)) * basis;
   }
   return system.ldlt().solve(rhs);
 }
 
 // The first basis function is tau^a (1 - tau)^b T_0, with its peak at tau = a / (a + b).
-double ReducedNlp::bubble(double tau) const { return std::pow(tau, order0_) * std::pow(1.0 - tau, order1_); }
-
 double ReducedNlp::bump_shape(double tau) const {
-  return bubble(tau) / bubble(static_cast<double>(order0_) / (order0_ + order1_));
+  const Piece& piece = pieces_.front();
+  const auto bubble = [&](double t) { return std::pow(t, piece.order0) * std::pow(1.0 - t, piece.order1); };
+  return bubble(tau) / bubble(static_cast<double>(piece.order0) / (piece.order0 + piece.order1));
 }
 
 Eigen::VectorXd ReducedNlp::bend(const Eigen::Ref<const Eigen::VectorXd>& z, const Eigen::Vector2d& height) const {
-  const double peak = bubble(static_cast<double>(order0_) / (order0_ + order1_));
+  const Piece& piece = pieces_.front();
+  const double peak = static_cast<double>(piece.order0) / (piece.order0 + piece.order1);
+  const double bubble = std::pow(peak, piece.order0) * std::pow(1.0 - peak, piece.order1);
   Eigen::VectorXd bent = z;
-  bent(0) += height(0) / peak;
-  bent(nf_) += height(1) / peak;
+  bent(piece.free_col) += height(0) / bubble;
+  bent(columns_ + piece.free_col) += height(1) / bubble;
   return bent;
 }
 
 void ReducedNlp::position_map(double tau, Eigen::Ref<Eigen::VectorXd> basis, Eigen::Vector2d& offset) const {
-  for (int j = 0; j < nf_; ++j) basis(j) = cheb::evaluate(basis_[0].col(j), tau);
-  offset << cheb::evaluate(x_offset_[0], tau), cheb::evaluate(y_offset_[0], tau);
+  double local = 0.0;
+  const Piece& piece = piece_at(tau, local);
+  basis.setZero();
+  for (int j = 0; j < piece.cols; ++j) basis(piece.col + j) = cheb::evaluate(piece.basis[0].col(j), local);
+  offset << cheb::evaluate(piece.x_offset[0], local), cheb::evaluate(piece.y_offset[0], local);
 }
 
 Eigen::VectorXd ReducedNlp::unconstrained_optimum() const {
@@ -271,12 +401,16 @@ void ReducedNlp::cost_gradient(const Eigen::Ref<const Eigen::VectorXd>& z, Eigen
 }
 
 bool ReducedNlp::evaluate(const Eigen::Ref<const Eigen::VectorXd>& z, bool skip_slack) {
-  for (int k = 0; k < 4; ++k) {
-    x_[k].noalias() = x_offset_[k] + basis_[k] * z.head(nf_);
-    y_[k].noalias() = y_offset_[k] + basis_[k] * z.tail(nf_);
-  }
-  for (std::size_t j = 0; j < specs_.size(); ++j) {
-    const ConstraintSpec& spec = specs_[j];
+  for (Piece& piece : pieces_)
+    for (int k = 0; k < 4; ++k) {
+      piece.x[k].noalias() = piece.x_offset[k] + piece.basis[k] * z.segment(piece.col, piece.cols);
+      piece.y[k].noalias() = piece.y_offset[k] + piece.basis[k] * z.segment(columns_ + piece.col, piece.cols);
+    }
+  for (std::size_t index = 0; index < constraints_.size(); ++index) {
+    const Piece& piece = pieces_[constraints_[index].piece];
+    const std::size_t j = constraints_[index].spec;
+    const int first = constraints_[index].first_slot;
+    const ConstraintSpec& spec = piece.specs[j];
     const int k = spec.order;
     const Eigen::Index length = n_ + 1 - k;
     // Candidates from every part where it applies: strict local minima, plus the lowest critical
@@ -285,17 +419,17 @@ bool ReducedNlp::evaluate(const Eigen::Ref<const Eigen::VectorXd>& z, bool skip_
     candidates_.clear();
     double at_ends = std::numeric_limits<double>::infinity();
     Candidate lowest{at_ends, 0.0, -1, 0.0};
-    const bool far = skip_slack && far_from_path(spec);
+    const bool far = skip_slack && far_from_path(piece, spec);
     for (std::size_t q = 0; q < spec.parts.size() && !far; ++q) {
       const ConstraintPart& part = spec.parts[q];
-      const PartCache& cache = parts_[j][q];
+      const PartCache& cache = piece.parts[j][q];
       auto px = x_part_.head(length), py = y_part_.head(length);
       if (cache.restrict.size() > 0) {
-        px.noalias() = cache.restrict * x_[k].head(length);
-        py.noalias() = cache.restrict * y_[k].head(length);
+        px.noalias() = cache.restrict * piece.x[k].head(length);
+        py.noalias() = cache.restrict * piece.y[k].head(length);
       } else {
-        px = x_[k].head(length);
-        py = y_[k].head(length);
+        px = piece.x[k].head(length);
+        py = piece.y[k].head(length);
       }
       auto g = poly_.head(cache.degree + 1);
       constraint_polynomial(spec, part, px, py, g);
@@ -320,7 +454,7 @@ bool ReducedNlp::evaluate(const Eigen::Ref<const Eigen::VectorXd>& z, bool skip_
         // asks for an impossible step (a start that touches an obstacle).
         if (tau <= end_tolerance || tau >= 1.0 - end_tolerance) continue;
         if (part.segment_direction.squaredNorm() > 0.0 &&
-            !part.applies(tau, Eigen::Vector2d(cheb::evaluate(x_[0], tau), cheb::evaluate(y_[0], tau))))
+            !part.applies(tau, Eigen::Vector2d(cheb::evaluate(piece.x[0], tau), cheb::evaluate(piece.y[0], tau))))
           continue;
         Candidate c{cheb::evaluate(g, sigma), tau, static_cast<int>(q), cheb::evaluate(g2, sigma) / (span * span)};
         // A crossing, where the line's distance is 0 to within the least fill_slot resolves (its
@@ -343,44 +477,46 @@ bool ReducedNlp::evaluate(const Eigen::Ref<const Eigen::VectorXd>& z, bool skip_
       if (duplicate) continue;
       candidates_[kept] = candidates_[i];
       const Candidate& c = candidates_[kept];
-      if (c.curvature == -1.0) fill_crossing(first_slot_[j] + kept, c.tau, c.part);
-      else fill_slot(first_slot_[j] + kept, c.tau, c.part, c.curvature / spec.scale);
+      if (c.curvature == -1.0) fill_crossing(first + kept, c.tau, c.part);
+      else fill_slot(first + kept, c.tau, c.part, c.curvature / spec.scale);
       ++kept;
     }
     for (int q = kept; q < minima_per_constraint_; ++q) {
-      const int s = first_slot_[j] + q;
+      const int s = first + q;
       slots_[s].active = false;
       values_(s) = 1.0;
       jacobian_.row(s).setZero();
     }
-    const int end = j + 1 < specs_.size() ? first_slot_[j + 1] : num_slots();
-    for (int s = first_slot_[j] + minima_per_constraint_; s < end; ++s) fill_slot(s, slots_[s].end_tau, 0, 0.0);
+    const int end = first_slot(static_cast<int>(index) + 1);
+    for (int s = first + minima_per_constraint_; s < end; ++s)
+      fill_slot(s, slots_[s].end_tau, part_at(piece, spec, slots_[s].end_tau), 0.0);
   }
   return values_.allFinite() && jacobian_.allFinite();
 }
 
 void ReducedNlp::fill_slot(int s, double tau, int part_index, double curvature) {
   Slot& slot = slots_[s];
-  const ConstraintSpec& spec = specs_[slot.spec];
+  const Piece& piece = pieces_[slot.piece];
+  const ConstraintSpec& spec = piece.specs[slot.spec];
   const ConstraintPart& part = spec.parts[part_index];
-  const PartCache& cache = parts_[slot.spec][part_index];
+  const PartCache& cache = piece.parts[slot.spec][part_index];
   const int k = spec.order;
   // e = q - c(tau) and its tau-derivative, with c's series in sigma = (tau - lo) / (hi - lo).
   const double span = part.hi - part.lo, sigma = (tau - part.lo) / span;
-  const Eigen::Vector2d q(cheb::evaluate(x_[k], tau), cheb::evaluate(y_[k], tau));
+  const Eigen::Vector2d q(cheb::evaluate(piece.x[k], tau), cheb::evaluate(piece.y[k], tau));
   const Eigen::Vector2d e = q - Eigen::Vector2d(cheb::evaluate(part.centre_x, sigma), cheb::evaluate(part.centre_y, sigma));
-  const Eigen::Vector2d e_tau = Eigen::Vector2d(cheb::evaluate(x_[k + 1], tau), cheb::evaluate(y_[k + 1], tau)) -
+  const Eigen::Vector2d e_tau = Eigen::Vector2d(cheb::evaluate(piece.x[k + 1], tau), cheb::evaluate(piece.y[k + 1], tau)) -
                                 Eigen::Vector2d(cheb::evaluate(cache.centre_x_sigma, sigma), cheb::evaluate(cache.centre_y_sigma, sigma)) / span;
   // dg/dq = 2 w S e + l and d g_tau / dq, d g_tau / dq_tau, per axis, scaled by 1 / scale.
   const Eigen::Vector2d dg = (2.0 * spec.weight * (part.metric * e) + spec.linear) / spec.scale;
   const Eigen::Vector2d dg_tau = 2.0 * spec.weight * (part.metric * e_tau) / spec.scale;
-  for (int j = 0; j < nf_; ++j) {
-    const double u = cheb::evaluate(basis_[k].col(j), tau);
-    const double u_tau = cheb::evaluate(basis_[k + 1].col(j), tau);
+  for (int j = 0; j < piece.cols; ++j) {
+    const double u = cheb::evaluate(piece.basis[k].col(j), tau);
+    const double u_tau = cheb::evaluate(piece.basis[k + 1].col(j), tau);
     u_(s, j) = u;
     for (int axis = 0; axis < 2; ++axis) {
-      grad_g_(s, axis * nf_ + j) = dg(axis) * u;
-      w_(s, axis * nf_ + j) = dg_tau(axis) * u + dg(axis) * u_tau;
+      grad_g_(s, axis * columns_ + piece.col + j) = dg(axis) * u;
+      w_(s, axis * columns_ + piece.col + j) = dg_tau(axis) * u + dg(axis) * u_tau;
     }
   }
   slot.part = part_index;
@@ -411,18 +547,20 @@ void ReducedNlp::fill_slot(int s, double tau, int part_index, double curvature) 
 
 void ReducedNlp::fill_crossing(int s, double tau, int part_index) {
   Slot& slot = slots_[s];
-  const ConstraintPart& part = specs_[slot.spec].parts[part_index];
-  const double length = part.segment_direction.norm(), clearance = std::sqrt(specs_[slot.spec].scale);
+  const Piece& piece = pieces_[slot.piece];
+  const ConstraintPart& part = piece.specs[slot.spec].parts[part_index];
+  const double length = part.segment_direction.norm(), clearance = std::sqrt(piece.specs[slot.spec].scale);
   const Eigen::Vector2d along = part.segment_direction / length, normal(-along(1), along(0));
-  const Eigen::Vector2d p(cheb::evaluate(x_[0], tau), cheb::evaluate(y_[0], tau));
-  const Eigen::Vector2d p_tau(cheb::evaluate(x_[1], tau), cheb::evaluate(y_[1], tau));
+  const Eigen::Vector2d p(cheb::evaluate(piece.x[0], tau), cheb::evaluate(piece.y[0], tau));
+  const Eigen::Vector2d p_tau(cheb::evaluate(piece.x[1], tau), cheb::evaluate(piece.y[1], tau));
   const double w = along.dot(p - part.segment_start);
   // dw/dz = along.u + (along.p_tau) dtau*/dz, dtau*/dz = -(normal.u) / (normal.p_tau).
   const double drift = normal.dot(p_tau) != 0.0 ? along.dot(p_tau) / normal.dot(p_tau) : 0.0;
   const double sign = w < 0.5 * length ? -1.0 : 1.0;  // toward the nearer end
-  for (int j = 0; j < nf_; ++j) {
-    const double u = cheb::evaluate(basis_[0].col(j), tau);
-    for (int axis = 0; axis < 2; ++axis) jacobian_(s, axis * nf_ + j) = sign * (along(axis) - drift * normal(axis)) * u / clearance;
+  for (int j = 0; j < piece.cols; ++j) {
+    const double u = cheb::evaluate(piece.basis[0].col(j), tau);
+    for (int axis = 0; axis < 2; ++axis)
+      jacobian_(s, axis * columns_ + piece.col + j) = sign * (along(axis) - drift * normal(axis)) * u / clearance;
   }
   slot.part = part_index;
   slot.tau = tau;
@@ -431,7 +569,7 @@ void ReducedNlp::fill_crossing(int s, double tau, int part_index) {
   values_(s) = -(std::min(w, length - w) + clearance) / clearance;
 }
 
-bool ReducedNlp::far_from_path(const ConstraintSpec& spec) const {
+bool ReducedNlp::far_from_path(const Piece& piece, const ConstraintSpec& spec) const {
   if (spec.kind != ConstraintKind::obstacle && spec.kind != ConstraintKind::wall) return false;
   const ConstraintPart& part = spec.parts.front();
   if (spec.kind == ConstraintKind::obstacle)
@@ -441,46 +579,60 @@ bool ReducedNlp::far_from_path(const ConstraintSpec& spec) const {
         return false;  // a moving centre
   const Eigen::Vector2d a = spec.kind == ConstraintKind::wall ? part.segment_start : Eigen::Vector2d(part.centre_x(0), part.centre_y(0));
   const Eigen::Vector2d b = spec.kind == ConstraintKind::wall ? Eigen::Vector2d(a + part.segment_direction) : a;
-  return stays_farther(x_[0], y_[0], x_[1], y_[1], a, b, std::sqrt((1.0 + slack_bound) * spec.scale));
+  return stays_farther(piece.x[0], piece.y[0], piece.x[1], piece.y[1], a, b, std::sqrt((1.0 + slack_bound) * spec.scale));
 }
 
 Extremum ReducedNlp::lowest(int constraint) const {
   Extremum out{std::numeric_limits<double>::infinity(), 0.0};
+  const Piece& piece = pieces_[constraints_[constraint].piece];
   for (int s = first_slot(constraint); s < first_slot(constraint + 1); ++s)
-    if (slots_[s].active && values_(s) < out.value) out = {values_(s), slots_[s].tau};
+    if (slots_[s].active && values_(s) < out.value) out = {values_(s), (piece.t0 + slots_[s].tau * piece.duration) / tf_};
   return out;
 }
 
 Eigen::Vector2d ReducedNlp::position(double tau) const {
-  return Eigen::Vector2d(cheb::evaluate(x_[0], tau), cheb::evaluate(y_[0], tau));
+  double local = 0.0;
+  const Piece& piece = piece_at(tau, local);
+  return Eigen::Vector2d(cheb::evaluate(piece.x[0], local), cheb::evaluate(piece.y[0], local));
 }
 
 Eigen::Vector2d ReducedNlp::position_tau(double tau) const {
-  return Eigen::Vector2d(cheb::evaluate(x_[1], tau), cheb::evaluate(y_[1], tau));
+  double local = 0.0;
+  const Piece& piece = piece_at(tau, local);
+  const double chain = tf_ / piece.duration;  // d/dtau of the whole = tf / T d/dtau of the piece
+  return chain * Eigen::Vector2d(cheb::evaluate(piece.x[1], local), cheb::evaluate(piece.y[1], local));
 }
 
 void ReducedNlp::add_slot_hessians(const double* multipliers, Eigen::Ref<Eigen::MatrixXd> hessian) const {
   for (int s = 0; s < num_slots(); ++s) {
     const Slot& slot = slots_[s];
     if (!slot.active || slot.crossing || multipliers[s] == 0.0) continue;  // a crossing's Hessian: none (first order)
-    const ConstraintSpec& spec = specs_[slot.spec];
+    const Piece& piece = pieces_[slot.piece];
+    const ConstraintSpec& spec = piece.specs[slot.spec];
+    // Only the piece's columns of each axis are nonzero: the blocks (a, b) of those.
+    const int cols = piece.cols;
+    const auto block = [&](int a, int b) { return hessian.block(a * columns_ + piece.col, b * columns_ + piece.col, cols, cols); };
+    const auto outer = [&](const Eigen::MatrixXd& rows, double scale) {
+      for (int a = 0; a < 2; ++a)
+        for (int b = 0; b < 2; ++b) {
+          const auto left = rows.row(s).segment(a * columns_ + piece.col, cols).transpose();
+          const auto right = rows.row(s).segment(b * columns_ + piece.col, cols);
+          block(a, b).noalias() += (scale * left) * right;
+        }
+    };
     // Chain rule through c(g): c' times the Hessian of g / scale, plus c'' (grad g)(grad g)'.
     const double lambda = multipliers[s] * slot.first;
-    const auto grad = grad_g_.row(s).transpose();
-    if (slot.second != 0.0) hessian.noalias() += (multipliers[s] * slot.second) * grad * grad.transpose();
+    if (slot.second != 0.0) outer(grad_g_, multipliers[s] * slot.second);
     // g is a quadratic in z at fixed tau: 2 weight S_ab u u' in block (a, b).
     const double a = lambda * 2.0 * spec.weight / spec.scale;
     const Eigen::Matrix2d& S = spec.parts[slot.part].metric;
-    const auto u = u_.row(s).transpose();
+    const auto u = u_.row(s).head(cols).transpose();
     for (int row = 0; row < 2 && a != 0.0; ++row)
       for (int col = 0; col < 2; ++col)
-        if (S(row, col) != 0.0) hessian.block(row * nf_, col * nf_, nf_, nf_).noalias() += (a * S(row, col)) * u * u.transpose();
+        if (S(row, col) != 0.0) block(row, col).noalias() += (a * S(row, col)) * u * u.transpose();
     // The minimizer tau*(z) moves with z (g_tau = 0 there): d^2/dz^2 g(tau*(z), z) adds
     // -g_ztau g_ztau' / g_tautau. Skipped where the minimum is degenerate, whose curvature is noise.
-    if (!slot.at_end && slot.curvature > 1e-10) {
-      const auto w = w_.row(s).transpose();
-      hessian.noalias() -= (lambda / slot.curvature) * w * w.transpose();
-    }
+    if (!slot.at_end && slot.curvature > 1e-10) outer(w_, -lambda / slot.curvature);
   }
 }
 
