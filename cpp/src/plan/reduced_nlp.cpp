@@ -586,7 +586,8 @@ Extremum ReducedNlp::lowest(int constraint) const {
   Extremum out{std::numeric_limits<double>::infinity(), 0.0};
   const Piece& piece = pieces_[constraints_[constraint].piece];
   for (int s = first_slot(constraint); s < first_slot(constraint + 1); ++s)
-    if (slots_[s].active && values_(s) < out.value) out = {values_(s), (piece.t0 + slots_[s].tau * piece.duration) / tf_};
+    if (slots_[s].active && values_(s) < out.value)
+      out = {values_(s), pieces_.size() == 1 ? slots_[s].tau : (piece.t0 + slots_[s].tau * piece.duration) / tf_};
   return out;
 }
 

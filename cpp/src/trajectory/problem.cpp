@@ -120,6 +120,12 @@ void validate(const Problem& p) {
                                       : p.start_acceleration                       ? "start_acceleration"
                                                                                    : "goal_acceleration") +
                                      " given: each takes one more coefficient per axis (got " + std::to_string(p.degree) + ")");
+  if (p.segments < 0 || p.segments > Problem::max_segments)
+    throw InvalidInput("segments", "must be in [1, " + std::to_string(Problem::max_segments) +
+                                       "], or automatic (0): the route chooses (got " + std::to_string(p.segments) + ")");
+  if (p.segments != 1 && p.degree < 5)
+    throw InvalidInput("degree", "must be at least 5 for a route of pieces: each join fixes position, velocity and "
+                                 "acceleration at both its pieces' ends (got " + std::to_string(p.degree) + ")");
   if (!(p.robot_radius >= 0.0 && p.robot_radius <= Problem::max_magnitude))
     throw InvalidInput("robot_radius", range_reason(0.0, Problem::max_magnitude, "m", p.robot_radius));
   if (p.vmax != no_limit) require_limit(p.vmax, "vmax");

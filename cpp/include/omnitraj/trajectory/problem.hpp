@@ -82,6 +82,11 @@ struct Problem {
   std::optional<Eigen::Vector2d> start_acceleration;
   /// Acceleration (ax, ay) at t = tf [m/s^2]; none: free. Given, as start_acceleration.
   std::optional<Eigen::Vector2d> goal_acceleration;
+  /// The trajectory's pieces: 1, one polynomial over [0, tf] (the paper's); K >= 2, a route of K
+  /// polynomials of the degree, each in its own time, joined with position, velocity and
+  /// acceleration continuous (jerk too from degree 7); automatic_segments: as many as the way
+  /// round the static shapes needs. More than one needs degree >= 5 (three conditions at each join).
+  int segments = 1;
 
   /// The lowest degree the boundary conditions leave a free coefficient at: 4, plus one for each
   /// boundary acceleration given.
@@ -97,6 +102,10 @@ struct Problem {
   static constexpr double min_magnitude = 1e-9;
   static constexpr double min_tf = 1e-3;
   static constexpr double max_tf = 1e6;
+  /// segments: chosen by the route.
+  static constexpr int automatic_segments = 0;
+  /// The most pieces accepted.
+  static constexpr int max_segments = 256;
 };
 
 /// The problem's world from t0 [s] on, for `duration` [s] (tf): every obstacle where and as large as
