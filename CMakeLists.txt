@@ -76,6 +76,7 @@ add_library(omnitraj_plan STATIC
   cpp/src/plan/proofs.cpp
   cpp/src/plan/reduced_nlp.cpp
   cpp/src/plan/roadmap.cpp
+  cpp/src/plan/route.cpp
   cpp/src/plan/shortest_path.cpp
   cpp/src/plan/solve.cpp
   cpp/src/plan/sqp.cpp

@@ -67,6 +67,10 @@ inline void finish(Floor& f) {
   p.goal << f.witness.back(), 0.0, 0.0;
   p.vmax = 1.0;
   p.amax = 1.0;
+  // A robot's weights (README, "What the weights do"): speed and acceleration; a position weight
+  // would pull the path back towards the start, through the walls.
+  p.Q = Eigen::Matrix4d::Zero();
+  p.Q(2, 2) = p.Q(3, 3) = 1.0;
   p.tf = 1.3 * stop_and_go_time(f.witness, p.vmax, p.amax);
 }
 

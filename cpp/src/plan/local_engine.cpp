@@ -61,12 +61,14 @@ LocalSolve minimize(const Options& options, ReducedNlp& nlp, const Eigen::Vector
   }
   if (ipopt && nlp.num_free() + nlp.num_slots() > sqp_size_limit) return run(*ipopt, options, nlp, z0, multipliers0, deadline);
   Options first = options;
-  first.max_iterations = std::min(options.max_iterations, automatic_sqp_iterations);
+  // A route's pieces take more steps to settle than one polynomial: its SQP keeps the whole limit.
+  if (nlp.num_pieces() == 1) first.max_iterations = std::min(options.max_iterations, automatic_sqp_iterations);
   LocalSolve s = run(sqp_engine(), first, nlp, z0, multipliers0, deadline);
+  // A route's NLP holds only the items near each piece: its certificate, of them all, is the
+  // exchange's to answer (route.hpp), not Ipopt's.
   const Status status = s.result.status;
-  if ((status != Status::numerical_error && status != Status::uncertified) || !ipopt ||
-      std::chrono::steady_clock::now() >= deadline)
-    return s;
+  const bool refuted = status == Status::uncertified && nlp.num_pieces() == 1;
+  if ((status != Status::numerical_error && !refuted) || !ipopt || std::chrono::steady_clock::now() >= deadline) return s;
   // Ipopt from the same start (the SQP's end point may have wandered), in what is left.
   LocalSolve fallback = run(*ipopt, options, nlp, z0, multipliers0, deadline);
   fallback.result.iterations += s.result.iterations;

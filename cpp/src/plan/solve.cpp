@@ -8,6 +8,7 @@
 #include "solve_validated.hpp"
 #include "parallel.hpp"
 #include "proofs.hpp"
+#include "route.hpp"
 #include "starting_points.hpp"
 #include "trajectory/format.hpp"
 
@@ -156,10 +157,14 @@ LocalSolve solve_validated(const Problem& problem, const Options& options, const
   } else {
     // A user's guess is honoured alone; without one, further starting points are tried only while
     // none has solved, so the first success (usually the first try) returns at once.
-    StartingPoints starts = guess ? StartingPoints({nlp.from_trajectory(*guess)}) : StartingPoints(nlp);
-    s = options.search == Search::global ? global_search(nlp, options, starts, deadline)
-                                         : solve_local(options, nlp, starts, deadline);
-    if (options.auto_degree) s = auto_degree(problem, options, std::move(s), deadline);
+    if (problem.segments != 1) {  // a route of pieces: its way round the shapes fixes the sides
+      s = solve_route(problem, options, guess, deadline);
+    } else {
+      StartingPoints starts = guess ? StartingPoints({nlp.from_trajectory(*guess)}) : StartingPoints(nlp);
+      s = options.search == Search::global ? global_search(nlp, options, starts, deadline)
+                                           : solve_local(options, nlp, starts, deadline);
+      if (options.auto_degree) s = auto_degree(problem, options, std::move(s), deadline);
+    }
     if (options.diagnose && !s.result.success()) s.result.hints = diagnose(problem, options, s.result, deadline);
   }
   s.result.solve_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

@@ -202,9 +202,9 @@ SqpStatus Sqp::run(ReducedNlp& nlp, const Eigen::Ref<const Eigen::VectorXd>& z0,
     trial_.noalias() = W_ * d_;
     const double predicted = -(g_.dot(d_) + 0.5 * d_.dot(trial_)) + rho_ * (violation(c_) - violation(predicted_c_));
     if (!(predicted > 1e-15 * (std::abs(cost_) + rho_ * violation(c_) + 1.0))) {
-      // No step promises progress: a stationary point of the merit. Converged above unless a slot
-      // is violated (or the tolerance is below what rounding allows).
-      return infeasibility > slot_tolerance ? SqpStatus::infeasible : SqpStatus::failed;
+      // No step promises progress: a stationary point of the merit, where the test above asks for
+      // more than rounding allows; locally infeasible where a slot is violated.
+      return infeasibility > slot_tolerance ? SqpStatus::infeasible : SqpStatus::converged;
     }
     const double here = cost_ + rho_ * violation(c_);
 
@@ -242,7 +242,9 @@ LocalSolve solve_sqp(const Options& options, ReducedNlp& nlp, const Eigen::Vecto
                      int max_iterations, Deadline deadline) {
   Sqp sqp(nlp);
   sqp.trace = options.verbosity > 0;
-  const bool warm = multipliers0.size() == nlp.num_slots() && multipliers0.size() > 0;
+  // Small first steps from near an optimum (a replan's multipliers) and along a route, whose first
+  // trajectory follows the way through corridors much narrower than the motion.
+  const bool warm = (multipliers0.size() == nlp.num_slots() && multipliers0.size() > 0) || nlp.num_pieces() > 1;
   const SqpStatus status = sqp.run(nlp, z0, multipliers0, warm, options.tolerance, max_iterations, deadline);
   LocalSolve out;
   out.z = sqp.z();

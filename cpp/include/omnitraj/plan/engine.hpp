@@ -15,7 +15,7 @@ inline constexpr int automatic_fallback_iterations = 100;
 
 /// Variables plus slots of the NLP up to which Engine::automatic uses the SQP: its dense QP's
 /// cost grows as their product, and beyond this Ipopt's sparse factorization is faster.
-inline constexpr int sqp_size_limit = 256;
+inline constexpr int sqp_size_limit = 1024;
 
 /// The local NLP engine: the same reduced NLP (paper eqs. 22-25), minimized by one of two methods.
 enum class Engine {
