@@ -6,6 +6,7 @@
 
 #include <omnitraj/trajectory/certificate.hpp>
 #include <omnitraj/trajectory/chebyshev.hpp>
+#include <omnitraj/trajectory/constraint.hpp>
 #include <omnitraj/trajectory/cost.hpp>
 #include <omnitraj/trajectory/invalid_input.hpp>
 #include <omnitraj/trajectory/problem.hpp>
@@ -153,8 +154,11 @@ void test_misuse() {
   CHECK(refused([] { return Trajectory::from_pieces({}); }, "pieces"));
   CHECK(refused([&] { return Trajectory::from_pieces({a, b}); }, "pieces[1]"));
   CHECK(refused([&] { return Trajectory::from_pieces({route, a}); }, "pieces[0]"));
-  CHECK(refused([&] { return omnitraj::constraint_minimum(omnitraj::constraint_specs(omnitraj::Problem{}).front(), route); },
-                "trajectory"));
+  omnitraj::Problem limited;
+  limited.vmax = 1.0;
+  const std::vector<omnitraj::ConstraintSpec> specs = omnitraj::constraint_specs(limited);
+  CHECK(specs.size() == 1);
+  CHECK(!specs.empty() && refused([&] { return omnitraj::constraint_minimum(specs.front(), route); }, "trajectory"));
   CHECK(Trajectory::from_pieces({a}).piece_count() == 1);
 }
 
