@@ -301,6 +301,19 @@ inline std::optional<Eigen::Vector4d> to_bounds(nb::handle value, const std::str
 }
 
 /// A Trajectory (a copy, shared by the obstacles made from it), or None.
+/// Problem.segments: 'auto' (Problem::automatic_segments, the route chooses) or a count >= 1.
+inline int to_segments(nb::handle value, const std::string& field) {
+  if (PyUnicode_Check(value.ptr())) {
+    const std::string text = nb::cast<std::string>(value);
+    if (text != "auto") throw InvalidInput(field, "must be 'auto' or an int >= 1, got '" + text + "'");
+    return Problem::automatic_segments;
+  }
+  if (is_bool(value) || !PyIndex_Check(value.ptr())) type_error(field, "expected 'auto' or an int, got " + type_of(value));
+  const int count = to_int(value, field);
+  if (count < 1) throw InvalidInput(field, "must be 'auto' or an int >= 1, got " + std::to_string(count));
+  return count;
+}
+
 inline std::shared_ptr<const Trajectory> to_path(nb::handle value, const std::string& field) {
   if (value.is_none()) return nullptr;
   return std::make_shared<const Trajectory>(to_instance<Trajectory>(value, field));

@@ -43,6 +43,12 @@ inline constexpr std::array problem_fields{
                                                             "Acceleration at t = 0 [m/s^2]; None: free."),
     field<&Problem::goal_acceleration, to_vector2_or_none>("goal_acceleration", Kind::vector2_or_none,
                                                            "Acceleration at t = tf [m/s^2]; None: free."),
+    Field<Problem>{"segments", Kind::segments,
+                   "Pieces of the trajectory: 1 (one polynomial), K (a route of K, degree >= 5) or 'auto' (as the way needs).",
+                   [](const Problem& p) {
+                     return p.segments == Problem::automatic_segments ? nb::object(nb::str("auto")) : nb::object(nb::int_(p.segments));
+                   },
+                   [](Problem& p, nb::handle value, const char* f) { p.segments = to_segments(value, f); }},
 };
 
 }  // namespace

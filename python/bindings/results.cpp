@@ -26,6 +26,24 @@ nb::object derivative_at(const Trajectory& trajectory, nb::handle t, int k) {
   return nb::cast(trajectory.derivative(nb::cast<Eigen::VectorXd>(times), k));
 }
 
+// A trajectory of one polynomial, else InvalidInput naming what was asked for: a route of pieces
+// has a coefficient vector per piece.
+const Trajectory& single(const Trajectory& t, const char* what) {
+  if (t.piece_count() > 1)
+    throw InvalidInput(what, "a trajectory of " + std::to_string(t.piece_count()) +
+                                 " pieces has one per piece: read it from each of .pieces");
+  return t;
+}
+
+nb::tuple piece_state(const Trajectory& t) {
+  return nb::make_tuple(Eigen::VectorXd(t.x_chebyshev()), Eigen::VectorXd(t.y_chebyshev()), t.duration());
+}
+
+Trajectory from_state(const nb::tuple& state) {
+  return Trajectory::from_chebyshev(nb::cast<Eigen::VectorXd>(state[0]), nb::cast<Eigen::VectorXd>(state[1]),
+                                    nb::cast<double>(state[2]));
+}
+
 std::string repr(const ConstraintMargin& c) {
   std::ostringstream out;
   out << "ConstraintMargin(" << c.name << ", relative_margin=" << c.relative_margin() << ", time=" << c.time << ")";
@@ -61,7 +79,7 @@ void bind_results(nb::module_& m) {
   named(code);
   code.def_prop_ro("is_proof", [](HintCode c) { return is_proof(c); }, "True for the codes that prove the problem infeasible.");
 
-  nb::class_<Trajectory> trajectory(m, "Trajectory", "x(t), y(t), polynomials of degree n on [0, tf] (eqs. 12-17).");
+  nb::class_<Trajectory> trajectory(m, "Trajectory", "x(t), y(t), polynomials of degree n on [0, tf] (eqs. 12-17), or a route of such pieces one after the other.");
   def_init<Trajectory, 3>(
       trajectory,
       {{"x_coeffs", "numpy.typing.ArrayLike", {}}, {"y_coeffs", "numpy.typing.ArrayLike", {}}, {"tf", "float", {}}}, 3,
@@ -70,12 +88,30 @@ void bind_results(nb::module_& m) {
         Eigen::VectorXd y = to_vector(v[1], "y_coeffs");
         new (self) Trajectory(std::move(x), std::move(y), to_float(v[2], "tf"));
       });
-  trajectory.def_prop_ro("degree", &Trajectory::degree, "The degree n.")
-      .def_prop_ro("duration", &Trajectory::duration, "tf [s].")
-      .def_prop_ro("x_coeffs", [](const Trajectory& t) { return to_python(t.x_coeffs()); },
-                   "a_0..a_n, ascending powers of t (eq. 12).")
-      .def_prop_ro("y_coeffs", [](const Trajectory& t) { return to_python(t.y_coeffs()); },
-                   "b_0..b_n, ascending powers of t (eq. 13).");
+  trajectory.def_static(
+      "from_pieces",
+      [](nb::handle pieces) {
+        if (is_str(pieces) || !PySequence_Check(pieces.ptr()))
+          type_error("pieces", "expected a list of omnitraj.Trajectory, got " + type_of(pieces));
+        std::vector<Trajectory> items;
+        for (std::size_t k = 0; k < nb::len(pieces); ++k)
+          items.push_back(to_instance<Trajectory>(pieces[k], "pieces[" + std::to_string(k) + "]"));
+        return Trajectory::from_pieces(std::move(items));
+      },
+      nb::arg("pieces").none(), nb::sig("def from_pieces(pieces: collections.abc.Sequence[Trajectory]) -> Trajectory"),
+      "The pieces one after the other, each from its own t = 0, as one trajectory (a route); all of one degree.");
+  trajectory.def_prop_ro("degree", &Trajectory::degree, "The degree n (of every piece).")
+      .def_prop_ro("duration", &Trajectory::duration, "tf [s] (of all the pieces).")
+      .def_prop_ro("piece_count", &Trajectory::piece_count, "The number of pieces: 1 for a single polynomial.")
+      .def_prop_ro("pieces", [](const Trajectory& t) { return to_python(t.pieces()); },
+                   nb::sig("def pieces(self, /) -> tuple[Trajectory, ...]"),
+                   "The pieces in order, each a single polynomial of its own duration (itself, if one).")
+      .def_prop_ro("knots", [](const Trajectory& t) { return to_python(t.knots()); },
+                   "Where the pieces meet, from 0 to the duration [s]: piece_count + 1 times.")
+      .def_prop_ro("x_coeffs", [](const Trajectory& t) { return to_python(single(t, "x_coeffs").x_coeffs()); },
+                   "a_0..a_n, ascending powers of t (eq. 12); of pieces: see pieces.")
+      .def_prop_ro("y_coeffs", [](const Trajectory& t) { return to_python(single(t, "y_coeffs").y_coeffs()); },
+                   "b_0..b_n, ascending powers of t (eq. 13); of pieces: see pieces.");
   // The float overload is the fast path for one time and gives the stubs its 2-vector; the other
   // takes anything else, one time or many, and names t in its errors.
   const char* derivatives[][3] = {{"position", "(x, y) [m]", "Rows (x, y) [m]"},
@@ -104,26 +140,45 @@ void bind_results(nb::module_& m) {
                  nb::sig("def tail(self, t0: float) -> Trajectory"),
                  "The part from t0 [s] to the end as a trajectory whose t = 0 is t0 (exact re-expansion); t0 in [0, tf).");
   trajectory.def("__repr__", [](const Trajectory& t) {
-    return "Trajectory(degree=" + std::to_string(t.degree()) + ", tf=" + nb::cast<std::string>(nb::repr(nb::float_(t.duration()))) + ")";
+    return "Trajectory(degree=" + std::to_string(t.degree()) + ", tf=" + nb::cast<std::string>(nb::repr(nb::float_(t.duration()))) +
+           (t.piece_count() > 1 ? ", pieces=" + std::to_string(t.piece_count()) : "") + ")";
   });
-  // The state is the Chebyshev series the trajectory computes in: a round trip through the
-  // monomial coefficients would round them.
+  // The state is the Chebyshev series the trajectory computes in (a round trip through the
+  // monomial coefficients would round them): (x, y, tf) of one polynomial, a tuple of those of pieces.
   trajectory.def("__getstate__", [](const Trajectory& t) {
-    return nb::make_tuple(Eigen::VectorXd(t.x_chebyshev()), Eigen::VectorXd(t.y_chebyshev()), t.duration());
+    if (t.piece_count() == 1) return piece_state(t);
+    nb::list pieces;
+    for (const Trajectory& piece : t.pieces()) pieces.append(piece_state(piece));
+    return nb::tuple(pieces);
   });
-  trajectory.def("__setstate__", [](Trajectory& t, const std::tuple<Eigen::VectorXd, Eigen::VectorXd, double>& state) {
-    new (&t) Trajectory(Trajectory::from_chebyshev(std::get<0>(state), std::get<1>(state), std::get<2>(state)));
+  trajectory.def("__setstate__", [](Trajectory& t, const nb::tuple& state) {
+    if (!nb::isinstance<nb::tuple>(state[0])) {
+      new (&t) Trajectory(from_state(state));
+      return;
+    }
+    std::vector<Trajectory> pieces;
+    for (nb::handle piece : state) pieces.push_back(from_state(nb::borrow<nb::tuple>(piece)));
+    new (&t) Trajectory(Trajectory::from_pieces(std::move(pieces)));
   });
   trajectory.def("__eq__", [](const Trajectory& a, nb::handle other) {
     if (!nb::isinstance<Trajectory>(other)) return false;
     const Trajectory& b = nb::cast<const Trajectory&>(other);
-    return a.duration() == b.duration() && a.x_chebyshev() == b.x_chebyshev() && a.y_chebyshev() == b.y_chebyshev();
+    if (a.piece_count() != b.piece_count()) return false;
+    const std::vector<Trajectory> pa = a.pieces(), pb = b.pieces();
+    for (std::size_t k = 0; k < pa.size(); ++k)
+      if (pa[k].duration() != pb[k].duration() || pa[k].x_chebyshev() != pb[k].x_chebyshev() ||
+          pa[k].y_chebyshev() != pb[k].y_chebyshev())
+        return false;
+    return true;
   }, nb::arg("other").none());
   // Immutable from Python, so it hashes (an Obstacle that follows it does too).
   trajectory.def("__hash__", [](const Trajectory& t) {
-    std::size_t h = std::hash<double>()(t.duration());
-    for (const auto& c : {t.x_chebyshev(), t.y_chebyshev()})
-      for (Eigen::Index i = 0; i < c.size(); ++i) h = h * 1000003u ^ std::hash<double>()(c(i));
+    std::size_t h = 0;
+    for (const Trajectory& piece : t.pieces()) {
+      h = h * 1000003u ^ std::hash<double>()(piece.duration());
+      for (const auto& c : {piece.x_chebyshev(), piece.y_chebyshev()})
+        for (Eigen::Index i = 0; i < c.size(); ++i) h = h * 1000003u ^ std::hash<double>()(c(i));
+    }
     return h;
   });
   trajectory.def("__copy__", [](const Trajectory& t) { return Trajectory(t); });
@@ -210,8 +265,10 @@ void bind_results(nb::module_& m) {
       .field("optima", &Result::optima, "Global search: every distinct local optimum found, cheapest first.")
       .pickle();
   result.def_prop_ro("success", &Result::success, "True only for Status.solved, which implies a feasible certificate.")
-      .def_prop_ro("x_coeffs", [](const Result& r) { return to_python(r.trajectory.x_coeffs()); }, "a_0..a_n (eq. 12).")
-      .def_prop_ro("y_coeffs", [](const Result& r) { return to_python(r.trajectory.y_coeffs()); }, "b_0..b_n (eq. 13).")
+      .def_prop_ro("x_coeffs", [](const Result& r) { return to_python(single(r.trajectory, "x_coeffs").x_coeffs()); },
+                   "a_0..a_n (eq. 12); of a route: see trajectory.pieces.")
+      .def_prop_ro("y_coeffs", [](const Result& r) { return to_python(single(r.trajectory, "y_coeffs").y_coeffs()); },
+                   "b_0..b_n (eq. 13); of a route: see trajectory.pieces.")
       .def("to_dict", [](nb::handle self) { return nb::module_::import_("omnitraj.result_json").attr("result_to_dict")(self); },
            nb::sig("def to_dict(self) -> dict[str, typing.Any]"), "The result as plain data (omnitraj.result_json).")
       .def(

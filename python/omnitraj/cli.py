@@ -1,6 +1,7 @@
 """The omnitraj command: solve a scenario file and certify the result.
 
-    omnitraj solve FILE [--degree N] [--global] [--json OUT] [--plot OUT.png] [--animate OUT.gif]
+    omnitraj solve FILE [--degree N] [--segments K|auto] [--global] [--json OUT] [--plot OUT.png]
+                        [--animate OUT.gif]
 
 Exit codes: 0 solved; 1 infeasible, proven (a hint carries the proof); 3 not solved otherwise
 (no_solution_found, max_iterations, time_limit, uncertified, numerical_error: the hints say what to
@@ -63,6 +64,11 @@ def _parser():
         "--degree", type=int, metavar="N", help="polynomial degree n, overriding the file's"
     )
     solve_cmd.add_argument(
+        "--segments",
+        metavar="K",
+        help="the trajectory's pieces, overriding the file's: 1, K >= 2 (a route, degree >= 5) or auto",
+    )
+    solve_cmd.add_argument(
         "--global",
         dest="search_global",
         action="store_true",
@@ -97,15 +103,20 @@ def run_solve(args):
     # Fail before solving if matplotlib is missing.
     plot = _plot_module() if args.plot or args.animate else None
     problem, options, extras = load_scenario(args.file)
-    if args.degree is not None:
-        problem.degree = args.degree
+    overrides = (("--degree", "degree", args.degree), ("--segments", "segments", _segments(args.segments)))
+    for flag, name, value in overrides:
+        if value is None:
+            continue
         try:
+            setattr(problem, name, value)
             problem.validate()
         except ValueError as error:
-            raise ValueError(f"--degree: {str(error).removeprefix('degree: ')}") from None
+            raise ValueError(f"{flag}: {str(error).removeprefix(name + ': ')}") from None
     search = "global" if args.search_global else "local"
     engine = args.engine or str(options.engine if options is not None else "auto")
-    print(f"solving {args.file} (degree {problem.degree}, {search} search, engine {engine})", file=sys.stderr)
+    pieces = "" if problem.segments == 1 else f", segments {problem.segments}"
+    print(f"solving {args.file} (degree {problem.degree}{pieces}, {search} search, engine {engine})",
+          file=sys.stderr)
     try:
         result = solve(problem, options=options, search=search, engine=engine)
     except ValueError as error:
@@ -135,7 +146,8 @@ def format_summary(name, problem, result):
     certificate = result.certificate
     lines = [
         f"{name}: degree {problem.degree}, tf = {problem.tf:g} s, obstacles: {len(problem.obstacles)}"
-        + (f", walls: {len(problem.walls)}" if problem.walls else ""),
+        + (f", walls: {len(problem.walls)}" if problem.walls else "")
+        + (f", pieces: {result.trajectory.piece_count}" if result.trajectory.piece_count > 1 else ""),
         f"  status          {result.status}  ({result.message})",
         f"  cost J (eq. 2)  {result.cost:.6f}",
         f"  iterations      {result.iterations} (engine {result.engine})",
@@ -163,6 +175,16 @@ def format_summary(name, problem, result):
 def solution_to_dict(problem, result):
     """The solution as plain data for --json: the result (Result.to_dict) and the problem solved."""
     return {**result_to_dict(result), "problem": problem_to_dict(problem)}
+
+
+def _segments(value):
+    """--segments: None (the file's), "auto" or an int."""
+    if value is None or value == "auto":
+        return value
+    try:
+        return int(value)
+    except ValueError:
+        raise ValueError(f"--segments: must be 'auto' or an int >= 1, got {value!r}") from None
 
 
 def _published_trajectory(problem, extras):

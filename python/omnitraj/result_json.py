@@ -8,8 +8,20 @@ from ._core import feasibility_tolerance
 
 def result_to_dict(result):
     """A Result as plain data: status, cost J (eq. 2), coefficients in ascending powers of t
-    (eqs. 12-13), the certificate's worst margin and time per constraint, and the hints."""
+    (eqs. 12-13; of a route, "pieces": each piece's duration and coefficients, and "knots"), the
+    certificate's worst margin and time per constraint, and the hints."""
     certificate = result.certificate
+    trajectory = result.trajectory
+    if trajectory.piece_count == 1:
+        coefficients = {"x_coeffs": _coefficients(trajectory.x_coeffs), "y_coeffs": _coefficients(trajectory.y_coeffs)}
+    else:
+        coefficients = {
+            "knots": [float(t) for t in trajectory.knots],
+            "pieces": [
+                {"tf": float(p.duration), "x_coeffs": _coefficients(p.x_coeffs), "y_coeffs": _coefficients(p.y_coeffs)}
+                for p in trajectory.pieces
+            ],
+        }
     return {
         "status": str(result.status),
         "success": bool(result.success),
@@ -18,8 +30,7 @@ def result_to_dict(result):
         "iterations": int(result.iterations),
         "solve_time": float(result.solve_time),
         "message": result.message,
-        "x_coeffs": [_finite(v) for v in result.x_coeffs],
-        "y_coeffs": [_finite(v) for v in result.y_coeffs],
+        **coefficients,
         "certificate": {
             "feasible": bool(certificate.feasible()),
             "boundary_error": _finite(certificate.boundary_error),
@@ -44,6 +55,10 @@ def result_to_dict(result):
 def result_to_json(result, indent=2):
     """result_to_dict as JSON text."""
     return json.dumps(result_to_dict(result), indent=indent)
+
+
+def _coefficients(values):
+    return [_finite(v) for v in values]
 
 
 def _finite(value):

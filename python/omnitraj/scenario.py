@@ -12,7 +12,8 @@ The format (every length in m, speed in m/s, acceleration in m/s^2, time in s)::
                    or [{"x": .., "y": .., "radius": ..}, ...]   moving at (vx, vy) m/s; objects
                                              also take "growth" (m/s) and "path", a trajectory
                                              {"x_coeffs": [...], "y_coeffs": [...], "tf": ..}
-                                             that the centre follows
+                                             that the centre follows, or a route's
+                                             {"pieces": [{"x_coeffs": .., "y_coeffs": .., "tf": ..}, ...]}
       "walls": [[x1, y1, x2, y2, clearance], ...]
                                              optional, segments to keep clear of
       "bounds": [xmin, ymin, xmax, ymax] or null,
@@ -23,6 +24,7 @@ The format (every length in m, speed in m/s, acceleration in m/s^2, time in s)::
       "R": [[...] x 2] x 2,                  optional, control weight (eq. 2); default I2 (eq. 8)
       "degree": 4,                           optional, polynomial degree n (eqs. 12-13), default 4
       "robot_radius": 0.2,                   optional, the robot's radius: obstacles grow by it; default 0
+      "segments": 1,                         optional, the trajectory's pieces: 1 (default), K or "auto"
       "start_acceleration": [ax, ay] or null,
       "goal_acceleration": [ax, ay] or null, optional, boundary accelerations; null or absent: free
       "options": {"tolerance": 1e-8, ...},   optional, any field of omnitraj.Options; enums by name
@@ -231,12 +233,28 @@ def _read_bounds(value, path, default):
 def _read_path(value, path, default):
     if value is None:
         return None
+    if isinstance(value, dict) and "pieces" in value:
+        _check_keys(value, path, ("pieces",))
+        pieces = value["pieces"]
+        if not isinstance(pieces, list) or not pieces:
+            raise _invalid(f"{path}.pieces", f"must be a non-empty list of pieces (got {_describe(pieces)})")
+        return _trajectory_call(path, Trajectory.from_pieces,
+                                [_read_piece(piece, f"{path}.pieces[{i}]") for i, piece in enumerate(pieces)])
+    return _read_piece(value, path)
+
+
+def _read_piece(value, path):
     if not isinstance(value, dict):
         raise _invalid(path, f'must be {{"x_coeffs": [...], "y_coeffs": [...], "tf": ..}} (got {_describe(value)})')
     _check_keys(value, path, ("x_coeffs", "y_coeffs", "tf"), required=("x_coeffs", "y_coeffs", "tf"))
+    return _trajectory_call(path, Trajectory, _numbers(value["x_coeffs"], f"{path}.x_coeffs"),
+                            _numbers(value["y_coeffs"], f"{path}.y_coeffs"), _number(value["tf"], f"{path}.tf"))
+
+
+def _trajectory_call(path, make, *args):
+    """make(*args), its errors ("field: reason") named under path."""
     try:
-        return Trajectory(_numbers(value["x_coeffs"], f"{path}.x_coeffs"), _numbers(value["y_coeffs"], f"{path}.y_coeffs"),
-                          _number(value["tf"], f"{path}.tf"))
+        return make(*args)
     except (TypeError, ValueError) as error:
         raise _invalid(_join(path, str(error).split(":", 1)[0]), str(error).split(": ", 1)[1]) from None
 
@@ -244,6 +262,8 @@ def _read_path(value, path, default):
 def _write_path(trajectory):
     if trajectory is None:
         return None
+    if trajectory.piece_count > 1:
+        return {"pieces": [_write_path(piece) for piece in trajectory.pieces]}
     return {"x_coeffs": [float(v) for v in trajectory.x_coeffs], "y_coeffs": [float(v) for v in trajectory.y_coeffs],
             "tf": float(trajectory.duration)}
 
@@ -261,6 +281,7 @@ _READERS = {
     "bounds": _read_bounds,
     "path": _read_path,
     "enum": _read_enum,
+    "segments": lambda value, path, default: value if value == "auto" else _integer(value, path),
 }
 
 _WRITERS = {
@@ -276,6 +297,7 @@ _WRITERS = {
     "bounds": lambda value: None if value is None else [float(v) for v in value],
     "path": _write_path,
     "enum": str,
+    "segments": lambda value: value if value == "auto" else int(value),
 }
 
 

@@ -2,7 +2,8 @@
 tests/cpp/floors.hpp). Each returns (problem, witness): a Problem from rest to rest and a polyline,
 a (k, 2) array from its start to its goal, that keeps clear of every wall and the bounds. tf is 1.3
 times the time to follow the witness stopping at each vertex with |v| <= vmax and |a| <= amax, so a
-feasible plan exists (a multi-segment one: a single polynomial need not pass)."""
+feasible plan exists (a multi-segment one: a single polynomial need not pass). The weights are a
+robot's, on speed and acceleration: a position weight would pull the route back through the walls."""
 
 import numpy as np
 import omnitraj as ot
@@ -46,7 +47,8 @@ def _floor(witness, walls, bounds, robot_radius):
             assert _segment_segment(p, q, np.array([x1, y1]), np.array([x2, y2])) >= clearance + robot_radius
     tf = 1.3 * stop_and_go_time(witness)
     problem = ot.Problem(start=(*witness[0], 0, 0), goal=(*witness[-1], 0, 0), tf=tf, walls=walls,
-                         bounds=bounds, vmax=VMAX, amax=AMAX, robot_radius=robot_radius)
+                         bounds=bounds, vmax=VMAX, amax=AMAX, robot_radius=robot_radius,
+                         Q=np.diag([0.0, 0.0, 1.0, 1.0]))
     return problem, witness
 
 

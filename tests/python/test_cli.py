@@ -1,6 +1,7 @@
 """The omnitraj command (omnitraj.cli): exit codes 0 solved / 1 not solved / 2 bad input, the printed
 summary, the --json solution and the paper's figures."""
 
+import importlib.util
 import json
 import pathlib
 import subprocess
@@ -175,6 +176,26 @@ def test_degree_overrides_the_file(capsys, tmp_path):
     solution = json.loads(out_path.read_text())
     assert len(solution["x_coeffs"]) == len(solution["y_coeffs"]) == 7
     assert solution["problem"]["degree"] == 6
+
+
+def test_segments_override_the_file_and_a_route_writes_its_pieces(capsys, tmp_path):
+    out_path, png = tmp_path / "route.json", tmp_path / "route.png"
+    world = write(tmp_path, {**WORLD, "degree": 6})
+    argv = ["solve", world, "--segments", "auto", "--json", str(out_path)]
+    if importlib.util.find_spec("matplotlib"):
+        argv += ["--plot", str(png)]
+    code, out, err = run(capsys, *argv)
+    assert code == 0, err
+    assert "segments auto" in err and "pieces: " in out
+    solution = json.loads(out_path.read_text())
+    assert solution["problem"]["segments"] == "auto" and len(solution["pieces"]) >= 2
+    assert solution["knots"][-1] == pytest.approx(WORLD["tf"], rel=1e-12)
+    if importlib.util.find_spec("matplotlib"):
+        assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    code, _, err = run(capsys, "solve", world, "--segments", "two")
+    assert code == 2 and "--segments: must be 'auto' or an int >= 1" in err
+    code, _, err = run(capsys, "solve", PAPER_1, "--segments", "2")
+    assert code == 2 and "--segments: degree: must be at least 5 for a route" in err
 
 
 def test_global_search(capsys):

@@ -23,6 +23,8 @@ def other_value(cls, name, kind, default):
         return 7 if name == "degree" else default + 3
     if kind == "bool":
         return not default
+    if kind == "segments":
+        return "auto" if default == 1 else 1
     if kind == "vector2_or_none":
         return (0.125, -0.25)
     if kind == "matrix":
