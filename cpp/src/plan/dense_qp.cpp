@@ -36,6 +36,7 @@ DenseQp::DenseQp(int max_variables, int max_constraints)
       u_(max_variables + 1),
       multipliers_(std::max(1, max_constraints)),
       row_norms_(std::max(1, max_constraints)),
+      ax_(std::max(1, max_constraints)),
       active_(max_variables + 1) {}
 
 void DenseQp::add_constraint() {
@@ -107,7 +108,13 @@ QpStatus DenseQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& W, const Eigen:
   auto x = x_.head(n_);
   z_.head(n_).noalias() = J.transpose() * q;
   x.noalias() = -J * z_.head(n_);
-  for (int i = 0; i < m_; ++i) row_norms_(i) = A.row(i).norm();
+  // A is column-major: its rows' norms and A x are summed column by column (contiguous), not row by
+  // row (a stride of m), which made the scan below most of a large QP's time.
+  auto row_norms = row_norms_.head(m_);
+  row_norms.setZero();
+  for (int j = 0; j < n_; ++j) row_norms += A.col(j).cwiseAbs2();
+  row_norms = row_norms.cwiseSqrt();
+  auto ax = ax_.head(m_);
 
   const int max_iterations = 10 * (n_ + m_) + 50;
   for (;;) {
@@ -115,12 +122,13 @@ QpStatus DenseQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& W, const Eigen:
     int p = -1;
     double worst = 0.0;
     const double size = x.cwiseAbs().maxCoeff();
+    ax.noalias() = A * x;
     for (int i = 0; i < m_; ++i) {
       if (row_norms_(i) == 0.0) {
         if (b(i) > 0.0) return QpStatus::infeasible;  // 0 >= b(i) > 0
         continue;
       }
-      const double ax = A.row(i).dot(x), slack = ax - b(i);
+      const double slack = ax(i) - b(i);
       if (slack >= -violation_tolerance * (row_norms_(i) * size + std::abs(b(i)))) continue;
       if (slack / row_norms_(i) < worst) {
         worst = slack / row_norms_(i);

@@ -41,7 +41,7 @@ class DenseQp {
 
   int n_ = 0, m_ = 0, active_count_ = 0, iterations_ = 0;
   Eigen::MatrixXd L_, J_, R_;    // W = L L'; J = L^-T Q; R: the active normals' triangular factor
-  Eigen::VectorXd x_, d_, z_, r_, u_, multipliers_, row_norms_;
+  Eigen::VectorXd x_, d_, z_, r_, u_, multipliers_, row_norms_, ax_;  // ax_: A x
   Eigen::VectorXi active_;       // the active constraints' rows, in the order of R's columns
 };
 
