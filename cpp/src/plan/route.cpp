@@ -23,6 +23,8 @@ constexpr double way_margin = 0.25;
 // with d a piece's relative cost sensitivity.
 constexpr int refine_steps = 3;
 constexpr double step_size = 0.2;
+// The fewest iterations a refinement is given (a first solve from anchors may converge in fewer).
+constexpr int min_refine_iterations = 20;
 // Points of the way each piece's cheapest first trajectory passes through.
 constexpr int anchors_per_piece = 8;
 
@@ -342,12 +344,12 @@ LocalSolve solve_route(const Problem& problem, const Options& options, const Tra
   const double reach = 0.5 * shortest_path(problem).length / static_cast<double>(durations.size());
   // The pieces' NLP from a start; its items exchanged until the certificate of the whole holds or
   // nothing more comes near.
-  const auto solve_pieces = [&](std::optional<Trajectory> from) {
+  const auto solve_pieces = [&](std::optional<Trajectory> from, const Options& settings) {
     LocalSolve s;
     int iterations = 0;
     for (;;) {
-      ReducedNlp nlp(problem, durations, near, options.minima_per_constraint);
-      s = solve_local(options, nlp, {from ? nlp.from_trajectory(*from) : nlp.through_points(route->anchors)}, deadline);
+      ReducedNlp nlp(problem, durations, near, settings.minima_per_constraint);
+      s = solve_local(settings, nlp, {from ? nlp.from_trajectory(*from) : nlp.through_points(route->anchors)}, deadline);
       iterations += s.result.iterations;
       const bool converged = s.result.status == Status::solved || s.result.status == Status::uncertified;
       if (!converged || s.result.success() || std::chrono::steady_clock::now() >= deadline) break;
@@ -357,8 +359,14 @@ LocalSolve solve_route(const Problem& problem, const Options& options, const Tra
     s.result.iterations = iterations;
     return s;
   };
-  LocalSolve best = solve_pieces(guess ? std::optional<Trajectory>(*guess) : std::nullopt);
+  LocalSolve best = solve_pieces(guess ? std::optional<Trajectory>(*guess) : std::nullopt, options);
   int iterations = best.result.iterations;
+  // A refinement starts at the last optimum, retimed: where it needs more iterations than the
+  // route's first solve took, it is wandering, and the optimum in hand is kept (no fallback to
+  // Ipopt for what is only a better cost).
+  Options refine = options;
+  refine.max_iterations = std::min(options.max_iterations, std::max(iterations, min_refine_iterations));
+  if (refine.engine == Engine::automatic) refine.engine = Engine::sqp;
   for (int step = 0; step < refine_steps && best.result.success() && std::chrono::steady_clock::now() < deadline; ++step) {
     const std::vector<double> sensitivity = duration_sensitivities(problem, best.result.trajectory);
     double mean = 0.0;
@@ -371,7 +379,7 @@ LocalSolve solve_route(const Problem& problem, const Options& options, const Tra
     next.back() = problem.tf - before;
     const std::vector<double> kept = durations;
     durations = std::move(next);
-    LocalSolve tried = solve_pieces(retimed(best.result.trajectory, durations));
+    LocalSolve tried = solve_pieces(retimed(best.result.trajectory, durations), refine);
     iterations += tried.result.iterations;
     if (!tried.result.success() || !(tried.result.cost < best.result.cost)) {
       durations = kept;
