@@ -150,9 +150,9 @@ def plot_path(problem, trajectory, published=None, ax=None, label="omnitraj", pu
     that moves or grows is drawn at t = 0, tf/3, 2 tf/3 and tf in colours from dark to light, its
     time written on it, the robot marked on its path at the same times in the same colours, with
     the track of its centre. Walls are thick segments in their clearance band, the bounds a
-    rectangle; a robot_radius > 0 adds dashed outlines of where the robot's centre may not go. The
-    published trajectory, if given, is dashed. Draws into ax (a new figure if None) with equal
-    aspect, and returns ax.
+    rectangle; a robot_radius > 0 adds dashed outlines of where the robot's centre may not go. A
+    route's knots are marked where its pieces meet. The published trajectory, if given, is dashed.
+    Draws into ax (a new figure if None) with equal aspect, and returns ax.
     """
     plt = _pyplot()
     from matplotlib.patches import Circle
@@ -207,6 +207,10 @@ def plot_path(problem, trajectory, published=None, ax=None, label="omnitraj", pu
         )
     xy = trajectory.position(_times(trajectory))
     ax.plot(xy[:, 0], xy[:, 1], color="C0", label=label, zorder=3, **_OURS)
+    if trajectory.piece_count > 1:
+        joins = trajectory.position(trajectory.knots[1:-1])
+        ax.plot(joins[:, 0], joins[:, 1], "|", color="C0", markersize=9, markeredgewidth=2, zorder=3.5,
+                label=f"where its {trajectory.piece_count} pieces meet")
     if published is not None:
         xy = published.position(_times(published))
         ax.plot(xy[:, 0], xy[:, 1], color="C3", label=published_label, zorder=2, **_PUBLISHED)

@@ -2,8 +2,9 @@
 CasADi + Ipopt with multiple shooting over the same pieces and sampled constraints, judged by the
 certificate.
 
-Usage: python tests/benchmarks/bench_routes.py [--quick] [--seeds K] [--samples N]
---quick: 3 seeds per floor; default 10.
+Usage: python tests/benchmarks/bench_routes.py [--quick] [--seeds K] [--samples N] [--figure OUT.png]
+--quick: 3 seeds per floor; default 10. --figure: draws the routes of the 10 x 6 maze and the
+8-rack warehouse of seed 0, and exits.
 
 Floors (tests/python/floors.py, seed k): a maze of 6 x 4 and of 10 x 6 cells of 2 m, a warehouse of
 5 and of 8 racks, corridors through 4 and 8 doors; the robot from rest to rest, vmax = amax = 1, a
@@ -188,12 +189,35 @@ def table(rows, seeds, samples):
     return "\n".join(lines)
 
 
+def figure(path):
+    """The 10 x 6 maze's and the 8-rack warehouse's routes of seed 0, side by side."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from omnitraj.plot import plot_path
+
+    _, axes = plt.subplots(1, 2, figsize=(13, 5), layout="constrained")
+    for ax, (name, make) in zip(axes, [FLOORS[1], FLOORS[3]]):
+        problem, _ = make(0)
+        problem.degree, problem.segments = DEGREE, "auto"
+        result = omnitraj.solve(problem, options=omnitraj.Options(max_time=10.0))
+        plot_path(problem, result.trajectory, ax=ax)
+        ax.set_title(f"{name}: {result.status}, {result.trajectory.piece_count} pieces, "
+                     f"{1e3 * result.solve_time:.0f} ms")
+    plt.savefig(path, dpi=110)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true")
     parser.add_argument("--seeds", type=int)
     parser.add_argument("--samples", type=int, default=16)
+    parser.add_argument("--figure")
     args = parser.parse_args()
+    if args.figure:
+        figure(args.figure)
+        return
     seeds = args.seeds or (3 if args.quick else 10)
     rows = [(name, [run(name, make, seed, args.samples) for seed in range(seeds)]) for name, make in FLOORS]
     print(f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores, omnitraj {omnitraj.__version__}, "
