@@ -37,9 +37,11 @@ light: setup
 	env PKG_CONFIG_LIBDIR=$(CURDIR)/build/no-pkgconfig PKG_CONFIG_PATH=$(CURDIR)/build/no-pkgconfig \
 	  ctest --test-dir build/light --output-on-failure
 
-# The C++ tests once more under AddressSanitizer (with LeakSanitizer) and UndefinedBehaviorSanitizer.
+# The C++ tests once more under AddressSanitizer (with LeakSanitizer) and UndefinedBehaviorSanitizer
+# (the examples, which call what the tests check, run in make test).
 sanitize: setup
 	cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOMNITRAJ_BUILD_BENCHMARKS=OFF \
+	  -DOMNITRAJ_BUILD_EXAMPLES=OFF \
 	  -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 	cmake --build build/sanitize
 	OMNITRAJ_QUICK=1 ctest --test-dir build/sanitize --output-on-failure -E package
