@@ -153,3 +153,16 @@ def test_a_robot_following_a_route_is_an_obstacle_along_each_piece(route):
     problem.obstacles = [other]
     (margin,) = [c for c in ot.certify(problem, trajectory) if c.name.startswith("obstacle")]
     assert margin.margin == pytest.approx(-((0.3 + problem.robot_radius) ** 2), rel=1e-9)
+
+
+def test_the_minimum_time_of_a_route_is_certified_and_no_shorter_than_its_way_at_vmax():
+    problem, _ = warehouse(3)
+    problem.degree, problem.segments = 6, "auto"
+    shortest = ot.minimum_time(problem, options=ot.Options(max_time=20.0))
+    assert shortest.result.status == ot.Status.solved and shortest.result.trajectory.piece_count >= 2
+    assert shortest.tf < problem.tf
+    faster = pickle.loads(pickle.dumps(problem))
+    faster.tf = shortest.tf
+    assert ot.certify(faster, shortest.result.trajectory).feasible()
+    # The start-goal distance at vmax: a bound every trajectory obeys.
+    assert shortest.tf >= np.hypot(*np.subtract(problem.goal[:2], problem.start[:2])) / problem.vmax

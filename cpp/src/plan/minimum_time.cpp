@@ -1,5 +1,7 @@
 #include "minimum_time.hpp"
 
+#include "route.hpp"
+#include "shortest_path.hpp"
 #include "starting_points.hpp"
 
 #include <omnitraj/trajectory/invalid_input.hpp>
@@ -22,6 +24,10 @@ MinimumTime shortest_tf(const Problem& problem, const Options& options, double t
   const auto attempt = [&](double tf) {
     Problem q = problem;
     q.tf = tf;
+    if (problem.segments != 1) {  // a route: planned afresh for each tf, its way the same
+      ++out.solves;
+      return solve_route(q, quiet, nullptr, deadline);
+    }
     ReducedNlp nlp(std::move(q), quiet.minima_per_constraint);
     StartingPoints defaults(nlp);
     ++out.solves;
@@ -36,8 +42,13 @@ MinimumTime shortest_tf(const Problem& problem, const Options& options, double t
     out.result.solve_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     return out;
   };
-  // No trajectory is shorter than the distance at vmax or, from rest to rest, 2 sqrt(d / amax).
-  const double distance = (problem.goal.head<2>() - problem.start.head<2>()).norm();
+  // No trajectory is shorter than the distance at vmax or, from rest to rest, 2 sqrt(d / amax); a
+  // route's distance is its way's, the shortest path round the static shapes.
+  double distance = (problem.goal.head<2>() - problem.start.head<2>()).norm();
+  if (problem.segments != 1) {
+    const ShortestPath way = shortest_path(problem);
+    if (way.found) distance = way.length;
+  }
   double low = problem.vmax != no_limit ? distance / problem.vmax : 0.0;
   if (problem.amax != no_limit && problem.start.tail<2>().isZero() && problem.goal.tail<2>().isZero())
     low = std::max(low, 2.0 * std::sqrt(distance / problem.amax));
