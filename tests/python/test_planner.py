@@ -229,3 +229,18 @@ def test_results_pickle_but_planners_are_local():
     assert same(pickle.loads(pickle.dumps(planner.last_success)), result)
     with pytest.raises(TypeError):
         pickle.dumps(planner)
+
+
+def test_a_replan_is_never_proven_infeasible_by_the_start_acceleration_it_filled_in():
+    # The Planner fills the start acceleration in from its last plan; a limit lowered below it made
+    # the filled-in problem provably infeasible, but the problem as given (acceleration free) solves.
+    planner = ot.Planner(ot.Options(max_time=1.0))
+    first = planner.plan(ot.Problem(start=(0, 0, 0, 0), goal=(2, 0, 0, 0), tf=3.0, degree=6, vmax=3.0, amax=3.0))
+    assert first.success
+    acceleration = first.trajectory.acceleration(0.1)
+    given = ot.Problem(start=first.trajectory.state(0.1), goal=(2, 0, 0, 0), tf=6.0, degree=6, vmax=3.0,
+                       amax=0.8 * np.hypot(*acceleration))
+    assert ot.solve(given).success
+    replan = planner.plan(given, elapsed=0.1)
+    assert replan.status == ot.Status.solved, [h.message for h in replan.hints]
+    assert ot.certify(given, replan.trajectory).feasible()

@@ -46,6 +46,7 @@ Result Planner::plan(const Problem& given, double elapsed) {
   // The command's continuity: start with the acceleration the robot has, where the degree allows.
   if (warm && !problem.start_acceleration && problem.degree > problem.min_degree())
     problem.start_acceleration = last_success_->trajectory.acceleration(age_ + elapsed);
+  validate(given);
   validate(problem);
   validate(options_, problem);
   if (started_) age_ += elapsed;
@@ -63,14 +64,16 @@ Result Planner::plan(const Problem& given, double elapsed) {
       s.result.engine = Engine::sqp;
     }
     // Not converged in a few steps: the world changed more than a warm start follows (or a
-    // constraint's contact degenerated); the rest of the budget goes to a cold solve.
+    // constraint's contact degenerated); the rest of the budget goes to a cold solve of the problem
+    // as given: the start acceleration filled in above takes free coefficients (a third of them at
+    // degree 6), and the filled-in problem can fail where the given one solves.
     if (!s.result.success()) {
       const int iterations = s.result.iterations;
-      s = detail::solve_validated(problem, options_, nullptr, started);
+      s = detail::solve_validated(given, options_, nullptr, started);
       s.result.iterations += iterations;
     }
   } else {
-    s = detail::solve_validated(problem, options_, nullptr, started);
+    s = detail::solve_validated(given, options_, nullptr, started);
   }
   s.result.solve_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   if (s.result.success()) {

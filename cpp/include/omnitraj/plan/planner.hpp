@@ -18,12 +18,14 @@ namespace omnitraj {
 /// (Trajectory::tail at the time since it started: the sum of the `elapsed` of the calls since),
 /// fitted to the new problem's start state, tf and degree, and refines it by sequential quadratic
 /// programming from the last plan's multipliers (a trust region and a dense QP of its own), which
-/// near the previous optimum converges in one to three Newton steps; where it does not converge
-/// or certify in a few, a cold solve (solve()) takes the rest of Options::max_time. Every result
-/// passes the same certificate as solve()'s. A start acceleration left unset is filled in from the
-/// last plan (when the degree leaves room for it, Problem::min_degree), so the command does not
-/// step at each replan. Either horizon is the caller's tf: a fixed arrival time (tf shrinking by
-/// elapsed) or a receding one. Keeps the last plan and its multipliers; one Planner per thread.
+/// near the previous optimum converges in one to three Newton steps. Where it does not converge or
+/// certify in a few, the rest of Options::max_time goes to a cold solve of the problem as given
+/// (solve(problem): without the start acceleration filled in below, which takes free coefficients
+/// and could fail where the given problem solves). Every result passes the same certificate as
+/// solve()'s. A start acceleration left unset is filled in from the last plan (when the degree
+/// leaves room for it, Problem::min_degree), so the command does not step at each replan. Either
+/// horizon is the caller's tf: a fixed arrival time (tf shrinking by elapsed) or a receding one.
+/// Keeps the last plan and its multipliers; one Planner per thread.
 class Planner {
  public:
   /// The options a Planner uses unless given its own: no diagnosis (a loop needs the answer, not
