@@ -29,7 +29,7 @@ OMNITRAJ_ENGINE (auto) chooses its engine;
 OMNITRAJ_REPORT=path writes the statistics as JSON; OMNITRAJ_SWEEP=1 records failing cases and goes
 on instead of stopping at the first; OMNITRAJ_PROGRESS=path logs every case before it is solved
 (a crash leaves its case behind); OMNITRAJ_SHRINK=1 lets hypothesis shrink a failure (slow).
-A long sweep (1000 cases: about 14 minutes):
+A long sweep (1000 cases: about a minute, two with OMNITRAJ_ENGINE=ipopt):
 
     OMNITRAJ_SWEEP=1 OMNITRAJ_CASES=1000 OMNITRAJ_SEED=20261213 OMNITRAJ_REPORT=/tmp/sweep.json \
         pytest tests/python/test_properties.py -k cleanly -s
