@@ -62,7 +62,17 @@ set(OMNITRAJ_TARGETS omnitraj_trajectory)
 
 # The planning layer (cpp/*/plan): the reduced NLP, the own SQP engine, starting points, proofs,
 # the global search, solve() and Planner. Eigen only, so that firmware can plan on board.
-find_package(Threads)
+# Bare metal (CMAKE_SYSTEM_NAME Generic) has no threads: parallel.hpp then runs the global search's
+# and solve_many's work on the calling thread, and nothing links a thread library (CMake's check
+# there only compiles, so it would claim one).
+if(NOT CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  find_package(Threads)
+endif()
+if(Threads_FOUND)
+  set(OMNITRAJ_PLAN_THREADS ON)
+else()
+  set(OMNITRAJ_PLAN_THREADS OFF)
+endif()
 add_library(omnitraj_plan STATIC
   cpp/src/plan/dense_qp.cpp
   cpp/src/plan/diagnosis.cpp
@@ -84,7 +94,7 @@ add_library(omnitraj_plan STATIC
   cpp/src/plan/status.cpp)
 target_include_directories(omnitraj_plan PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)
 target_link_libraries(omnitraj_plan PUBLIC omnitraj_trajectory)
-if(Threads_FOUND)
+if(OMNITRAJ_PLAN_THREADS)
   target_link_libraries(omnitraj_plan PRIVATE Threads::Threads)
 endif()
 target_compile_options(omnitraj_plan PRIVATE ${OMNITRAJ_WARNINGS})

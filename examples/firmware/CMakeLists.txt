@@ -1,11 +1,12 @@
-# Firmware that links the light layer (omnitraj::trajectory) of an installed omnitraj, as a user's
-# project would: cross-compiled for an MPS2 board that QEMU emulates, or natively, where
-# board/host.cpp stands in for the board and the same programs print the same results.
+# Firmware that links the light layer (omnitraj::trajectory, certify.cpp) and the planning layer
+# (omnitraj::plan, plan.cpp) of an installed omnitraj, as a user's project would: cross-compiled for
+# an MPS2 board that QEMU emulates, or natively, where board/host.cpp stands in for the board and
+# the same programs print the same results.
 #
 #   cmake -S examples/firmware -B build/fw -DCMAKE_TOOLCHAIN_FILE=$PWD/cmake/toolchains/cortex-m7.cmake \
 #     -DCMAKE_FIND_ROOT_PATH=<prefix of an omnitraj built with that toolchain> -DOMNITRAJ_BOARD=mps2-an500
 #   qemu-system-arm -M mps2-an500 -nographic -semihosting-config enable=on,target=native \
-#     -icount shift=0 -kernel build/fw/certify
+#     -icount shift=0 -kernel build/fw/certify   (or build/fw/plan)
 #
 # scripts/firmware.sh (make firmware) builds and runs it on both boards and compares with the host.
 cmake_minimum_required(VERSION 3.18)
@@ -14,7 +15,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release)  # as omnitraj's own build: the measures are of optimized code
 endif()
 
-find_package(omnitraj 0.1 CONFIG REQUIRED COMPONENTS trajectory)
+find_package(omnitraj 0.1 CONFIG REQUIRED COMPONENTS trajectory plan)
 
 # board: what a program needs of its board (board/board.h), as an object library so that the
 # vector table is linked although nothing calls it.
@@ -42,3 +43,7 @@ target_compile_options(board PRIVATE -Wall -Wextra)
 add_executable(certify certify.cpp)
 target_link_libraries(certify PRIVATE board omnitraj::trajectory)
 target_compile_options(certify PRIVATE -Wall -Wextra)
+
+add_executable(plan plan.cpp)
+target_link_libraries(plan PRIVATE board omnitraj::plan)
+target_compile_options(plan PRIVATE -Wall -Wextra)

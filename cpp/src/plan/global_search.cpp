@@ -133,7 +133,7 @@ LocalSolve global_search(ReducedNlp& nlp, const Options& options, StartingPoints
     frontier.push_back(Node{{}, LocalSolve{}});
     frontier.front().solve.result.cost = -std::numeric_limits<double>::infinity();
   }
-  const std::size_t batch = std::max<std::size_t>(1, (options.search_threads > 0 ? options.search_threads : std::thread::hardware_concurrency() + 1) / 2);
+  const std::size_t batch = std::max<std::size_t>(1, (options.search_threads > 0 ? options.search_threads : static_cast<int>(hardware_threads()) + 1) / 2);
   while (!frontier.empty() && solves < max_global_solves && std::chrono::steady_clock::now() < deadline) {
     // Best-first: expand the nodes of lowest bound; drop those no leaf below can improve on.
     std::sort(frontier.begin(), frontier.end(), [](const Node& a, const Node& b) { return a.solve.result.cost > b.solve.result.cost; });

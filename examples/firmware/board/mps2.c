@@ -23,8 +23,17 @@ void mps2_start_counter(void) {
   start = MPS2_TIMER1_VALUE;
 }
 
-/* 32 bits of ticks: the count goes around after 2^32 ticks, 171 s of virtual time. */
-uint64_t board_counter(void) { return (uint64_t)(uint32_t)(start - MPS2_TIMER1_VALUE) * INSTRUCTIONS_PER_TICK; }
+/* The timer's 32 bits of ticks go around after 2^32 ticks, 171 s of virtual time: each read that
+ * finds the count below the last adds a turn, so the counter keeps growing while it is read at
+ * least once a turn (the clock of syscalls.c's _gettimeofday reads it too). */
+uint64_t board_counter(void) {
+  static uint32_t last;
+  static uint64_t turns;
+  const uint32_t ticks = start - MPS2_TIMER1_VALUE;
+  if (ticks < last) ++turns;
+  last = ticks;
+  return ((turns << 32) | ticks) * INSTRUCTIONS_PER_TICK;
+}
 
 const char* board_counter_unit(void) { return "instructions"; }
 

@@ -8,6 +8,7 @@
 #include <stddef.h>
 #include <stdint.h>
 #include <sys/stat.h>
+#include <sys/time.h>
 
 extern char __heap_start[], __stack_limit[];
 extern uint32_t __stack_top[];
@@ -113,6 +114,21 @@ int _fstat(int fd, struct stat* status) {
 }
 
 int _isatty(int fd) { return fd >= 0 && fd <= 2; }
+
+/* ---- the clock: time since start-up, from the board's counter ---- */
+
+/* libstdc++'s std::chrono::steady_clock (and system_clock) read gettimeofday on newlib, and the
+ * planning layer measures its deadlines (Options::max_time) with steady_clock. The board has no
+ * calendar: this is the time since start-up, from the 25 MHz timer behind board_counter, which
+ * adds 40 a tick and so counts nanoseconds of the board's time (with QEMU's -icount shift=0 one
+ * per instruction, the count board_counter reports). */
+int _gettimeofday(struct timeval* time, void* zone) {
+  (void)zone;
+  const uint64_t ns = board_counter();
+  time->tv_sec = (time_t)(ns / 1000000000u);
+  time->tv_usec = (suseconds_t)(ns % 1000000000u / 1000u);
+  return 0;
+}
 
 /* ---- the process: one, which ends through semihosting ---- */
 
