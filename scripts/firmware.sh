@@ -118,9 +118,9 @@ for entry in "${boards[@]}"; do
   read -r toolchain board <<<"$entry"
   for program in "${programs[@]}"; do
     if [ "${tolerance[$program]}" != exact ]; then
+      printf '%s (%s), %s: ' "$board" "$toolchain" "$program"
       python3 scripts/firmware_compare.py "$work/host/$program.txt" "$work/$toolchain/$program.txt" \
         --tolerance "${tolerance[$program]}" || fail "$board ($toolchain): the results of $program differ from the host's"
-      printf '%s (%s), %s: the above\n' "$board" "$toolchain" "$program"
       continue
     fi
     if ! diff <(grep '^result' "$work/host/$program.txt") <(grep '^result' "$work/$toolchain/$program.txt") \
