@@ -1,4 +1,4 @@
-"""The light layer's footprint on the emulated Cortex-M boards: a table per build.
+"""The light and planning layers' footprint on the emulated Cortex-M boards: tables per build.
 
     python tests/benchmarks/firmware_footprint.py [--build-types MinSizeRel,Release]
 
@@ -8,10 +8,11 @@ text, data and bss (arm-none-eabi-size), the heap's and the stack's high water a
 of each step, which the image prints itself when QEMU runs it with -icount shift=0 (QEMU executes
 one instruction per nanosecond of virtual time, and the board's 25 MHz timer counts them, in steps
 of 40). Instructions are not cycles: a real chip's time follows from its instructions per cycle,
-its clock and its memory's wait states, which QEMU does not model. A second table splits each
-image's code and constants (what would be in flash) by the library they come from, from the
-linker's map (input sections, before the linker merges unwinding-table entries: their sum is a
-little more than text + data).
+its clock and its memory's wait states, which QEMU does not model. The first table is certify's
+(the light layer), the second plan's (the planning layer: solves with the SQP engine, a Planner's
+cold plan and warm replan). A third splits each image's code and constants (what would be in flash)
+by the library they come from, from the linker's map (input sections, before the linker merges
+unwinding-table entries: their sum is a little more than text + data).
 """
 
 import argparse
@@ -35,8 +36,12 @@ MEMORY = re.compile(r"^measure memory: heap high water (\d+) bytes, stack high w
 SECTION = re.compile(r"^ (\.\S+)\s*\n?\s+0x([0-9a-f]+)\s+0x([0-9a-f]+)\s+(\S.*)$", re.M)
 IN_FLASH = (".vectors", ".text", ".rodata", ".ARM.exidx", ".ARM.extab", ".preinit_array", ".init_array",
             ".fini_array", ".data")
+PROGRAMS = ("certify", "plan")
+# plan's result line of a solve: its label, status and iterations.
+SOLVED = re.compile(r"^result (.+?): status (\w+), engine \w+, degree \d+, iterations (\d+),")
 ORIGINS = {
     "libomnitraj_trajectory.a": "omnitraj light layer, with Eigen's code",
+    "libomnitraj_plan.a": "omnitraj planning layer, with Eigen's code",
     "libc_nano.a": "newlib-nano libc (printf, malloc, string)",
     "libm.a": "libm (pow, cos, sqrt)",
     "libstdc++.a": "libstdc++ (exceptions, std::string, new)",
@@ -51,7 +56,7 @@ def work_dir(build_type):
 
 def ensure_built(build_type):
     work = work_dir(build_type)
-    if all((work / toolchain / "certify.txt").is_file() for toolchain, _, _ in BOARDS):
+    if all((work / toolchain / f"{program}.txt").is_file() for toolchain, _, _ in BOARDS for program in PROGRAMS):
         return work
     print(f"building the {build_type} images: bash scripts/firmware.sh {work} {build_type}", file=sys.stderr)
     subprocess.run(["bash", str(ROOT / "scripts" / "firmware.sh"), str(work), build_type], check=True,
@@ -79,6 +84,30 @@ def measures(output):
     return steps, memory
 
 
+def iterations(output):
+    return {m.group(1): (m.group(2), int(m.group(3))) for line in output.splitlines() if (m := SOLVED.match(line))}
+
+
+def plan_row(work, toolchain, board, core, build_type):
+    """plan's row: the image, its memory and what each solve took."""
+    output = (work / toolchain / "plan.txt").read_text()
+    steps, (heap, stack) = measures(output)
+    solved = iterations(output)
+    text, data, bss = size(work / toolchain / "examples" / "plan")
+
+    def solve(step, label):
+        status, count = solved[label]
+        return f"{steps[(step, label)]['count']:,} ({count}{'' if status == 'solved' else ', ' + status})"
+
+    return [
+        board, core, OPTIMIZATION.get(build_type, build_type), f"{text:,}", f"{data:,}", f"{bss:,}", f"{heap:,}",
+        f"{stack:,}", solve("solve", "scenario 1 degree 4"), solve("solve", "scenario 2 degree 4"),
+        solve("solve", "scenario 1 degree 8"), solve("plan", "replanning cold at t = 0 s"),
+        solve("plan", "replanning warm at t = 0.02 s"),
+        str(steps[("solve", "scenario 1 degree 4")]["allocations"]),
+    ]
+
+
 def composition(map_file):
     body = map_file.read_text().split("Linker script and memory map", 1)[1]
     parts = collections.Counter()
@@ -97,7 +126,7 @@ def main():
                         help="comma-separated CMake build types (default: MinSizeRel,Release)")
     args = parser.parse_args()
 
-    rows, parts = [], {}
+    rows, plan_rows, parts = [], [], {}
     for build_type in args.build_types.split(","):
         work = ensure_built(build_type)
         for toolchain, board, core in BOARDS:
@@ -120,7 +149,9 @@ def main():
                 f"{count('cost', 'scenario 1 published'):,}",
                 f"{count('follow', 'scenario 1 published'):,}",
             ])
-            parts[(board, build_type)] = composition(image.parent / "certify.map")
+            parts[(board, build_type, "certify")] = composition(image.parent / "certify.map")
+            plan_rows.append(plan_row(work, toolchain, board, core, build_type))
+            parts[(board, build_type, "plan")] = composition(image.parent / "plan.map")
 
     print("| board | core | build | text [B] | data [B] | bss [B] | heap high water [B] "
           "| stack high water [B] | certify, degree 4: scenario 1 / 2 [instructions] | certify, degree 8 "
@@ -131,10 +162,19 @@ def main():
         print("| " + " | ".join(row) + " |")
 
     print()
+    print("| board | core | build | text [B] | data [B] | bss [B] | heap high water [B] | stack high water [B] "
+          "| solve, degree 4, scenario 1 [instructions (SQP iterations)] | scenario 2 | scenario 1, degree 8 "
+          "| Planner, cold plan (degree 6, 3 moving obstacles) | warm replan 20 ms later "
+          "| heap calls per solve (scenario 1) |")
+    print("|" + "---|" * len(plan_rows[0]))
+    for row in plan_rows:
+        print("| " + " | ".join(row) + " |")
+
+    print()
     columns = list(parts)
     origins = sorted({o for p in parts.values() for o in p},
                      key=lambda o: -max(p[o] for p in parts.values()))
-    print("| in flash [B] | " + " | ".join(f"{board} {OPTIMIZATION.get(t, t)}" for board, t in columns)
+    print("| in flash [B] | " + " | ".join(f"{board} {OPTIMIZATION.get(t, t)} {p}" for board, t, p in columns)
           + " |")
     print("|" + "---|" * (len(columns) + 1))
     for origin in origins:
