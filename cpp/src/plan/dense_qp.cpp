@@ -1,5 +1,7 @@
 #include "dense_qp.hpp"
 
+#include "portable_math.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -18,7 +20,7 @@ constexpr double violation_tolerance = 1e-10;
 
 // The Givens rotation (c, s) with c a + s b = hypot(a, b) and -s a + c b = 0.
 void rotation(double a, double b, double& c, double& s, double& h) {
-  h = std::hypot(a, b);
+  h = portable::hypot(a, b);
   c = a / h;
   s = b / h;
 }

@@ -1,5 +1,7 @@
 #include "distance_bound.hpp"
 
+#include "portable_math.hpp"
+
 #include <omnitraj/trajectory/chebyshev.hpp>
 
 #include <algorithm>
@@ -10,7 +12,7 @@ namespace omnitraj::detail {
 bool stays_farther(const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::Ref<const Eigen::VectorXd>& y,
                    const Eigen::Ref<const Eigen::VectorXd>& x1, const Eigen::Ref<const Eigen::VectorXd>& y1,
                    const Eigen::Vector2d& a, const Eigen::Vector2d& b, double distance, int pieces) {
-  const double reach = 0.5 * std::hypot(x1.cwiseAbs().sum(), y1.cwiseAbs().sum()) / pieces;
+  const double reach = 0.5 * portable::hypot(x1.cwiseAbs().sum(), y1.cwiseAbs().sum()) / pieces;
   const Eigen::Vector2d d = b - a;
   for (int i = 0; i < pieces; ++i) {
     const double tau = (i + 0.5) / pieces;

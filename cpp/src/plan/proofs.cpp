@@ -1,5 +1,6 @@
 #include "proofs.hpp"
 
+#include "portable_math.hpp"
 #include "shortest_path.hpp"
 
 #include "trajectory/format.hpp"
@@ -128,7 +129,7 @@ std::vector<Hint> infeasibility_proofs(const Problem& p) {
   if (distance > 0.0) directions.push_back(chord / distance);
   if (const Eigen::Vector2d change = p.goal.tail<2>() - p.start.tail<2>(); change.norm() > 0.0)
     directions.push_back(change.normalized());
-  for (int k = 0; k < 64; ++k) directions.emplace_back(std::cos(pi * k / 32.0), std::sin(pi * k / 32.0));
+  for (int k = 0; k < 64; ++k) directions.emplace_back(portable::cos(pi * k / 32.0), portable::sin(pi * k / 32.0));
   double worst = 0.0;
   Hint proof{HintCode::motion_exceeds_limits, "", std::numeric_limits<double>::quiet_NaN()};
   for (const Eigen::Vector2d& e : directions) {

@@ -1,6 +1,7 @@
 #include "route.hpp"
 
 #include "distance_bound.hpp"
+#include "portable_math.hpp"
 #include "shortest_path.hpp"
 
 #include <omnitraj/trajectory/certificate.hpp>
@@ -79,7 +80,7 @@ class Way {
       return span > 0.0 ? Eigen::Vector2d(e.a + (into / span) * (e.b - e.a)) : e.a;
     }
     const double angle = e.from + (e.sweep > 0.0 ? 1.0 : -1.0) * into / e.radius;
-    return e.centre + e.radius * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+    return e.centre + e.radius * Eigen::Vector2d(portable::cos(angle), portable::sin(angle));
   }
   Eigen::Vector2d direction(double s) const {
     const double h = 1e-6 * std::max(length(), 1e-300);

@@ -1,5 +1,7 @@
 #include "plan/shortest_path.hpp"
 
+#include "plan/portable_math.hpp"
+
 #include "trajectory/format.hpp"
 
 #include <omnitraj/trajectory/invalid_input.hpp>
@@ -273,15 +275,15 @@ void Search::find_free_arcs(Circle& c) const {
     const Vector2d v = centre - c.centre;
     const double d = v.norm();
     if (d >= c.radius + radius || d <= std::abs(c.radius - radius)) return;
-    const double phi = std::atan2(v(1), v(0));
-    const double alpha = std::acos(std::clamp((c.radius * c.radius + d * d - radius * radius) / (2.0 * c.radius * d), -1.0, 1.0));
+    const double phi = portable::atan2(v(1), v(0));
+    const double alpha = portable::acos(std::clamp((c.radius * c.radius + d * d - radius * radius) / (2.0 * c.radius * d), -1.0, 1.0));
     cuts.push_back(wrap(phi - alpha));
     cuts.push_back(wrap(phi + alpha));
   };
   const auto line_cuts = [&](const Vector2d& normal, double offset) {  // the line normal . x = offset
     const double cosine = (offset - normal.dot(c.centre)) / c.radius;
     if (!(std::abs(cosine) < 1.0)) return;
-    const double psi = std::atan2(normal(1), normal(0)), alpha = std::acos(cosine);
+    const double psi = portable::atan2(normal(1), normal(0)), alpha = portable::acos(cosine);
     cuts.push_back(wrap(psi - alpha));
     cuts.push_back(wrap(psi + alpha));
   };
@@ -298,7 +300,7 @@ void Search::find_free_arcs(Circle& c) const {
     line_cuts(Vector2d::Unit(axis), bounds_.lo(axis));
     line_cuts(Vector2d::Unit(axis), bounds_.hi(axis));
   }
-  const auto at = [&](double angle) { return Vector2d(c.centre + c.radius * Vector2d(std::cos(angle), std::sin(angle))); };
+  const auto at = [&](double angle) { return Vector2d(c.centre + c.radius * Vector2d(portable::cos(angle), portable::sin(angle))); };
   if (cuts.empty()) {
     c.full = point_free(at(0.0), c.near);
     if (c.full) c.free = {{0.0, two_pi}};
@@ -321,7 +323,7 @@ void Search::find_free_arcs(Circle& c) const {
     c.free.pop_back();
   }
   for (const auto& [lo, hi] : c.free)
-    c.ends.emplace_back(Vector2d(std::cos(lo), std::sin(lo)), Vector2d(std::cos(hi), std::sin(hi)));
+    c.ends.emplace_back(Vector2d(portable::cos(lo), portable::sin(lo)), Vector2d(portable::cos(hi), portable::sin(hi)));
 }
 
 // Whether the point of graph disc k in the direction n lies on a free arc (the start and the goal: yes).
@@ -368,8 +370,8 @@ void Search::add_tangents(int i, int j) {
       const Vector2d n(k * u(0) - turn * s * u(1), k * u(1) + turn * s * u(0));
       const Vector2d p = ci + ri * n, q = cj + sign * rj * n;
       if (!on_free_arc(i, n) || !on_free_arc(j, sign * n) || !segment_free(p, q)) continue;
-      const int a = i >= 0 ? add_node(p, i, wrap(std::atan2(n(1), n(0)))) : (i == -1 ? 0 : 1);
-      const int b = j >= 0 ? add_node(q, j, wrap(std::atan2(sign * n(1), sign * n(0)))) : (j == -1 ? 0 : 1);
+      const int a = i >= 0 ? add_node(p, i, wrap(portable::atan2(n(1), n(0)))) : (i == -1 ? 0 : 1);
+      const int b = j >= 0 ? add_node(q, j, wrap(portable::atan2(sign * n(1), sign * n(0)))) : (j == -1 ? 0 : 1);
       add_edge({a, b, (q - p).norm(), -1, 0.0});
     }
   };
@@ -482,7 +484,7 @@ ShortestPath Search::run() {
     if (to == 1) break;
     const Circle& c = circles_[circle_of_[to]];
     const Vector2d at = position_[to], direction = at - position_[from];
-    const double angle = std::atan2(at(1) - c.centre(1), at(0) - c.centre(0));
+    const double angle = portable::atan2(at(1) - c.centre(1), at(0) - c.centre(0));
     path.arcs.push_back({c.centre, c.radius, angle, 0.0, cross(direction, c.centre - at) > 0.0 ? 1 : -1, c.kind, c.index});
   }
   for (PathArc& arc : path.arcs)
@@ -502,11 +504,11 @@ std::vector<Eigen::Vector2d> ShortestPath::polyline(double max_chord_error) cons
     const PathArc& arc = arcs[k];
     out.push_back(points[2 * k + 1]);
     // A chord over the angle h strays r (1 - cos(h / 2)) from its arc.
-    const double step = max_chord_error >= arc.radius ? pi : 2.0 * std::acos(1.0 - max_chord_error / arc.radius);
+    const double step = max_chord_error >= arc.radius ? pi : 2.0 * portable::acos(1.0 - max_chord_error / arc.radius);
     const int pieces = static_cast<int>(std::ceil(std::abs(arc.sweep) / step));
     for (int m = 1; m < pieces; ++m) {
       const double angle = arc.from + arc.sweep * m / pieces;
-      out.push_back(arc.centre + arc.radius * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
+      out.push_back(arc.centre + arc.radius * Eigen::Vector2d(portable::cos(angle), portable::sin(angle)));
     }
     out.push_back(points[2 * k + 2]);
   }
