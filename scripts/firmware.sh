@@ -12,16 +12,13 @@
 #    COMPONENTS trajectory plan)).
 # 4. Runs the host's program, and each image on QEMU's board (mps2-an500: Cortex-M7, mps2-an386:
 #    Cortex-M4) with -icount shift=0, so that the board counts instructions; each run has a timeout.
-# 5. Compares the boards' result lines with the host's: certify's equal to the last digit, plan's
-#    to 1e-9 (scripts/firmware_compare.py), and the boards' plan lines with each other to the last
-#    digit; or it fails.
+# 5. Compares the boards' result lines with the host's: equal to the last digit, or it fails.
 #
 # The host's reference is built with Eigen's SIMD off (EIGEN_DONT_VECTORIZE), which sums matrix
 # products in another order (the degree-8 cost differs in its 17th digit with it on); the boards
 # have none, and their toolchain files keep a * b + c unfused (cmake/toolchains/arm-none-eabi.cmake).
-# A plan also calls atan2, acos, cos, sin and hypot (starting points, routes, the QP's rotations),
-# whose last bit differs between glibc and newlib for some arguments: the SQP converges to the
-# same optimum, but its last digits follow. Both boards link newlib, so they agree exactly.
+# A plan also takes atan2, acos, cos, sin and hypot of its own (cpp/src/plan/portable_math.hpp):
+# glibc's and newlib's differ in the last bit, and J's last digits with them.
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -49,14 +46,12 @@ if ((${#missing[@]})); then
 fi
 echo "installed: ${packages[*]}"
 
-# The programs of examples/firmware that are run and compared, and the tolerance of each: exact
-# (to the last digit) or a number for scripts/firmware_compare.py.
+# The programs of examples/firmware that are run and compared.
 programs=(certify plan)
-declare -A tolerance=([certify]=exact [plan]=1e-9)
 
-# build NAME [cmake arguments...]: the light and planning layers into $work/NAME/prefix, then examples/firmware
-# against it in $work/NAME/examples. The arguments go to both (the examples' board as
-# -DOMNITRAJ_BOARD=... goes to them alone).
+# build NAME [cmake arguments...]: the light and planning layers into $work/NAME/prefix, then
+# examples/firmware against it in $work/NAME/examples. The arguments go to both (the examples'
+# board as -DOMNITRAJ_BOARD=... goes to them alone).
 build() {
   local name=$1
   shift
@@ -117,30 +112,12 @@ step "the boards' results against the host's"
 for entry in "${boards[@]}"; do
   read -r toolchain board <<<"$entry"
   for program in "${programs[@]}"; do
-    if [ "${tolerance[$program]}" != exact ]; then
-      printf '%s (%s), %s: ' "$board" "$toolchain" "$program"
-      python3 scripts/firmware_compare.py "$work/host/$program.txt" "$work/$toolchain/$program.txt" \
-        --tolerance "${tolerance[$program]}" || fail "$board ($toolchain): the results of $program differ from the host's"
-      continue
-    fi
     if ! diff <(grep '^result' "$work/host/$program.txt") <(grep '^result' "$work/$toolchain/$program.txt") \
       >"$work/$toolchain/$program.diff"; then
       cat "$work/$toolchain/$program.diff"
       fail "$board ($toolchain): the results of $program differ from the host's (< host, > board)"
     fi
     echo "$board ($toolchain), $program: all $(grep -c '^result' "$work/host/$program.txt") result lines equal the host's to the last digit"
-  done
-done
-# The boards link the same C library: what is compared to a tolerance with the host is equal
-# between them.
-read -r first _ <<<"${boards[0]}"
-for entry in "${boards[@]:1}"; do
-  read -r toolchain board <<<"$entry"
-  for program in "${programs[@]}"; do
-    [ "${tolerance[$program]}" != exact ] || continue
-    diff <(grep '^result' "$work/$first/$program.txt") <(grep '^result' "$work/$toolchain/$program.txt") ||
-      fail "$program: the results on $board ($toolchain) differ from those on $first (< $first)"
-    echo "$program: all $(grep -c '^result' "$work/$first/$program.txt") result lines on $board ($toolchain) equal those on $first to the last digit"
   done
 done
 echo "firmware: $((${#boards[@]} * ${#programs[@]})) passed, 0 failed"
