@@ -12,6 +12,11 @@ target_link_libraries(test_allocations PRIVATE omnitraj::trajectory)
 add_test(NAME cpp.allocations COMMAND test_allocations)
 set_tests_properties(cpp.allocations PROPERTIES SKIP_RETURN_CODE 77)
 
+# The planning layer's own math functions (cpp/src/plan/portable_math.hpp): a header, Eigen-free.
+add_executable(test_portable_math test_portable_math.cpp)
+target_include_directories(test_portable_math PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)
+add_test(NAME cpp.portable_math COMMAND test_portable_math)
+
 # The installed package: install this build tree into a prefix inside it, build examples/consumer
 # against that prefix.
 if(OMNITRAJ_BUILD_SOLVER)
