@@ -51,7 +51,8 @@ tsan: setup
 	cmake --build build/tsan --target test_threads
 	OMNITRAJ_QUICK=1 build/tsan/tests/cpp/test_threads
 
-# The light layer cross-compiled for a Cortex-M7 and a Cortex-M4F, its firmware example run on QEMU's
-# emulated boards (mps2-an500, mps2-an386) and compared with the host's to the last digit.
+# The light and planning layers cross-compiled for a Cortex-M7 and a Cortex-M4F, the firmware examples
+# (certify, plan) run on QEMU's emulated boards (mps2-an500, mps2-an386) and compared with the
+# host's to the last digit.
 firmware: setup
 	bash scripts/firmware.sh
