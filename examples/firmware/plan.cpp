@@ -3,7 +3,7 @@
 // firmware would before following it, and replan once with a Planner among moving obstacles.
 //
 // The scenarios are the paper's (omnitraj::paper_scenario) at its degree 4, and scenario 1 at
-// degree 8. The replanning step is examples/08_replanning_loop.cpp's first two plans: a cold plan
+// degree 8 and by the global search. The replanning step is examples/08_replanning_loop.cpp's first two plans: a cold plan
 // at rest, then one warm-started 20 ms later from the state the first plan reached.
 //
 // Every solve runs without a time limit and without the failure diagnosis's time budget: both are
@@ -78,13 +78,22 @@ bool report(const char* label, const omnitraj::Problem& problem, const omnitraj:
   return result.success() && reproduced;
 }
 
-bool solve_scenario(int number, int degree) {
+bool solve_scenario(int number, int degree, omnitraj::Search search = omnitraj::Search::local) {
   omnitraj::Problem problem = omnitraj::paper_scenario(number).problem;
   problem.degree = degree;
-  char label[48];
-  std::snprintf(label, sizeof label, "scenario %d degree %d", number, degree);
+  omnitraj::Options options = board_options({});
+  options.search = search;
+  char label[64];
+  std::snprintf(label, sizeof label, "scenario %d degree %d%s", number, degree,
+                search == omnitraj::Search::global ? " global search" : "");
   omnitraj::Result result;
-  measure("solve", label, [&] { result = omnitraj::solve(problem, board_options({})); });
+  measure("solve", label, [&] { result = omnitraj::solve(problem, options); });
+  if (search == omnitraj::Search::global) {
+    // %u: newlib-nano's printf has no %zu.
+    std::printf("result %s: %u local optima", label, static_cast<unsigned>(result.optima.size()));
+    for (const omnitraj::LocalOptimum& o : result.optima) std::printf(", J %.17g", o.cost);
+    std::printf("\n");
+  }
   omnitraj::Certificate again;
   measure("certify", label, [&] { again = omnitraj::certify(problem, result.trajectory); });
   return report(label, problem, result, again);
@@ -137,6 +146,9 @@ int main() {
   bool ok = solve_scenario(1, 4);
   ok = solve_scenario(2, 4) && ok;
   ok = solve_scenario(1, 8) && ok;
+  // The branch and bound over the sides of the obstacles, on the calling thread: a board has no
+  // other (cpp/src/plan/parallel.hpp).
+  ok = solve_scenario(1, 4, omnitraj::Search::global) && ok;
   ok = replan() && ok;
   std::printf("measure memory: heap high water %ld bytes, stack high water %ld bytes\n", board_heap_high_water(),
               std::max(deepest_stack, board_stack_high_water()));

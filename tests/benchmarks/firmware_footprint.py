@@ -102,7 +102,8 @@ def plan_row(work, toolchain, board, core, build_type):
     return [
         board, core, OPTIMIZATION.get(build_type, build_type), f"{text:,}", f"{data:,}", f"{bss:,}", f"{heap:,}",
         f"{stack:,}", solve("solve", "scenario 1 degree 4"), solve("solve", "scenario 2 degree 4"),
-        solve("solve", "scenario 1 degree 8"), solve("plan", "replanning cold at t = 0 s"),
+        solve("solve", "scenario 1 degree 8"), solve("solve", "scenario 1 degree 4 global search"),
+        solve("plan", "replanning cold at t = 0 s"),
         solve("plan", "replanning warm at t = 0.02 s"),
         str(steps[("solve", "scenario 1 degree 4")]["allocations"]),
     ]
@@ -164,7 +165,7 @@ def main():
     print()
     print("| board | core | build | text [B] | data [B] | bss [B] | heap high water [B] | stack high water [B] "
           "| solve, degree 4, scenario 1 [instructions (SQP iterations)] | scenario 2 | scenario 1, degree 8 "
-          "| Planner, cold plan (degree 6, 3 moving obstacles) | warm replan 20 ms later "
+          "| scenario 1, global search (one thread) | Planner, cold plan (degree 6, 3 moving obstacles) | warm replan 20 ms later "
           "| heap calls per solve (scenario 1) |")
     print("|" + "---|" * len(plan_rows[0]))
     for row in plan_rows:
