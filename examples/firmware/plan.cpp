@@ -3,8 +3,8 @@
 // firmware would before following it, and replan once with a Planner among moving obstacles.
 //
 // The scenarios are the paper's (omnitraj::paper_scenario) at its degree 4, and scenario 1 at
-// degree 8 and by the global search. The replanning step is examples/08_replanning_loop.cpp's first two plans: a cold plan
-// at rest, then one warm-started 20 ms later from the state the first plan reached.
+// degree 8 and by the global search. The replanning step is examples/08_replanning_loop.cpp's first
+// two plans: a cold plan at rest, then one warm-started 20 ms later from the state the first reached.
 //
 // Every solve runs without a time limit and without the failure diagnosis's time budget: both are
 // measured by the clock, which on a board ticks at its own speed (and QEMU's -icount makes it count

@@ -165,7 +165,8 @@ def main():
     print()
     print("| board | core | build | text [B] | data [B] | bss [B] | heap high water [B] | stack high water [B] "
           "| solve, degree 4, scenario 1 [instructions (SQP iterations)] | scenario 2 | scenario 1, degree 8 "
-          "| scenario 1, global search (one thread) | Planner, cold plan (degree 6, 3 moving obstacles) | warm replan 20 ms later "
+          "| scenario 1, global search (one thread) | Planner, cold plan (degree 6, 3 moving obstacles) "
+          "| warm replan 20 ms later "
           "| heap calls per solve (scenario 1) |")
     print("|" + "---|" * len(plan_rows[0]))
     for row in plan_rows:
