@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
-# make firmware: the light layer on two emulated Cortex-M boards, compared with the host.
+# make firmware: the light and planning layers on two emulated Cortex-M boards, compared with the host.
 #
 #   bash scripts/firmware.sh [work-dir [build-type]]   (default: build/firmware MinSizeRel)
 #
 # 1. Installs what is missing: gcc-arm-none-eabi, newlib, its libstdc++ and qemu-system-arm.
-# 2. Builds the light layer (OMNITRAJ_BUILD_SOLVER=OFF) for the host and, with the toolchain files
-#    of cmake/toolchains, for a Cortex-M7 and a Cortex-M4F, and installs each into a prefix.
-# 3. Builds examples/firmware against each installed package, as a user's project would
-#    (find_package(omnitraj CONFIG REQUIRED COMPONENTS trajectory)).
+# 2. Builds the light and planning layers (OMNITRAJ_BUILD_SOLVER=OFF) for the host and, with the
+#    toolchain files of cmake/toolchains, for a Cortex-M7 and a Cortex-M4F, and installs each into a
+#    prefix.
+# 3. Builds examples/firmware (certify: the light layer; plan: the planning layer) against each
+#    installed package, as a user's project would (find_package(omnitraj CONFIG REQUIRED
+#    COMPONENTS trajectory plan)).
 # 4. Runs the host's program, and each image on QEMU's board (mps2-an500: Cortex-M7, mps2-an386:
 #    Cortex-M4) with -icount shift=0, so that the board counts instructions; each run has a timeout.
 # 5. Compares the boards' result lines with the host's: equal to the last digit, or it fails.
@@ -15,6 +17,8 @@
 # The host's reference is built with Eigen's SIMD off (EIGEN_DONT_VECTORIZE), which sums matrix
 # products in another order (the degree-8 cost differs in its 17th digit with it on); the boards
 # have none, and their toolchain files keep a * b + c unfused (cmake/toolchains/arm-none-eabi.cmake).
+# A plan also takes atan2, acos, cos, sin and hypot of its own (cpp/src/plan/portable_math.hpp):
+# glibc's and newlib's differ in the last bit, and J's last digits with them.
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -43,11 +47,11 @@ fi
 echo "installed: ${packages[*]}"
 
 # The programs of examples/firmware that are run and compared.
-programs=(certify)
+programs=(certify plan)
 
-# build NAME [cmake arguments...]: the light layer into $work/NAME/prefix, then examples/firmware
-# against it in $work/NAME/examples. The arguments go to both (the examples' board as
-# -DOMNITRAJ_BOARD=... goes to them alone).
+# build NAME [cmake arguments...]: the light and planning layers into $work/NAME/prefix, then
+# examples/firmware against it in $work/NAME/examples. The arguments go to both (the examples'
+# board as -DOMNITRAJ_BOARD=... goes to them alone).
 build() {
   local name=$1
   shift
@@ -58,10 +62,10 @@ build() {
       *) common+=("$argument") ;;
     esac
   done
-  step "$name: the light layer, installed into $dir/prefix"
+  step "$name: the light and planning layers, installed into $dir/prefix"
   cmake -S . -B "$dir/omnitraj" -G Ninja -DCMAKE_BUILD_TYPE="$build_type" -DOMNITRAJ_BUILD_SOLVER=OFF \
     -DOMNITRAJ_BUILD_TESTS=OFF -DOMNITRAJ_BUILD_EXAMPLES=OFF -DOMNITRAJ_BUILD_BENCHMARKS=OFF "${common[@]}" \
-    >"$dir.configure.log" 2>&1 || { cat "$dir.configure.log"; fail "$name: configuring the light layer"; }
+    >"$dir.configure.log" 2>&1 || { cat "$dir.configure.log"; fail "$name: configuring omnitraj"; }
   cmake --build "$dir/omnitraj" -j 2
   rm -rf "$dir/prefix"  # nothing left from an earlier install may stand in for a missing file
   cmake --install "$dir/omnitraj" --prefix "$dir/prefix" >/dev/null
