@@ -300,7 +300,6 @@ inline std::optional<Eigen::Vector4d> to_bounds(nb::handle value, const std::str
   return Eigen::Vector4d(v);
 }
 
-/// A Trajectory (a copy, shared by the obstacles made from it), or None.
 /// Problem.segments: 'auto' (Problem::automatic_segments, the route chooses) or a count >= 1.
 inline int to_segments(nb::handle value, const std::string& field) {
   if (PyUnicode_Check(value.ptr())) {
@@ -314,6 +313,7 @@ inline int to_segments(nb::handle value, const std::string& field) {
   return count;
 }
 
+/// A Trajectory (a copy, shared by the obstacles made from it), or None.
 inline std::shared_ptr<const Trajectory> to_path(nb::handle value, const std::string& field) {
   if (value.is_none()) return nullptr;
   return std::make_shared<const Trajectory>(to_instance<Trajectory>(value, field));

@@ -130,6 +130,16 @@ def test_a_route_writes_to_json_and_scenario_files(route, tmp_path):
     ot.save_scenario(path, problem)
     loaded, _, _ = ot.load_scenario(path)
     assert loaded.segments == "auto" and loaded == problem
+    # A robot following the route, as an obstacle of another problem, is written piece by piece.
+    other = pickle.loads(pickle.dumps(problem))
+    other.obstacles = [ot.Obstacle.following(result.trajectory, 0.3)]
+    ot.save_scenario(path, other)
+    loaded, _, _ = ot.load_scenario(path)
+    read = loaded.obstacles[0].path  # through monomial coefficients: equal to rounding
+    assert read.piece_count == result.trajectory.piece_count
+    np.testing.assert_allclose(read.knots, result.trajectory.knots, rtol=1e-14)
+    t = np.linspace(0.0, read.duration, 101)
+    np.testing.assert_allclose(read.position(t), result.trajectory.position(t), rtol=0, atol=1e-9)
 
 
 def test_segments_is_checked_by_name():
