@@ -29,8 +29,8 @@ or, where it failed, the last certified one (Planner.last_success). Replanning s
 
 Columns. Warm: Planner.plan (Planner.default_options(): no diagnosis, max_time = 50 ms) after the
 scene's first plan (made at rest before the robot starts, with max_time = 1 s); cold: omnitraj.solve of the same problem with the same options, timed from
-Python. Ipopt from the tail: omnitraj.solve of the same problem from the tail the Planner starts
-from (initial_guess), Ipopt's own warm start of the primal point. Certified: plans returned solved (each has passed the exact certificate). Cost: the median
+Python (the default engine, the SQP). Ipopt from the tail: omnitraj.solve of the same problem from the
+tail the Planner starts from (initial_guess, engine="ipopt"), Ipopt's own warm start of the primal point. Certified: plans returned solved (each has passed the exact certificate). Cost: the median
 over the plans both solved of (warm J - cold J) / cold J. Executed clearance: the exact minimum over
 every executed 20 ms piece of the distance to the others' true motion less the radii, from
 omnitraj.certify of the piece (>= 0: no collision); "stale" counts the pieces followed from a plan
@@ -239,7 +239,7 @@ def omnitraj_loop(seed, degree, options):
         record = {"first": elapsed is None, "warm": warm, "warm_time": warm_time, "cold": cold, "cold_time": cold_time}
         if tail is not None:
             begin = time.perf_counter()
-            record["ipopt"] = omnitraj.solve(p, options=options, initial_guess=tail)
+            record["ipopt"] = omnitraj.solve(p, options=options, initial_guess=tail, engine="ipopt")
             record["ipopt_time"] = time.perf_counter() - begin
         plans.append(record)
         plan = planner.last_success
