@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <utility>
 
 namespace omnitraj::detail {
@@ -163,23 +164,31 @@ class Timing {
   std::vector<double> s_, t_;
 };
 
+// A static item as a segment from a to b (a circle: its centre twice) and the radius it keeps the
+// robot's centre off it [m]; none for a moving obstacle, which may come anywhere.
+struct StaticShape {
+  Eigen::Vector2d a, b;
+  double radius;
+};
+std::optional<StaticShape> static_shape(const Problem& problem, ConstraintKind kind, int index) {
+  if (kind == ConstraintKind::obstacle) {
+    const Obstacle& o = problem.obstacles[index];
+    if (!is_static(o)) return std::nullopt;
+    const Eigen::Vector2d c(o.x, o.y);
+    return StaticShape{c, c, problem.robot_radius + o.radius};
+  }
+  const Wall& w = problem.walls[index];
+  return StaticShape{Eigen::Vector2d(w.x1, w.y1), Eigen::Vector2d(w.x2, w.y2), problem.robot_radius + w.clearance};
+}
+
 // Whether the item comes within `reach` [m] of a stretch of the way (a polyline of its points),
 // its radius and the robot's included; a moving obstacle always may.
 bool near_stretch(const Problem& problem, const std::vector<Eigen::Vector2d>& stretch, ConstraintKind kind, int index,
                   double reach) {
-  Eigen::Vector2d a, b;
-  double radius = problem.robot_radius;
-  if (kind == ConstraintKind::obstacle) {
-    const Obstacle& o = problem.obstacles[index];
-    if (!is_static(o)) return true;
-    a = b = Eigen::Vector2d(o.x, o.y);
-    radius += o.radius;
-  } else {
-    const Wall& w = problem.walls[index];
-    a = Eigen::Vector2d(w.x1, w.y1);
-    b = Eigen::Vector2d(w.x2, w.y2);
-    radius += w.clearance;
-  }
+  const std::optional<StaticShape> shape = static_shape(problem, kind, index);
+  if (!shape) return true;
+  const Eigen::Vector2d a = shape->a, b = shape->b;
+  const double radius = shape->radius;
   const Wall item{a(0), a(1), b(0), b(1), 0.0};
   for (std::size_t j = 1; j < stretch.size(); ++j) {
     // The distance between two segments is at one of the four end points' distances to the other.
@@ -199,19 +208,10 @@ bool near_stretch(const Problem& problem, const std::vector<Eigen::Vector2d>& st
 // Whether item `index` of `kind` (a static obstacle or a wall) may come within `reach` [m] of the
 // piece (a bound that cannot clear it); a moving obstacle always may.
 bool may_come_near(const Problem& problem, const Trajectory& piece, ConstraintKind kind, int index, double reach) {
-  Eigen::Vector2d a, b;
-  double radius = problem.robot_radius;
-  if (kind == ConstraintKind::obstacle) {
-    const Obstacle& o = problem.obstacles[index];
-    if (!is_static(o)) return true;
-    a = b = Eigen::Vector2d(o.x, o.y);
-    radius += o.radius;
-  } else {
-    const Wall& w = problem.walls[index];
-    a = Eigen::Vector2d(w.x1, w.y1);
-    b = Eigen::Vector2d(w.x2, w.y2);
-    radius += w.clearance;
-  }
+  const std::optional<StaticShape> shape = static_shape(problem, kind, index);
+  if (!shape) return true;
+  const Eigen::Vector2d a = shape->a, b = shape->b;
+  const double radius = shape->radius;
   return !stays_farther(piece.x_chebyshev(0), piece.y_chebyshev(0), piece.x_chebyshev(1), piece.y_chebyshev(1), a, b,
                         radius + reach);
 }
