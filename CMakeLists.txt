@@ -78,18 +78,22 @@ add_library(omnitraj_plan STATIC
   cpp/src/plan/diagnosis.cpp
   cpp/src/plan/distance_bound.cpp
   cpp/src/plan/global_search.cpp
+  cpp/src/plan/grid.cpp
   cpp/src/plan/hint.cpp
   cpp/src/plan/local_engine.cpp
   cpp/src/plan/local_solve.cpp
   cpp/src/plan/minimum_time.cpp
   cpp/src/plan/planner.cpp
+  cpp/src/plan/portfolio.cpp
   cpp/src/plan/proofs.cpp
   cpp/src/plan/reduced_nlp.cpp
   cpp/src/plan/roadmap.cpp
   cpp/src/plan/route.cpp
   cpp/src/plan/shortest_path.cpp
   cpp/src/plan/solve.cpp
+  cpp/src/plan/space_time.cpp
   cpp/src/plan/sqp.cpp
+  cpp/src/plan/start.cpp
   cpp/src/plan/starting_points.cpp
   cpp/src/plan/status.cpp)
 target_include_directories(omnitraj_plan PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)

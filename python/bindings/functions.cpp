@@ -71,8 +71,10 @@ void bind_functions(nb::module_& m) {
        {"degree", "typing.Literal['auto'] | int | None", none},
        {"engine", "typing.Literal['auto', 'sqp', 'ipopt'] | Engine | None", none}},
       3, "Result",
-      "Solves the reduced NLP (eqs. 22-25) with exact derivatives from the default starting points or "
-      "initial_guess (a Trajectory, a Result, or (x_coeffs, y_coeffs) of which a_4.. and b_4.. are used); "
+      "Solves the reduced NLP (eqs. 22-25) with exact derivatives by a portfolio of local solves within "
+      "Options.max_time, cheapest first: from initial_guess (a Trajectory, a Result, or (x_coeffs, y_coeffs) "
+      "of which a_4.. and b_4.. are used), the default starting points, ways through space and time, other "
+      "sides, Ipopt, the global search (Result.engine and Result.start say which certified); "
       "search: 'local' or 'global'; degree: an int for this solve, or 'auto' to raise it while the cost "
       "improves; engine: 'auto' (the SQP, Ipopt where it does not solve), 'sqp' or 'ipopt'. Misuse raises "
       "TypeError or InvalidInput naming the field; the outcome is Result.status.",

@@ -79,6 +79,20 @@ void bind_results(nb::module_& m) {
   named(code);
   code.def_prop_ro("is_proof", [](HintCode c) { return is_proof(c); }, "True for the codes that prove the problem infeasible.");
 
+  nb::enum_<Start> start(m, "Start", "Where the local solve that produced a result started: the rungs of solve's portfolio.");
+  start.value("none", Start::none, "No solve ran: proven infeasible from the data alone.")
+      .value("guess", Start::guess, "The caller's initial guess.")
+      .value("unconstrained", Start::unconstrained, "The optimum of the cost without constraints.")
+      .value("pushed", Start::pushed, "The unconstrained optimum pushed out of the shapes it enters.")
+      .value("bent", Start::bent, "The unconstrained optimum bent to one side of the motion.")
+      .value("roadmap", Start::roadmap, "A way through clutter on a grid of the static shapes.")
+      .value("other_side", Start::other_side, "The pushed path with one shape it entered passed on its other side.")
+      .value("space_time", Start::space_time, "A way through space and time: past each moving shape before or after it.")
+      .value("global_search", Start::global_search, "A node of the global search: the shapes passed on assigned sides.")
+      .value("last_plan", Start::last_plan, "The Planner's last certified plan, advanced to now.")
+      .value("route", Start::route, "A route of pieces along the shortest way round the static shapes.");
+  named(start);
+
   nb::class_<Trajectory> trajectory(m, "Trajectory", "x(t), y(t), polynomials of degree n on [0, tf] (eqs. 12-17), or a route of such pieces one after the other.");
   def_init<Trajectory, 3>(
       trajectory,
@@ -258,6 +272,7 @@ void bind_results(nb::module_& m) {
       .field("cost", &Result::cost, "J (eq. 2) of the trajectory, exact.")
       .field("certificate", &Result::certificate, "Exact worst margins of every constraint over [0, tf].")
       .field("engine", &Result::engine, "The engine whose local solve produced the trajectory; auto where none ran (proven first).")
+      .field("start", &Result::start, "Where that local solve started (Start); none where none ran.")
       .field("iterations", &Result::iterations, "The engines' iterations, summed over every local solve of the call.")
       .field("solve_time", &Result::solve_time, "Wall time of the call [s], set-up and certificate included.")
       .field("message", &Result::message, "The engine's own word on how it stopped.")
@@ -279,7 +294,7 @@ void bind_results(nb::module_& m) {
           nb::arg("indent") = 2, nb::sig("def to_json(self, indent: int = 2) -> str"), "to_dict() as JSON text.")
       .def("__repr__", [](const Result& r) {
         std::ostringstream out;
-        out << "Result(status=" << to_string(r.status) << ", cost=" << r.cost << ", engine=" << to_string(r.engine)
+        out << "Result(status=" << to_string(r.status) << ", cost=" << r.cost << ", engine=" << to_string(r.engine) << ", start=" << to_string(r.start)
             << ", iterations=" << r.iterations
             << ", solve_time=" << r.solve_time << ")";
         return out.str();

@@ -150,7 +150,7 @@ def format_summary(name, problem, result):
         + (f", pieces: {result.trajectory.piece_count}" if result.trajectory.piece_count > 1 else ""),
         f"  status          {result.status}  ({result.message})",
         f"  cost J (eq. 2)  {result.cost:.6f}",
-        f"  iterations      {result.iterations} (engine {result.engine})",
+        f"  iterations      {result.iterations} (engine {result.engine}, from the {result.start} start)",
         f"  solve time      {1e3 * result.solve_time:.2f} ms",
         f"  boundary error  {certificate.boundary_error:.1e}",
         "  certificate: exact worst margin of each constraint over [0, tf]",

@@ -27,6 +27,7 @@ def result_to_dict(result):
         "success": bool(result.success),
         "cost": _finite(result.cost),
         "engine": str(result.engine),
+        "start": str(result.start),
         "iterations": int(result.iterations),
         "solve_time": float(result.solve_time),
         "message": result.message,

@@ -34,7 +34,7 @@ if(NOT OMNITRAJ_BUILD_SOLVER)
 endif()
 
 # The solver layer's tests also reach its internals (cpp/src) and Ipopt's headers directly.
-foreach(name reduced_nlp solver planner threads dense_ma27 ipopt_ma27 solver_allocations shortest_path routes)
+foreach(name reduced_nlp solver planner threads dense_ma27 ipopt_ma27 solver_allocations shortest_path routes space_time)
   add_executable(test_${name} test_${name}.cpp)
   target_link_libraries(test_${name} PRIVATE omnitraj::omnitraj PkgConfig::IPOPT Threads::Threads)
   target_include_directories(test_${name} PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)

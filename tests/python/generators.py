@@ -249,22 +249,26 @@ def random_problem(rng, max_obstacles=16, max_degree=12):
                       degree=int(rng.integers(4, max_degree + 1)))
 
 
-def planted_moving_world(rng, degree=6, gap=0.01, headroom=1.2):
-    """A changing world built to be feasible around a planted path (planted_path, from (0, 0) to (1, 1)
-    at rest in 3 s): 2-8 circles moving across the path's way, 0-4 static ones, in half the cases a
-    room of walls, in half the cases bounds, a robot radius of 0-4 cm. Each shape is kept only where
-    the exact certificate shows the path clears it by `gap` [m] (the robot's radius included), and
-    limits are `headroom` times the path's peaks, as in planted_problem.
+def planted_moving_world(rng, degree=6, gap=0.01, headroom=1.2, rooms=0.5, wiggle=0.15, ambush=False):
+    """A changing world built to be feasible around a planted path (planted_path with `wiggle`, from
+    (0, 0) to (1, 1) at rest in 3 s): 2-8 circles moving across the path's way, 0-4 static ones, in a
+    part `rooms` of the cases a room of walls, in half the cases bounds, a robot radius of 0-4 cm.
+    Each shape is kept only where the exact certificate shows the path clears it by `gap` [m] (the
+    robot's radius included), and limits are `headroom` times the path's peaks, as in planted_problem.
 
     A moving circle (radius 5-15 cm, 0.1-0.8 m/s: the path's mean speed is 0.47 m/s) crosses the
     path where the robot is at a random time, 0.1-0.8 s before or after the robot, within 30 degrees
     of square to the path's direction there: each is in the robot's way shortly before or after it.
+    With `ambush`, each crosses instead where the unconstrained optimum (the plan without shapes, a
+    solver's first guess) is at that time, within 0.3 s of it: the planted path clears it, the way a
+    solver tries first does not.
     The room: four walls 5-15 cm outside the path's extent and 0-2 partitions square to the path
     where it passes, each two segments 60 cm long either side of a door whose half width is 2-8 cm
     more than the robot, the wall's clearance and `gap` need.
     Returns (problem, path); certify(problem, path) is feasible, so `infeasible` is never true."""
-    path = planted_path(rng, degree)
+    path = planted_path(rng, degree, wiggle=wiggle)
     tf = path.duration
+    free = ot.solve(ot.Problem(goal=(1, 1), tf=tf, degree=degree)).trajectory if ambush else path
     robot = rng.uniform(0.0, 0.04)
     xy = path.position(np.linspace(0.0, tf, 2001))
     low, high = xy.min(axis=0), xy.max(axis=0)
@@ -283,12 +287,13 @@ def planted_moving_world(rng, degree=6, gap=0.01, headroom=1.2):
         while True:
             t = rng.uniform(0.15, 0.85) * tf
             point, normal = across(t)
+            point = free.position(t)
             r, speed = rng.uniform(0.05, 0.15), rng.choice((-1.0, 1.0)) * rng.uniform(0.1, 0.8)
             angle = rng.uniform(-np.pi / 6, np.pi / 6)
             c, s = np.cos(angle), np.sin(angle)
             velocity = speed * np.array([c * normal[0] - s * normal[1], s * normal[0] + c * normal[1]])
             # At `point` at t + delta: the centre at time 0 is point - velocity (t + delta).
-            delta = rng.choice((-1.0, 1.0)) * rng.uniform(0.1, 0.8)
+            delta = rng.choice((-1.0, 1.0)) * (rng.uniform(0.0, 0.3) if ambush else rng.uniform(0.1, 0.8))
             x, y = point - velocity * (t + delta)
             if clears(obstacles=[ot.Obstacle(x, y, r + gap, *velocity)]):
                 moving.append(ot.Obstacle(x, y, r, *velocity))
@@ -298,7 +303,7 @@ def planted_moving_world(rng, degree=6, gap=0.01, headroom=1.2):
         x, y, r = *rng.uniform(-0.15, 1.15, 2), rng.uniform(0.02, 0.08)
         if clears(obstacles=[(x, y, r + gap)]):
             static.append((x, y, r))
-    if rng.random() < 0.5:
+    if rng.random() < rooms:
         clearance = 0.01
         xmin, ymin = low - rng.uniform(0.05, 0.15, 2) - robot - clearance
         xmax, ymax = high + rng.uniform(0.05, 0.15, 2) + robot + clearance

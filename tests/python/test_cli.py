@@ -269,5 +269,5 @@ def test_engine_flag(capsys, tmp_path, engine):
     out_path = tmp_path / "solution.json"
     code, out, err = run(capsys, "solve", PAPER_1, "--engine", engine, "--json", str(out_path))
     assert code == 0, err
-    assert f"engine {engine}" in err and f"(engine {engine})" in out
+    assert f"engine {engine}" in err and f"(engine {engine}, from the " in out
     assert json.loads(out_path.read_text())["engine"] == engine

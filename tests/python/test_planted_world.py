@@ -46,7 +46,7 @@ def test_planted_moving_worlds_are_never_infeasible_and_every_solved_one_is_dens
 
 
 def test_most_planted_moving_worlds_solve():
-    # A floor, not the benchmark's figure (tests/benchmarks/bench_planted_world.py); no time limit,
+    # A floor, not the benchmark's figure (tests/benchmarks/bench_complete.py); no time limit,
     # so the count does not depend on the machine's load.
     solved = sum(ot.solve(case(k)[0]).success for k in range(CASES))
     assert solved >= 0.8 * CASES

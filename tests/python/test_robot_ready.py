@@ -117,11 +117,14 @@ def test_violations_are_told_in_physical_units():
         kind, value, unit = h.message.split()[:3]
         assert float(value) == pytest.approx(peak[1 if kind == "speed" else 2], rel=1e-3), h.message
         assert unit == ("m/s" if kind == "speed" else "m/s^2")
-    # An obstacle: how deep, in metres.
-    blocked = ot.Problem(goal=(1, 0), tf=3.0, obstacles=[(0.5, 0.0, 0.2)])
+    # An obstacle: how deep, in metres. The way round it (1.08 m) is longer than vmax tf, so the
+    # problem is proven infeasible at once and the hints are of the guess itself (a guess that does
+    # not certify is otherwise followed by solve's other starting points, which clear the obstacle).
+    blocked = ot.Problem(goal=(1, 0), tf=3.0, obstacles=[(0.5, 0.0, 0.2)], vmax=0.35)
     straight = ot.Trajectory([0, 0, 1 / 3, -2 / 27], [0, 0, 0, 0], 3.0)  # x = 3 s^2 - 2 s^3, y = 0
-    (hint,) = [h for h in ot.solve(blocked, initial_guess=straight, options=ot.Options(max_iterations=0)).hints
-               if h.code == "violated_constraint"]
+    result = ot.solve(blocked, initial_guess=straight)
+    assert result.status == "infeasible" and "shortest_path_exceeds_vmax_tf" in [h.code for h in result.hints]
+    (hint,) = [h for h in result.hints if h.code == "violated_constraint" and h.message.startswith("the path")]
     assert hint.message.startswith("the path enters obstacle 0 (radius 0.2 m) 0.2 m deep at t = 1.5 s"), hint.message
 
 

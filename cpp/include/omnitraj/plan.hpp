@@ -12,4 +12,5 @@
 #include <omnitraj/plan/planner.hpp>
 #include <omnitraj/plan/result.hpp>
 #include <omnitraj/plan/solve.hpp>
+#include <omnitraj/plan/start.hpp>
 #include <omnitraj/plan/status.hpp>

@@ -4,6 +4,8 @@
 #include "starting_points.hpp"
 #include "trajectory/format.hpp"
 
+#include <omnitraj/plan/engine.hpp>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -53,18 +55,31 @@ std::vector<Hint> violation_hints(const Certificate& certificate) {
   return hints;
 }
 
-std::vector<Hint> diagnose(const Problem& problem, const Options& options, const Result& result, Deadline deadline) {
+std::vector<Hint> outcome_hints(const Options& options, const Result& result, const std::string& left) {
   std::vector<Hint> hints;
-  if (result.status == Status::max_iterations)
+  if (result.status == Status::max_iterations) {
+    // Engine::automatic caps the SQP's iterations below Options::max_iterations.
+    const bool capped = result.engine == Engine::sqp && options.engine == Engine::automatic;
+    const int limit = capped ? std::min(options.max_iterations, automatic_sqp_iterations) : options.max_iterations;
+    const std::string engine = result.engine == Engine::ipopt ? "Ipopt" : "the SQP engine";
     hints.push_back({HintCode::iteration_limit,
-                     "Ipopt reached Options.max_iterations = " + std::to_string(options.max_iterations) +
+                     engine + " reached its iteration limit of " + std::to_string(limit) +
+                         (capped ? " per start (engine auto; engine sqp takes Options.max_iterations)"
+                                 : " (Options.max_iterations)") +
                          " in a local solve without converging; raise it or give an initial guess",
-                     double(options.max_iterations)});
+                     double(limit)});
+  }
   if (result.status == Status::time_limit)
-    hints.push_back({HintCode::time_limit, "stopped at Options.max_time = " + format(options.max_time) + " s", options.max_time});
+    hints.push_back({HintCode::time_limit,
+                     "stopped at Options.max_time = " + format(options.max_time) + " s" +
+                         (left.empty() ? std::string() : " before it tried " + left),
+                     options.max_time});
   for (Hint& h : violation_hints(result.certificate)) hints.push_back(std::move(h));
-  if (result.status == Status::time_limit) return hints;  // no time left for probes
+  return hints;
+}
 
+std::vector<Hint> probe_hints(const Problem& problem, const Options& options, Deadline deadline) {
+  std::vector<Hint> hints;
   // Probes: solves of a changed problem within the diagnosis's own budget.
   const Deadline budget = std::min(deadline, deadline_after(options.diagnosis_time, std::chrono::steady_clock::now()));
   const auto out_of_time = [&] { return std::chrono::steady_clock::now() >= budget; };
@@ -107,10 +122,21 @@ std::vector<Hint> diagnose(const Problem& problem, const Options& options, const
                      "the probes stopped at Options.diagnosis_time = " + format(options.diagnosis_time) +
                          " s before they concluded; a longer budget may find more",
                      options.diagnosis_time});
+  return hints;
+}
+
+std::vector<Hint> or_no_plain_reason(std::vector<Hint> hints, const Result& result) {
   if (hints.empty())
     hints.push_back({HintCode::no_plain_reason, result.message + "; no constraint is violated at the point returned and no probe solves",
                      std::numeric_limits<double>::quiet_NaN()});
   return hints;
+}
+
+std::vector<Hint> diagnose(const Problem& problem, const Options& options, const Result& result, Deadline deadline) {
+  std::vector<Hint> hints = outcome_hints(options, result);
+  if (result.status != Status::time_limit)  // else no time is left for probes
+    for (Hint& h : probe_hints(problem, options, deadline)) hints.push_back(std::move(h));
+  return or_no_plain_reason(std::move(hints), result);
 }
 
 }  // namespace omnitraj::detail

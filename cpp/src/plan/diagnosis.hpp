@@ -8,6 +8,7 @@
 #include <omnitraj/trajectory/certificate.hpp>
 #include <omnitraj/trajectory/problem.hpp>
 
+#include <string>
 #include <vector>
 
 namespace omnitraj::detail {
@@ -16,10 +17,20 @@ namespace omnitraj::detail {
 /// how deep an obstacle is entered, by how much the speed or acceleration exceeds its limit, and when.
 std::vector<Hint> violation_hints(const Certificate& certificate);
 
-/// Plain reasons why a solve failed, for failed results: the limit that stopped it, every violated
-/// constraint, and what probe solves show would help (a higher degree, a longer tf with the
-/// smallest one found), within Options::diagnosis_time (HintCode::diagnosis_time_limit where the
+/// What a failed result's own outcome shows: the limit that stopped it (the engine that ran named;
+/// for the time limit, `left`: what it left undone, where known) and every violated constraint.
+std::vector<Hint> outcome_hints(const Options& options, const Result& result, const std::string& left = "");
+
+/// What probe solves show would help a failed problem: a higher degree, a longer tf with the
+/// smallest one found, within Options::diagnosis_time (HintCode::diagnosis_time_limit where the
 /// probes did not conclude in it). The proofs of infeasibility are checked before any solve (proofs.hpp).
+std::vector<Hint> probe_hints(const Problem& problem, const Options& options, Deadline deadline);
+
+/// Plain reasons why a solve failed, for failed results: outcome_hints, then, unless the time
+/// limit stopped it, probe_hints; HintCode::no_plain_reason where neither shows anything.
 std::vector<Hint> diagnose(const Problem& problem, const Options& options, const Result& result, Deadline deadline);
+
+/// hints, or where it is empty the one HintCode::no_plain_reason hint for a result.
+std::vector<Hint> or_no_plain_reason(std::vector<Hint> hints, const Result& result);
 
 }  // namespace omnitraj::detail

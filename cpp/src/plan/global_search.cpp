@@ -61,22 +61,20 @@ std::vector<int> passing_sides(const Problem& problem, const Trajectory& traject
 
 namespace {
 
-// The global search in clutter, where the side assignments are too many to enumerate: the local
-// solve from `starts` (which begin with the first ways of roadmap_ways), then local solves from the
-// further ways in parallel, each given as long as that first solve took; the cheapest certified kept.
-LocalSolve roadmap_search(ReducedNlp& nlp, const Options& options, StartingPoints& starts,
-                          Deadline deadline) {
+// The global search in clutter, where the side assignments are too many to enumerate: `first`
+// (from starts that begin with the first ways of roadmap_ways), then local solves from the further
+// ways in parallel, each given as long as that first solve took; the cheapest certified kept.
+LocalSolve roadmap_search(ReducedNlp& nlp, const Options& options, LocalSolve first,
+                          std::chrono::steady_clock::duration first_time, Deadline deadline) {
   const Problem& problem = nlp.problem();
-  const auto begin = std::chrono::steady_clock::now();
   std::vector<LocalSolve> solved(1);
-  solved[0] = solve_local(options, nlp, starts, deadline);
+  solved[0] = std::move(first);
   const std::vector<std::vector<Eigen::Vector2d>> ways = roadmap_ways(problem, clutter_ways);
-  const auto now = std::chrono::steady_clock::now();
-  const Deadline budget = std::min(deadline, now + (now - begin));
+  const Deadline budget = std::min(deadline, std::chrono::steady_clock::now() + first_time);
   solved.resize(std::max<std::size_t>(1, ways.size()));
   parallel_for(solved.size() - 1, options.search_threads, [&](std::size_t i) {
     ReducedNlp own(problem, options.minima_per_constraint);  // an NLP per thread: evaluate() writes to it
-    solved[i + 1] = solve_local(options, own, {along_way(own, ways[i + 1])}, budget);
+    solved[i + 1] = solve_local(options, own, {along_way(own, ways[i + 1])}, Start::roadmap, budget);
   });
   std::vector<LocalOptimum> optima;
   std::size_t best = 0;
@@ -92,11 +90,10 @@ LocalSolve roadmap_search(ReducedNlp& nlp, const Options& options, StartingPoint
 
 }  // namespace
 
-LocalSolve global_search(ReducedNlp& nlp, const Options& options, StartingPoints& starts,
-                         Deadline deadline) {
+LocalSolve global_search(ReducedNlp& nlp, const Options& options, LocalSolve first,
+                         std::chrono::steady_clock::duration first_time, Deadline deadline) {
   const Problem& problem = nlp.problem();
-  if (is_clutter(problem) && !starts.empty())
-    return roadmap_search(nlp, options, starts, deadline);
+  if (is_clutter(problem)) return roadmap_search(nlp, options, std::move(first), first_time, deadline);
   const Trajectory path = nlp.trajectory(nlp.unconstrained_optimum());
   const std::vector<Closest> approaches = closest_approaches(path, problem);
   std::vector<int> crossed, cleared;
@@ -105,7 +102,7 @@ LocalSolve global_search(ReducedNlp& nlp, const Options& options, StartingPoints
   std::sort(crossed.begin(), crossed.end(), [&](int a, int b) { return approaches[a].tau < approaches[b].tau; });
 
   // The default local solve is one more candidate, so the search is never worse than solve().
-  LocalSolve best = solve_local(options, nlp, starts, deadline);
+  LocalSolve best = std::move(first);
   std::vector<LocalOptimum> optima;
   int iterations = best.result.iterations, solves = 1;
   record(optima, problem, best.result);
@@ -123,7 +120,7 @@ LocalSolve global_search(ReducedNlp& nlp, const Options& options, StartingPoints
       anchors.emplace_back(c.tau, c.passing_point(left_normal(path, c.tau * problem.tf, problem), sides[k]));
     }
     ReducedNlp sub_nlp(with_items(problem, items), options.minima_per_constraint);
-    LocalSolve s = solve_local(options, sub_nlp, {sub_nlp.through_points(anchors)}, deadline);
+    LocalSolve s = solve_local(options, sub_nlp, {sub_nlp.through_points(anchors)}, Start::global_search, deadline);
     if (!s.result.success()) return std::nullopt;
     return s;
   };

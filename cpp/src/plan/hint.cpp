@@ -24,6 +24,7 @@ std::string to_string(HintCode code) {
     case HintCode::iteration_limit: return "iteration_limit";
     case HintCode::time_limit: return "time_limit";
     case HintCode::diagnosis_time_limit: return "diagnosis_time_limit";
+    case HintCode::search_exhausted: return "search_exhausted";
     case HintCode::no_plain_reason: return "no_plain_reason";
   }
   return "unknown";

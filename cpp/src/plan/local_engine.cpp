@@ -75,12 +75,5 @@ LocalSolve minimize(const Options& options, ReducedNlp& nlp, const Eigen::Vector
   return fallback;
 }
 
-bool ipopt_fallback(const Options& options, const Result& best) {
-  const ConstraintMargin* worst = best.certificate.worst();
-  return options.engine == Engine::automatic && ipopt_engine() && best.engine == Engine::sqp &&
-         (best.status == Status::no_solution_found || best.status == Status::max_iterations) && worst &&
-         worst->kind == ConstraintKind::wall;
-}
-
 }  // namespace detail
 }  // namespace omnitraj

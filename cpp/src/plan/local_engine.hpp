@@ -43,13 +43,4 @@ void set_ipopt_engine(const LocalEngine* engine);
 LocalSolve minimize(const Options& options, ReducedNlp& nlp, const Eigen::VectorXd& z0,
                     const Eigen::VectorXd& multipliers0, Deadline deadline);
 
-/// Whether a local solve whose every start's run ended as `best` takes Engine::automatic's last
-/// resort: Ipopt once, from the start of the best run, for at most automatic_fallback_iterations
-/// (Engine::automatic with Ipopt built in, the SQP's runs ended in local infeasibility or their
-/// iteration limit, and the worst constraint there is a wall). Ipopt's interior point finds other
-/// paths round a wall's end or through a door than the SQP's trust region, which a crossing's
-/// slot (a jump where the path starts to cross) can stall; elsewhere, measured on random problems,
-/// Ipopt from the same start solved none of what the SQP did not, and took seconds failing.
-bool ipopt_fallback(const Options& options, const Result& best);
-
 }  // namespace omnitraj::detail

@@ -79,8 +79,10 @@ Deadline deadline_after(double max_time, Deadline start) {
   return start + std::chrono::duration_cast<Deadline::duration>(std::chrono::duration<double>(max_time));
 }
 
-LocalSolve solve_local(const Options& options, ReducedNlp& nlp, std::vector<Eigen::VectorXd> starts, Deadline deadline) {
-  StartingPoints list(std::move(starts));
+LocalSolve solve_local(const Options& options, ReducedNlp& nlp, std::vector<Eigen::VectorXd> starts, Start kind,
+                       Deadline deadline) {
+  std::vector<Start> kinds(starts.size(), kind);
+  StartingPoints list(std::move(starts), std::move(kinds));
   return solve_local(options, nlp, list, deadline);
 }
 
@@ -115,15 +117,8 @@ LocalSolve solve_local(const Options& options, ReducedNlp& nlp, StartingPoints& 
     iterations += resumed.result.iterations;
     best = std::move(resumed);
   }
-  if (!starts.empty() && ipopt_fallback(options, best.result) && std::chrono::steady_clock::now() < deadline) {
-    Options ipopt = options;
-    ipopt.engine = Engine::ipopt;
-    ipopt.max_iterations = std::min(options.max_iterations, automatic_fallback_iterations);
-    LocalSolve tried = attempt(ipopt, starts[best_start]);
-    iterations += tried.result.iterations;
-    if (better(tried.result, best.result)) best = std::move(tried);
-  }
   best.result.iterations = iterations;
+  if (!starts.empty()) best.result.start = starts.kind(best_start);
   return best;
 }
 

@@ -36,13 +36,14 @@ inline constexpr double exchange_reach = 1.5;
 /// In clutter (starting_points.hpp) each start first gets this many iterations.
 inline constexpr int race_iterations = 40;
 
-/// The engine (local_engine.hpp) from each start in turn until one solves; the best attempt (better()) is returned, with
-/// the iterations of all of them. In clutter each start gets race_iterations first and the best
-/// of them, where none solved, the rest of max_iterations. No validation, no timing, no hints:
-/// the callers add those.
+/// The engine (local_engine.hpp) from each start in turn until one solves; the best attempt
+/// (better()) is returned, with the iterations of all of them and its start's kind in
+/// Result::start. In clutter each start gets race_iterations first and the best of them, where
+/// none solved, the rest of max_iterations. No validation, no timing, no hints: the callers add those.
 LocalSolve solve_local(const Options& options, ReducedNlp& nlp, StartingPoints& starts, Deadline deadline);
-/// solve_local from the listed starts.
-LocalSolve solve_local(const Options& options, ReducedNlp& nlp, std::vector<Eigen::VectorXd> starts, Deadline deadline);
+/// solve_local from the listed starts, all of one kind.
+LocalSolve solve_local(const Options& options, ReducedNlp& nlp, std::vector<Eigen::VectorXd> starts, Start kind,
+                       Deadline deadline);
 
 /// Solved beats unsolved, then the lower cost among solved ones, the larger worst margin (less
 /// violation) among unsolved ones.

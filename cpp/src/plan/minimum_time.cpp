@@ -32,9 +32,14 @@ MinimumTime shortest_tf(const Problem& problem, const Options& options, double t
     StartingPoints defaults(nlp);
     ++out.solves;
     if (best.z.size() == 0) return solve_local(quiet, nlp, defaults, deadline);
-    std::vector<Eigen::VectorXd> starts{best.z};
-    for (std::size_t i = 0; i < defaults.size(); ++i) starts.push_back(defaults[i]);
-    return solve_local(quiet, nlp, std::move(starts), deadline);
+    std::vector<Eigen::VectorXd> points{best.z};
+    std::vector<Start> kinds{best.result.start};
+    for (std::size_t i = 0; i < defaults.size(); ++i) {
+      points.push_back(defaults[i]);
+      kinds.push_back(defaults.kind(i));
+    }
+    StartingPoints starts(std::move(points), std::move(kinds));
+    return solve_local(quiet, nlp, starts, deadline);
   };
   const auto finish = [&](Result result, double tf) {
     out.tf = tf;

@@ -63,6 +63,7 @@ Result Planner::plan(const Problem& given, double elapsed) {
       s = detail::solve_sqp(options_, nlp, z0, multipliers_, sqp_iterations, deadline);
       s.result.engine = Engine::sqp;
     }
+    s.result.start = Start::last_plan;
     // Not converged in a few steps: the world changed more than a warm start follows (or a
     // constraint's contact degenerated); the rest of the budget goes to a cold solve of the problem
     // as given: the start acceleration filled in above takes free coefficients (a third of them at

@@ -1,8 +1,9 @@
 #include "roadmap.hpp"
 
+#include "grid.hpp"
+
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <limits>
 #include <queue>
 #include <utility>
@@ -17,88 +18,10 @@ constexpr int max_cells = 160;
 // more within its corridor, which sends the next one round another way.
 constexpr double band = 4.0, near_weight = 2.0, used_weight = 20.0;
 
-// The grid: cell (i, j) centred at origin + h (i + 1/2, j + 1/2); clearance [m] of each centre to
-// the nearest shape (negative inside), capped at band cells.
-struct Grid {
-  Eigen::Vector2d origin;
-  double h = 1.0;
-  int nx = 0, ny = 0;
-  std::vector<double> clearance;
-
-  int index(int i, int j) const { return j * nx + i; }
-  Eigen::Vector2d centre(int k) const { return origin + h * Eigen::Vector2d(k % nx + 0.5, k / nx + 0.5); }
-  int cell_of(const Eigen::Vector2d& p) const {
-    const int i = std::clamp(static_cast<int>(std::floor((p(0) - origin(0)) / h)), 0, nx - 1);
-    const int j = std::clamp(static_cast<int>(std::floor((p(1) - origin(1)) / h)), 0, ny - 1);
-    return index(i, j);
-  }
-  // Lowers the clearance of the cells near the box [lo, hi] to distance(centre).
-  void mark(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, const std::function<double(const Eigen::Vector2d&)>& distance) {
-    const double reach = band * h;
-    const int i0 = std::max(0, static_cast<int>(std::floor((lo(0) - reach - origin(0)) / h)));
-    const int i1 = std::min(nx - 1, static_cast<int>(std::ceil((hi(0) + reach - origin(0)) / h)));
-    const int j0 = std::max(0, static_cast<int>(std::floor((lo(1) - reach - origin(1)) / h)));
-    const int j1 = std::min(ny - 1, static_cast<int>(std::ceil((hi(1) + reach - origin(1)) / h)));
-    for (int j = j0; j <= j1; ++j)
-      for (int i = i0; i <= i1; ++i) {
-        double& c = clearance[index(i, j)];
-        c = std::min(c, distance(centre(index(i, j))));
-      }
-  }
-};
-
-Grid grid_of(const Problem& p) {
-  const Eigen::Vector2d start = p.start.head<2>(), goal = p.goal.head<2>();
-  Eigen::Vector2d lo = start.cwiseMin(goal), hi = start.cwiseMax(goal);
-  for (const Obstacle& o : p.obstacles) {
-    if (o.moves()) continue;  // the grid is of the static shapes; the NLP keeps the moving ones
-    lo = lo.cwiseMin(Eigen::Vector2d(o.x - o.radius, o.y - o.radius));
-    hi = hi.cwiseMax(Eigen::Vector2d(o.x + o.radius, o.y + o.radius));
-  }
-  for (const Wall& w : p.walls) {
-    lo = lo.cwiseMin(Eigen::Vector2d(std::min(w.x1, w.x2), std::min(w.y1, w.y2)));
-    hi = hi.cwiseMax(Eigen::Vector2d(std::max(w.x1, w.x2), std::max(w.y1, w.y2)));
-  }
-  const double pad = 0.1 * (hi - lo).norm() + 1e-9;
-  lo.array() -= pad;
-  hi.array() += pad;
-  if (p.bounds) {
-    const Eigen::Vector4d& b = *p.bounds;
-    lo = lo.cwiseMax(Eigen::Vector2d(b(0), b(1)));
-    hi = hi.cwiseMin(Eigen::Vector2d(b(2), b(3)));
-  }
-  Grid g;
-  g.origin = lo;
-  g.h = std::max(hi(0) - lo(0), hi(1) - lo(1)) / max_cells;
-  g.nx = std::max(1, static_cast<int>(std::ceil((hi(0) - lo(0)) / g.h)));
-  g.ny = std::max(1, static_cast<int>(std::ceil((hi(1) - lo(1)) / g.h)));
-  g.clearance.assign(static_cast<std::size_t>(g.nx) * g.ny, band * g.h);
-  const double r0 = p.robot_radius;
-  for (const Obstacle& o : p.obstacles) {
-    if (o.moves()) continue;
-    const Eigen::Vector2d c(o.x, o.y), extent(o.radius, o.radius);
-    g.mark(c - extent, c + extent, [&](const Eigen::Vector2d& q) { return (q - c).norm() - o.radius - r0; });
-  }
-  for (const Wall& w : p.walls) {
-    const Eigen::Vector2d a(w.x1, w.y1), b(w.x2, w.y2), extent(w.clearance, w.clearance);
-    g.mark(a.cwiseMin(b) - extent, a.cwiseMax(b) + extent,
-           [&](const Eigen::Vector2d& q) { return (q - w.nearest(q)).norm() - w.clearance - r0; });
-  }
-  if (p.bounds) {
-    const Eigen::Vector4d& b = *p.bounds;
-    for (int k = 0; k < g.nx * g.ny; ++k) {
-      const Eigen::Vector2d q = g.centre(k);
-      const double inside = std::min({q(0) - b(0), b(2) - q(0), q(1) - b(1), b(3) - q(1)}) - r0;
-      g.clearance[k] = std::min(g.clearance[k], inside);
-    }
-  }
-  return g;
-}
-
 // A* from start to goal over the free cells (8 neighbours), each step's length weighted by
 // nearness and by `extra` (the corridors of earlier ways); the cells of the way, goal first.
 std::vector<int> shortest(const Grid& g, int from, int to, const std::vector<double>& extra) {
-  const int cells = g.nx * g.ny;
+  const int cells = g.cells();
   std::vector<double> cost(cells, std::numeric_limits<double>::infinity());
   std::vector<int> parent(cells, -1);
   using Entry = std::pair<double, int>;
@@ -137,7 +60,7 @@ std::vector<int> shortest(const Grid& g, int from, int to, const std::vector<dou
 }  // namespace
 
 std::vector<std::vector<Eigen::Vector2d>> roadmap_ways(const Problem& problem, int count) {
-  Grid g = grid_of(problem);
+  Grid g = static_grid(problem, max_cells, 0.1, band);
   const Eigen::Vector2d start = problem.start.head<2>(), goal = problem.goal.head<2>();
   const int from = g.cell_of(start), to = g.cell_of(goal);
   // The robot starts and ends where it is, whatever the grid's rounding says of those cells.

@@ -350,7 +350,8 @@ LocalSolve solve_route(const Problem& problem, const Options& options, const Tra
     int iterations = 0;
     for (;;) {
       ReducedNlp nlp(problem, durations, near, settings.minima_per_constraint);
-      s = solve_local(settings, nlp, {from ? nlp.from_trajectory(*from) : nlp.through_points(route->anchors)}, deadline);
+      s = solve_local(settings, nlp, {from ? nlp.from_trajectory(*from) : nlp.through_points(route->anchors)},
+                      guess ? Start::guess : Start::route, deadline);
       iterations += s.result.iterations;
       const bool converged = s.result.status == Status::solved || s.result.status == Status::uncertified;
       if (!converged || s.result.success() || std::chrono::steady_clock::now() >= deadline) break;

@@ -7,6 +7,7 @@
 #include "local_solve.hpp"
 #include "solve_validated.hpp"
 #include "parallel.hpp"
+#include "portfolio.hpp"
 #include "proofs.hpp"
 #include "route.hpp"
 #include "starting_points.hpp"
@@ -74,8 +75,8 @@ detail::LocalSolve continue_degree(const Problem& problem, const Options& option
                                    detail::Deadline deadline) {
   for (int degree = current.result.trajectory.degree() + 1; degree <= options.max_auto_degree; ++degree) {
     detail::ReducedNlp nlp(at_degree(problem, degree), options.minima_per_constraint);
-    detail::LocalSolve attempt =
-        detail::solve_local(options, nlp, {nlp.from_trajectory(current.result.trajectory)}, deadline);
+    detail::LocalSolve attempt = detail::solve_local(options, nlp, {nlp.from_trajectory(current.result.trajectory)},
+                                                     current.result.start, deadline);
     attempt.result.iterations += current.result.iterations;
     if (!attempt.result.success() || attempt.result.cost > current.result.cost) break;
     const double gain = current.result.cost - attempt.result.cost;
@@ -103,7 +104,7 @@ detail::LocalSolve auto_degree(const Problem& problem, const Options& options, d
     degree = std::min(degree + step, options.max_auto_degree);
     detail::ReducedNlp nlp(at_degree(problem, degree), options.minima_per_constraint);
     detail::LocalSolve attempt = detail::solve_local(
-        climb, nlp, {nlp.from_trajectory(s.result.trajectory), detail::StartingPoints(nlp).front()}, deadline);
+        climb, nlp, {nlp.from_trajectory(s.result.trajectory), detail::StartingPoints(nlp).front()}, s.result.start, deadline);
     attempt.result.iterations += s.result.iterations;
     s = std::move(attempt);
   }
@@ -154,18 +155,39 @@ LocalSolve solve_validated(const Problem& problem, const Options& options, const
   LocalSolve s;
   if (std::vector<Hint> proofs = infeasibility_proofs(problem); !proofs.empty()) {
     s = proven_infeasible(nlp, std::move(proofs), guess);
-  } else {
-    // A user's guess is honoured alone; without one, further starting points are tried only while
-    // none has solved, so the first success (usually the first try) returns at once.
-    if (problem.segments != 1) {  // a route of pieces: its way round the shapes fixes the sides
-      s = solve_route(problem, options, guess, deadline);
-    } else {
-      StartingPoints starts = guess ? StartingPoints({nlp.from_trajectory(*guess)}) : StartingPoints(nlp);
-      s = options.search == Search::global ? global_search(nlp, options, starts, deadline)
-                                           : solve_local(options, nlp, starts, deadline);
-      if (options.auto_degree) s = auto_degree(problem, options, std::move(s), deadline);
-    }
+  } else if (problem.segments != 1) {  // a route of pieces: its way round the shapes fixes the sides
+    s = solve_route(problem, options, guess, deadline);
     if (options.diagnose && !s.result.success()) s.result.hints = diagnose(problem, options, s.result, deadline);
+  } else {
+    // The diagnosis's budget is kept out of the search's, and what it leaves goes back to the search.
+    const Deadline searching = options.diagnose && deadline != Deadline::max()
+                                   ? deadline - std::chrono::duration_cast<Deadline::duration>(std::chrono::duration<double>(
+                                                    std::min(options.diagnosis_time, 0.5 * options.max_time)))
+                                   : deadline;
+    Portfolio search(options, nlp, guess);
+    search.run(searching);
+    s = search.best();
+    if (options.auto_degree) s = auto_degree(problem, options, std::move(s), searching);
+    if (!s.result.success() && options.diagnose) {
+      std::vector<Hint> probes = probe_hints(problem, options, deadline);
+      if (!options.auto_degree) {
+        search.run(deadline);
+        s = search.best();
+      }
+      if (!s.result.success()) {
+        if (!search.exhausted()) s.result.status = Status::time_limit;
+        std::vector<Hint> hints = outcome_hints(options, s.result, search.rungs_left());
+        for (Hint& h : probes) hints.push_back(std::move(h));
+        if (search.exhausted())
+          hints.push_back({HintCode::search_exhausted,
+                           "every rung of the search ran (" + std::to_string(search.attempts()) +
+                               " local solves) without a certified plan",
+                           double(search.attempts())});
+        s.result.hints = or_no_plain_reason(std::move(hints), s.result);
+      }
+    } else if (!s.result.success() && !search.exhausted()) {
+      s.result.status = Status::time_limit;
+    }
   }
   s.result.solve_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return s;

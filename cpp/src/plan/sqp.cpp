@@ -15,8 +15,11 @@ namespace {
 // The first trust radius, in units of the motion's size (ReducedNlp::length_scale): a warm start
 // a control period from its optimum takes small steps, and one of the whole motion's size would
 // follow a model that no longer holds (a constraint's minimum moves or splits); a cold start may
-// need to cross the motion's size.
-constexpr double warm_radius = 0.05, cold_radius = 100.0;
+// need to cross the motion's size, which a radius that doubles on each very good step reaches in
+// a few. A larger first radius lets the first step leap from a feasible start deep into shapes
+// the slots' model does not see yet (a minimum that appears elsewhere in time): of 300 planted
+// moving worlds, a first radius of 100 left 12 uncertified where 1 leaves 6.
+constexpr double warm_radius = 0.05, cold_radius = 1.0;
 // The radius below which a step cannot change the path measurably: the run ends there.
 constexpr double stall_radius = 1e-8;
 // A step is taken where the merit falls by this part of the model's prediction; the radius grows

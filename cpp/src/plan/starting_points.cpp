@@ -1,6 +1,7 @@
 #include "starting_points.hpp"
 
 #include "roadmap.hpp"
+#include "space_time.hpp"
 
 #include <omnitraj/trajectory/certificate.hpp>
 #include <omnitraj/trajectory/constraint.hpp>
@@ -109,7 +110,8 @@ Problem with_obstacles(const Problem& problem, const std::vector<char>& kept) {
   return sub;
 }
 
-StartingPoints::StartingPoints(std::vector<Eigen::VectorXd> points) : points_(std::move(points)) {}
+StartingPoints::StartingPoints(std::vector<Eigen::VectorXd> points, std::vector<Start> kinds)
+    : points_(std::move(points)), kinds_(std::move(kinds)) {}
 
 StartingPoints::StartingPoints(ReducedNlp& nlp) : nlp_(&nlp), straight_(nlp.unconstrained_optimum()), crossed_(crossings(nlp, straight_)) {
   // First: the unconstrained path pushed out of every obstacle it enters, each on the side it
@@ -145,6 +147,7 @@ StartingPoints::StartingPoints(ReducedNlp& nlp) : nlp_(&nlp), straight_(nlp.unco
   }
   pushed_ = pushed.size() > 0;
   points_.push_back(pushed_ ? pushed : straight_);
+  kinds_.push_back(pushed_ ? Start::pushed : Start::unconstrained);
   first_violation_ = pushed_ ? pushed_violation : crossed_.violation;
   if (first_violation_ > 0.0) complete();
 }
@@ -152,6 +155,11 @@ StartingPoints::StartingPoints(ReducedNlp& nlp) : nlp_(&nlp), straight_(nlp.unco
 const Eigen::VectorXd& StartingPoints::operator[](std::size_t i) {
   if (i > 0) complete();
   return points_[i];
+}
+
+Start StartingPoints::kind(std::size_t i) {
+  if (i > 0) complete();
+  return kinds_[i];
 }
 
 std::size_t StartingPoints::size() {
@@ -164,9 +172,14 @@ void StartingPoints::complete() {
   ReducedNlp& nlp = *nlp_;
   nlp_ = nullptr;
   const Problem& problem = nlp.problem();
-  std::vector<std::pair<double, Eigen::VectorXd>> candidates;  // violation, point
-  candidates.emplace_back(first_violation_, points_.front());
-  if (pushed_) candidates.emplace_back(crossed_.violation, straight_);
+  struct Candidate {
+    double violation;
+    Eigen::VectorXd point;
+    Start kind;
+  };
+  std::vector<Candidate> candidates;
+  candidates.push_back({first_violation_, points_.front(), kinds_.front()});
+  if (pushed_) candidates.push_back({crossed_.violation, straight_, Start::unconstrained});
 
   // Then the unconstrained path bent to either side of the motion as a whole.
   const Eigen::Vector2d chord = problem.goal.head<2>() - problem.start.head<2>();
@@ -187,22 +200,79 @@ void StartingPoints::complete() {
     if (height[side] > 0.0) {
       Eigen::VectorXd bent = nlp.bend(straight_, (side == 0 ? 1.0 : -1.0) * height[side] * normal);
       const double violation = crossings(nlp, bent).violation;
-      candidates.emplace_back(violation, std::move(bent));
+      candidates.push_back({violation, std::move(bent), Start::bent});
     }
   // In clutter, where pushing and bending a straight path seldom finds the passages (none of
   // those starts is feasible): the ways a grid search finds through the field.
-  const bool feasible_start = std::any_of(candidates.begin(), candidates.end(), [](const auto& c) { return c.first == 0.0; });
+  const bool feasible_start = std::any_of(candidates.begin(), candidates.end(), [](const auto& c) { return c.violation == 0.0; });
   if (is_clutter(problem) && !feasible_start)
     for (const std::vector<Eigen::Vector2d>& way : roadmap_ways(problem, 3)) {
       Eigen::VectorXd start = along_way(nlp, way);
       const double violation = crossings(nlp, start).violation;
-      candidates.emplace_back(violation, std::move(start));
+      candidates.push_back({violation, std::move(start), Start::roadmap});
     }
   // Least violation first: an engine converges in a few iterations from a nearly feasible point,
   // but from deep inside an obstacle its linearized constraints conflict and it needs many.
-  std::stable_sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::stable_sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) { return a.violation < b.violation; });
   points_.clear();
-  for (auto& [violation, point] : candidates) points_.push_back(std::move(point));
+  kinds_.clear();
+  for (Candidate& c : candidates) {
+    points_.push_back(std::move(c.point));
+    kinds_.push_back(c.kind);
+  }
+}
+
+}  // namespace omnitraj::detail
+
+namespace omnitraj::detail {
+
+StartingPoints further_starting_points(ReducedNlp& nlp) {
+  std::vector<Eigen::VectorXd> points;
+  std::vector<Start> kinds;
+  for (const std::vector<Anchor>& way : space_time_ways(nlp.problem(), space_time_count)) {
+    points.push_back(nlp.through_points(way));
+    kinds.push_back(Start::space_time);
+  }
+  // Each item the unconstrained optimum enters, passed on the side it leans to (as the pushed
+  // start's first round), but one of them on its other side.
+  const Crossings crossed = crossings(nlp, nlp.unconstrained_optimum());
+  std::vector<Anchor> anchors;
+  std::vector<Anchor> flipped;
+  for (std::size_t i = 0; i < crossed.items.size(); ++i) {
+    const Closest& c = crossed.items[i];
+    const Eigen::Vector2d& v = crossed.motion[i];
+    const Eigen::Vector2d left = v.norm() > 0.0 ? Eigen::Vector2d(-v(1), v(0)).normalized() : Eigen::Vector2d::UnitY();
+    // The side the item lies on (+1: left of the motion): a crossed wall's farther end's, an
+    // obstacle's opposite the path's offset from its centre.
+    const bool first = (c.centre - c.ends[0]).norm() < (c.centre - c.ends[1]).norm();
+    const int side = c.crosses_between_ends() ? (left.dot(c.ends[first ? 1 : 0] - c.centre) > 0.0 ? 1 : -1)
+                                              : (left.dot(c.point - c.centre) > 0.0 ? -1 : 1);
+    anchors.emplace_back(c.tau, c.passing_point(left, side));
+    flipped.emplace_back(c.tau, c.passing_point(left, -side));
+  }
+  std::vector<std::size_t> along(anchors.size());
+  for (std::size_t i = 0; i < along.size(); ++i) along[i] = i;
+  std::sort(along.begin(), along.end(), [&](std::size_t a, std::size_t b) { return anchors[a].first < anchors[b].first; });
+  for (std::size_t k = 0; k < along.size() && static_cast<int>(k) < max_other_sides; ++k) {
+    std::vector<Anchor> other = anchors;
+    other[along[k]] = flipped[along[k]];
+    points.push_back(nlp.through_points(other));
+    kinds.push_back(Start::other_side);
+  }
+  // The ways through space and time first (of the further starts they certify most often), each
+  // kind least violating first, as the default starting points.
+  std::vector<std::pair<double, std::size_t>> order;
+  for (std::size_t i = 0; i < points.size(); ++i) order.emplace_back(crossings(nlp, points[i]).violation, i);
+  std::stable_sort(order.begin(), order.end(), [&](const auto& a, const auto& b) {
+    return std::pair(kinds[a.second] != Start::space_time, a.first) < std::pair(kinds[b.second] != Start::space_time, b.first);
+  });
+  std::vector<Eigen::VectorXd> sorted;
+  std::vector<Start> sorted_kinds;
+  for (const auto& [violation, i] : order) {
+    sorted.push_back(std::move(points[i]));
+    sorted_kinds.push_back(kinds[i]);
+  }
+  return StartingPoints(std::move(sorted), std::move(sorted_kinds));
 }
 
 }  // namespace omnitraj::detail

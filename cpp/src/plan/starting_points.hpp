@@ -2,6 +2,8 @@
 
 #include "reduced_nlp.hpp"
 
+#include <omnitraj/plan/start.hpp>
+
 #include <omnitraj/trajectory/certificate.hpp>
 #include <omnitraj/trajectory/constraint.hpp>
 #include <omnitraj/trajectory/problem.hpp>
@@ -77,14 +79,16 @@ inline bool is_clutter(const Problem& p) { return static_cast<int>(p.obstacles.s
 /// least violating; the others are made and sorted when a second one is asked for.
 class StartingPoints {
  public:
-  /// A given list, tried in its order.
-  StartingPoints(std::vector<Eigen::VectorXd> points);
+  /// A given list of points and their kinds, tried in its order.
+  StartingPoints(std::vector<Eigen::VectorXd> points, std::vector<Start> kinds);
   /// The default starting points of the NLP, which must outlive this (evaluated in place).
   explicit StartingPoints(ReducedNlp& nlp);
 
   bool empty() const { return points_.empty(); }
   const Eigen::VectorXd& front() { return points_.front(); }
   const Eigen::VectorXd& operator[](std::size_t i);
+  /// Where point i comes from.
+  Start kind(std::size_t i);
   /// How many there are, all of them made.
   std::size_t size();
 
@@ -93,10 +97,21 @@ class StartingPoints {
 
   ReducedNlp* nlp_ = nullptr;  // null: complete
   std::vector<Eigen::VectorXd> points_;
+  std::vector<Start> kinds_;
   Eigen::VectorXd straight_;
   Crossings crossed_;
   double first_violation_ = 0.0;
   bool pushed_ = false;
 };
+
+/// The portfolio's further starting points (solve.hpp): the ways through space and time of
+/// space_time_ways (Start::space_time), then the unconstrained optimum pushed out of the shapes it
+/// enters with one of them, in turn, passed on its other side (Start::other_side: each obstacle's
+/// other side, a crossed wall's other end), for the first max_other_sides of them along the path;
+/// each kind least violating first.
+StartingPoints further_starting_points(ReducedNlp& nlp);
+
+inline constexpr int space_time_count = 4;
+inline constexpr int max_other_sides = 8;
 
 }  // namespace omnitraj::detail

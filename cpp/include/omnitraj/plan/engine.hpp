@@ -9,10 +9,6 @@ namespace omnitraj {
 /// solves as many as 500 do, in a fifth of the worst time.
 inline constexpr int automatic_sqp_iterations = 100;
 
-/// Engine::automatic's last resort where a local solve's SQP runs all fail: Ipopt once, for at most
-/// this many iterations (local_engine.hpp, ipopt_fallback).
-inline constexpr int automatic_fallback_iterations = 100;
-
 /// Variables plus slots of the NLP up to which Engine::automatic uses the SQP: its dense QP's
 /// cost grows as their product, and beyond this Ipopt's sparse factorization is faster.
 inline constexpr int sqp_size_limit = 1024;

@@ -28,6 +28,7 @@ enum class HintCode {
   iteration_limit,                     ///< Options::max_iterations stopped a local solve
   time_limit,                          ///< Options::max_time stopped the call
   diagnosis_time_limit,                ///< Options::diagnosis_time stopped the probes before they concluded
+  search_exhausted,                    ///< every rung of solve()'s portfolio ran without a certified plan (value: the local solves made)
   no_plain_reason,                     ///< none of the above can be shown (the last code)
 };
 

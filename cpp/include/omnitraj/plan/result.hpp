@@ -3,6 +3,7 @@
 #include <omnitraj/trajectory/certificate.hpp>
 #include <omnitraj/plan/engine.hpp>
 #include <omnitraj/plan/hint.hpp>
+#include <omnitraj/plan/start.hpp>
 #include <omnitraj/plan/status.hpp>
 #include <omnitraj/trajectory/trajectory.hpp>
 
@@ -31,6 +32,8 @@ struct Result {
   /// The engine whose local solve produced the trajectory (Engine::sqp or Engine::ipopt);
   /// Engine::automatic where none ran (proven infeasible before any solve).
   Engine engine = Engine::automatic;
+  /// Where that local solve started (Start::none where none ran).
+  Start start = Start::none;
   /// The engines' iterations, summed over every local solve of the call (starting points, degrees,
   /// nodes, an SQP run before Ipopt took over).
   int iterations = 0;

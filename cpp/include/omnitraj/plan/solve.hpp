@@ -14,6 +14,20 @@ namespace omnitraj {
 /// Solves the reduced NLP of a problem (paper eqs. 22-25) with exact derivatives, by the engine of
 /// Options::engine (the SQP, Ipopt, or the SQP first and Ipopt where it does not solve).
 ///
+/// A portfolio of local solves, cheapest first, each rung tried only while none before it has
+/// certified a plan and Options::max_time (less Options::diagnosis_time, kept for the diagnosis;
+/// what the diagnosis leaves goes back to the search) leaves time: (1) the caller's guess, where
+/// given; (2) the engine from the default starting points (the unconstrained optimum, pushed out
+/// of the shapes it enters, bent to either side, ways through clutter), and for Search::global the
+/// branch and bound below; (3) the engine from further starting points: ways through space and time
+/// on a grid (past each moving obstacle before or after it, either side of the static shapes) and
+/// the pushed path with each shape it entered passed on its other side; (4) in Engine::automatic,
+/// Ipopt from the three least violating starting points; (5) for Search::local, the global search.
+/// The first certified result returns, Result::engine and Result::start saying which run produced
+/// it. Every rung is finite, so without a time limit the portfolio ends; a failure that ran every
+/// rung says so (HintCode::search_exhausted), one the time limit stopped is Status::time_limit with
+/// what it had not tried yet in its hint.
+///
 /// Each constraint polynomial contributes its values at its lowest `minima_per_constraint` local
 /// minima over tau in (0, 1) (and, for the acceleration limit, at both ends), so the constraint
 /// "g(tau) >= 0 for all tau" is met exactly when the first of them is. Throws InvalidInput for
@@ -29,11 +43,13 @@ namespace omnitraj {
 /// local solve may miss its class's best point or leave its class.
 Result solve(const Problem& problem, const Options& options = {});
 
-/// solve() from an initial guess instead of the default starting points: the guess's position
-/// over [0, problem.tf] at the problem's degree, with the boundary states imposed by a polynomial
-/// of the lowest degree that meets them. A guess that is a polynomial of the degree in t keeps its
+/// solve() from an initial guess first (the portfolio's first rung): the guess's position over
+/// [0, problem.tf] at the problem's degree, with the boundary states imposed by a polynomial of the
+/// lowest degree that meets them. A guess that is a polynomial of the degree in t keeps its
 /// coefficients a_4.. (b_4..), so rounded published coefficients serve; a lower-degree solution
-/// is a guess for any higher degree. Throws InvalidInput (validate_guess) for misuse.
+/// is a guess for any higher degree. Where the solve from the guess does not certify, the
+/// portfolio's other rungs follow (Result::start says which certified). Throws InvalidInput
+/// (validate_guess) for misuse.
 Result solve(const Problem& problem, const Options& options, const Trajectory& initial_guess);
 
 /// Solves every problem with the same options on `threads` threads (0: one per core); results in
