@@ -18,6 +18,9 @@ inline constexpr std::array options_fields{
                                                   "Local minima of each constraint polynomial that become NLP constraints, >= 1."),
     field<&Options::linear_solver, to_enum<LinearSolver>>("linear_solver", Kind::enumeration, "Ipopt's linear solver."),
     field<&Options::search, to_enum<Search>>("search", Kind::enumeration, "Local or global search."),
+    field<&Options::portfolio, to_bool>("portfolio", Kind::boolean,
+                                       "Where the first rung (the guess, or the default starts) does not certify, go on "
+                                       "through solve's further rungs; False: the first alone."),
     field<&Options::search_threads, to_int>("search_threads", Kind::integer,
                                            "Threads of the global search's parallel local solves (0: one per core)."),
     field<&Options::auto_degree, to_bool>("auto_degree", Kind::boolean,

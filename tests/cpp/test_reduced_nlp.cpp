@@ -635,7 +635,41 @@ void test_certificate_edges() {
   CHECK(threw);
 }
 
+// A path that crosses a wall's line between its ends: its slot is the crossing's, -(min(w, L - w) + c)
+// / c with w where it crosses, with a gradient that moves the crossing toward the nearer end, at
+// every crossing point along the wall (the line's distance there, not the rounding of c^2 - c^2 in
+// the band's h^2 - c^2, decides that it crosses).
+void test_wall_crossings() {
+  int crossings = 0;
+  for (int k = 0; k < cases(200); ++k) {
+    Problem p;
+    p.degree = integer(4, 10);
+    p.tf = uniform(1.0, 5.0);
+    p.goal << 1.0, 1.0, 0.0, 0.0;
+    p.robot_radius = uniform(0.0, 0.05);
+    // A wall across the straight way, which it crosses where x = y = s: w = s - x1 from its first end.
+    const double s = uniform(0.3, 0.7), left = uniform(0.02, 0.3), right = uniform(0.02, 0.3);
+    p.walls = {{s - left, s, s + right, s, uniform(0.01, 0.05)}};
+    const double c = p.walls[0].clearance + p.robot_radius, length = left + right;
+    ReducedNlp nlp(p, 2);
+    VectorXd z = VectorXd::Zero(nlp.num_free());  // q = 0: the straight way along the chord
+    CHECK(nlp.evaluate(z));
+    const omnitraj::Extremum lowest = nlp.lowest(0);
+    const double expected = -(std::min(left, length - left) + c) / c;
+    CHECK_MESSAGE(std::abs(lowest.value - expected) <= 1e-9 * std::abs(expected),
+                  "case " + std::to_string(k) + ": crossing slot " + std::to_string(lowest.value) + ", expected " +
+                      std::to_string(expected));
+    double gradient = 0.0;
+    for (int slot = nlp.first_slot(0); slot < nlp.first_slot(1); ++slot)
+      gradient = std::max(gradient, nlp.slot_jacobian().row(slot).norm());
+    CHECK(gradient > 1e-3);  // a distance slot at its floor has a gradient of rounding's size (1e-8)
+    ++crossings;
+  }
+  CHECK(crossings == cases(200));
+}
+
 int main() {
+  test_wall_crossings();
   test_boundary_conditions();
   test_quadrature_rule();
   test_cost();

@@ -94,3 +94,8 @@ def test_a_guess_that_does_not_certify_is_followed_by_the_other_rungs():
     assert ot.solve(problem, initial_guess=guess, options=ot.Options(max_iterations=6)).start == "guess"
     r = ot.solve(problem, initial_guess=guess, options=ot.Options(max_iterations=5))
     assert r.success and r.start not in ("guess", "none") and r.iterations > 5
+    # Options.portfolio off: the guess's run alone, which says so.
+    alone = ot.solve(problem, initial_guess=guess, options=ot.Options(max_iterations=5, portfolio=False))
+    assert alone.status == "max_iterations" and alone.start == "guess" and alone.iterations == 5
+    (hint,) = [h for h in alone.hints if h.code == "search_exhausted"]
+    assert "Options.portfolio off" in hint.message and hint.value == 1

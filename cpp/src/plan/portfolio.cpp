@@ -15,10 +15,11 @@ Portfolio::Portfolio(const Options& options, ReducedNlp& nlp, const Trajectory* 
       // choice, and beyond sqp_size_limit every rung runs Ipopt already.
       ipopt_rung_(options.engine == Engine::automatic && ipopt_engine() &&
                   nlp.num_free() + nlp.num_slots() <= sqp_size_limit),
-      rung_(guess ? Rung::guess : Rung::usual) {}
+      rung_(guess ? Rung::guess : Rung::usual),
+      last_(options.portfolio ? Rung::rungs : rung_ + 1) {}
 
 void Portfolio::run(Deadline deadline) {
-  while (!solved() && rung_ < rungs && std::chrono::steady_clock::now() < deadline) {
+  while (!solved() && rung_ < last_ && std::chrono::steady_clock::now() < deadline) {
     if (!attempt(deadline)) {
       ++rung_;
       next_ = 0;
@@ -100,7 +101,7 @@ std::string Portfolio::rungs_left() const {
   static const char* const names[] = {"the guess", "the default starting points", "the further starting points",
                                       "Ipopt from the least violating starts", "the global search"};
   std::string out;
-  for (int r = rung_; r < rungs; ++r) {
+  for (int r = rung_; r < last_; ++r) {
     if ((r == global && options_.search == Search::global) || (r == ipopt && !ipopt_rung_)) continue;
     out += (out.empty() ? "" : ", ") + std::string(names[r]);
   }

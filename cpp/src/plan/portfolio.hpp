@@ -29,6 +29,7 @@ inline constexpr int portfolio_ipopt_iterations = 100;
 ///   4. in Engine::automatic with Ipopt built in, where the SQP ran: Ipopt from the
 ///      portfolio_ipopt_starts least violating of the starts of rungs 2 and 3;
 ///   5. for Search::local, the global search.
+/// Options::portfolio false: the first of 1 and 2 alone.
 /// Each rung is a finite list of attempts, so that without a deadline the portfolio ends. run()
 /// makes the attempts in turn until one certifies, every one has run or the deadline comes, and a
 /// later run() with a later deadline goes on from the next attempt.
@@ -40,8 +41,8 @@ class Portfolio {
   void run(Deadline deadline);
 
   bool solved() const { return best_.result.success(); }
-  /// Whether every attempt of every rung has run.
-  bool exhausted() const { return rung_ == rungs; }
+  /// Whether every attempt of every rung has run (of the first alone, for Options::portfolio false).
+  bool exhausted() const { return rung_ >= last_; }
   /// The local solves made so far.
   int attempts() const { return attempts_; }
   /// What is left, in words ("Ipopt from the least violating starts, the global search"); empty
@@ -62,7 +63,7 @@ class Portfolio {
   ReducedNlp& nlp_;
   const Trajectory* guess_;
   bool ipopt_rung_;
-  int rung_;
+  int rung_, last_;  // the current rung, and the one after the last to run
   std::size_t next_ = 0;  // the next attempt in the rung
   std::optional<StartingPoints> usual_, further_;
   std::vector<std::pair<Eigen::VectorXd, Start>> ipopt_starts_;

@@ -21,6 +21,10 @@ namespace {
 // The least distance (relative to the radius) the distance form resolves: below it the slot's
 // value is -1 and its derivative that of the floor.
 constexpr double distance_floor = 1e-8;
+// A path within this part of a wall's clearance from the wall's line, at a minimum of its band's
+// constraint, crosses the line there (the minimizer of h^2 is exact to rounding where h changes
+// sign, and a path that only touches the line this closely is at the crossing's edge anyway).
+constexpr double crossing_tolerance = 1e-7;
 
 // How near an end (in tau) a critical point counts as the end itself: the eigenvalues' tolerance
 // for the interval (extrema.cpp).
@@ -453,14 +457,17 @@ bool ReducedNlp::evaluate(const Eigen::Ref<const Eigen::VectorXd>& z, bool skip_
         // (a position, a velocity), which no step moves: a row of rounding-level gradient that
         // asks for an impossible step (a start that touches an obstacle).
         if (tau <= end_tolerance || tau >= 1.0 - end_tolerance) continue;
-        if (part.segment_direction.squaredNorm() > 0.0 &&
-            !part.applies(tau, Eigen::Vector2d(cheb::evaluate(piece.x[0], tau), cheb::evaluate(piece.y[0], tau))))
-          continue;
+        const Eigen::Vector2d at(cheb::evaluate(piece.x[0], tau), cheb::evaluate(piece.y[0], tau));
+        if (part.segment_direction.squaredNorm() > 0.0 && !part.applies(tau, at)) continue;
         Candidate c{cheb::evaluate(g, sigma), tau, static_cast<int>(q), cheb::evaluate(g2, sigma) / (span * span)};
-        // A crossing, where the line's distance is 0 to within the least fill_slot resolves (its
-        // norm's floor): fill_crossing, whatever g_tautau is.
-        if (cache.band && std::sqrt(std::max(0.0, c.value + spec.scale)) < distance_floor * std::sqrt(spec.scale))
-          c.curvature = -1.0;
+        // A crossing, where the path is on the wall's line: fill_crossing, whatever g_tautau is.
+        // Judged by the line's signed distance itself, not by g = h^2 - c^2, whose value there
+        // carries the rounding of c^2 - c^2: its square root, sqrt(eps) c, would hide a crossing.
+        if (cache.band) {
+          const Eigen::Vector2d normal(-part.segment_direction(1), part.segment_direction(0));
+          if (std::abs(normal.dot(at - part.segment_start)) < crossing_tolerance * normal.norm() * std::sqrt(spec.scale))
+            c.curvature = -1.0;
+        }
         if (c.curvature > 0.0 || c.curvature == -1.0) candidates_.push_back(c);
         else if (c.value < lowest.value) lowest = c;
       }

@@ -180,8 +180,8 @@ LocalSolve solve_validated(const Problem& problem, const Options& options, const
         for (Hint& h : probes) hints.push_back(std::move(h));
         if (search.exhausted())
           hints.push_back({HintCode::search_exhausted,
-                           "every rung of the search ran (" + std::to_string(search.attempts()) +
-                               " local solves) without a certified plan",
+                           (options.portfolio ? "every rung of the search ran (" : "its first rung ran alone, Options.portfolio off (") +
+                               std::to_string(search.attempts()) + " local solves) without a certified plan",
                            double(search.attempts())});
         s.result.hints = or_no_plain_reason(std::move(hints), s.result);
       }

@@ -44,6 +44,10 @@ struct Options {
   LinearSolver linear_solver = LinearSolver::automatic;
   /// Local or global search.
   Search search = Search::local;
+  /// Where the first rung (the initial guess, or the default starting points) does not certify,
+  /// go on through the portfolio's further rungs within max_time (solve.hpp); false: the first
+  /// rung alone, as a single local solve from the guess.
+  bool portfolio = true;
   /// Threads for the global search's parallel local solves, >= 0 (0: one per core).
   int search_threads = 0;
   /// Raise the degree from Problem::degree, one at a time, each solve warm-started from the last,
