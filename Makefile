@@ -1,12 +1,16 @@
 # The two commands: `make demo` (set up, build, solve the paper's scenarios) and `make test`
-# (set up, build, run every C++ and Python test). Both install what is missing first.
-PYTHON ?= python3
+# (set up, build, run every C++ and Python test). Both install what is missing first: Debian's
+# packages, and the Python packages into the project's own virtual environment (.venv), never into
+# the system's Python, whose other packages may pin other versions of what the tests need.
+VENV ?= .venv
+PYTHON := $(VENV)/bin/python
+export PATH := $(CURDIR)/$(VENV)/bin:$(PATH)
 BUILD ?= build/cpp
 
 .PHONY: setup cpp python demo test sdist-check light sanitize tsan firmware
 
 setup:
-	bash scripts/setup.sh
+	VENV=$(VENV) bash scripts/setup.sh
 
 cpp: setup
 	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release

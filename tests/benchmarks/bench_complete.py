@@ -21,8 +21,9 @@ a solve that does not certify is incomplete, not right):
   not all feasible; counts solved, proven infeasible, and false "solved".
 
 Columns: certified (of the set), false solved (a solved result that fails an independent check:
-omnitraj.certify again and every constraint evaluated by numpy on a dense grid of 20001 times zoomed
-at its minimum, tests/python/conftest.py dense_margins, at 1e-9 relative), infeasible, the other
+omnitraj.certify again, and every constraint evaluated by numpy on a dense grid of 20001 times zoomed
+at its minimum, tests/python/conftest.py dense_margins, at 1e-9 relative; of the random problems the
+property tests' mpmath reference, tests/python/reference.py), infeasible, the other
 statuses, of the failures (not proven infeasible) how many ran every rung of the portfolio
 (HintCode.search_exhausted) and how many ended before 95% of max_time without, median and 95th percentile of the solve time, and the rungs that certified (Result.engine
 and Result.start: the default starting points are unconstrained, pushed, bent, roadmap; the further
@@ -46,16 +47,25 @@ import omnitraj
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
 from conftest import dense_margins
 from generators import planted_moving_world, planted_problem, random_problem
+from reference import check_boundary, check_constraints
 
 TOLERANCE = 1e-9
 
 
 def falsely_solved(problem, result):
-    """Whether a solved result fails the independent check."""
+    """Whether a solved result fails the independent check: of the random problems (static circles
+    and limits, up to 1e3 m and 1e3 s, where a float64 evaluation of the monomial coefficients
+    rounds far above 1e-9 near tf) the high-precision reference of the property tests
+    (tests/python/reference.py: mpmath at 50 digits, the coefficients' own rounding allowed for),
+    else the dense numpy grid."""
     if not omnitraj.certify(problem, result.trajectory).feasible(TOLERANCE):
         return True
-    dense = dense_margins(problem, result.x_coeffs, result.y_coeffs, 20_001)
-    return any(margin < -TOLERANCE for margin, _ in dense.values())
+    x, y = result.x_coeffs, result.y_coeffs
+    static = all(o.vx == o.vy == o.growth == 0 and o.path is None for o in problem.obstacles)
+    if static and not problem.walls and problem.bounds is None:
+        checks = check_constraints(problem, x, y, TOLERANCE) + check_boundary(problem, x, y, TOLERANCE)
+        return not all(c.ok for c in checks)
+    return any(margin < -TOLERANCE for margin, _ in dense_margins(problem, x, y, 20_001).values())
 
 
 def sets(scale, random_count):
@@ -67,9 +77,14 @@ def sets(scale, random_count):
     yield "rooms", 1.0, [planted_moving_world(rng(k), wiggle=0.3, ambush=True, rooms=1.0)[0] for k in range(scale(100))]
     yield "clutter", 1.0, [planted_problem(k, 64, degree)[0] for k in range(scale(20)) for degree in (6, 8)]
     problems = []
-    for k in range(random_count):
+    for k in range(10 * random_count):
+        if len(problems) == random_count:
+            break
         r = np.random.default_rng([k, 2024])
-        p = random_problem(r)
+        try:  # a draw whose limits fall outside the accepted magnitudes is refused: the next one
+            p = random_problem(r)
+        except omnitraj.InvalidInput:
+            continue
         if r.random() < 0.5:
             p.robot_radius = 0.1 * r.random() * float(np.hypot(*(p.goal[:2] - p.start[:2])))
         problems.append(p)
@@ -107,8 +122,9 @@ def main():
             others = ", ".join(f"{n} {s}" for s, n in sorted(statuses.items()) if s != "infeasible") or "-"
             rungs = collections.Counter(f"{r.engine}: {r.start}" for r in solved)
             failed = [r for r in results if not r.success and r.status != "infeasible"]
-            exhausted = sum(any(h.code == "search_exhausted" for h in r.hints) for r in failed)
-            early = sum(r.solve_time < 0.95 * max_time for r in failed) - exhausted
+            ran_all = [any(h.code == "search_exhausted" for h in r.hints) for r in failed]
+            exhausted = sum(ran_all)
+            early = sum(r.solve_time < 0.95 * max_time and not every for r, every in zip(failed, ran_all))
             times = [1e3 * r.solve_time for r in results]
             print(f"| {name} | {len(problems)} | {engine} | {len(solved)} | {false} | {statuses.get('infeasible', 0)} | "
                   f"{others} | {exhausted} / {early} | {np.median(times):.1f} | {np.percentile(times, 95):.0f} | "

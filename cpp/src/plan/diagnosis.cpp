@@ -106,7 +106,7 @@ std::vector<Hint> probe_hints(const Problem& problem, const Options& options, De
     Problem longer = problem;
     longer.tf = 2.0 * problem.tf;
     if (solves(longer, probe, budget)) {
-      const MinimumTime shortest = shortest_tf(longer, probe, 1e-2, budget);
+      const MinimumTime shortest = shortest_tf(longer, probe, 1e-2, budget, problem.tf);
       const bool concluded = !out_of_time();
       hints.push_back({HintCode::longer_tf_solves,
                        "a longer tf solves; the smallest found is tf = " + format(shortest.tf) + " s" +

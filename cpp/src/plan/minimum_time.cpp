@@ -14,7 +14,8 @@
 namespace omnitraj {
 namespace detail {
 
-MinimumTime shortest_tf(const Problem& problem, const Options& options, double tf_tolerance, Deadline deadline) {
+MinimumTime shortest_tf(const Problem& problem, const Options& options, double tf_tolerance, Deadline deadline,
+                        double above) {
   const auto started = std::chrono::steady_clock::now();
   Options quiet = options;
   quiet.diagnose = false;
@@ -57,6 +58,7 @@ MinimumTime shortest_tf(const Problem& problem, const Options& options, double t
   double low = problem.vmax != no_limit ? distance / problem.vmax : 0.0;
   if (problem.amax != no_limit && problem.start.tail<2>().isZero() && problem.goal.tail<2>().isZero())
     low = std::max(low, 2.0 * std::sqrt(distance / problem.amax));
+  low = std::max(low, above);
   double high = std::min(std::max(problem.tf, 2.0 * low), Problem::max_tf);
   for (;; high *= 2.0) {
     LocalSolve s = attempt(high);

@@ -518,7 +518,34 @@ std::vector<Eigen::Vector2d> ShortestPath::polyline(double max_chord_error) cons
 
 ShortestPath shortest_path(const Problem& problem) { return Search(problem).run(); }
 
+namespace {
+
+// Whether vmax * tf is at least an upper bound on the shortest way's length, so that no way can
+// prove the problem infeasible: among static circles that are pairwise apart (no walls, no
+// bounds), the chord with a detour along the shorter half of each circle it enters is such a way,
+// no longer than the chord plus pi times the radii (the robot's included) of them all.
+bool ample_time(const Problem& p) {
+  if (!p.walls.empty() || p.bounds || p.vmax == no_limit) return false;
+  double longest = (p.goal.head<2>() - p.start.head<2>()).norm();  // the ends lie outside (proofs.cpp checks first)
+  // The way's circles: those that do not move (a growing one at its radius at t = 0).
+  const auto kept = [](const Obstacle& o) { return !o.path && o.vx == 0.0 && o.vy == 0.0; };
+  for (std::size_t i = 0; i < p.obstacles.size(); ++i) {
+    const Obstacle& a = p.obstacles[i];
+    if (!kept(a)) continue;
+    for (std::size_t j = i + 1; j < p.obstacles.size(); ++j) {
+      const Obstacle& b = p.obstacles[j];
+      const double apart = a.radius + b.radius + 2.0 * p.robot_radius;
+      if (kept(b) && (a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) <= apart * apart) return false;
+    }
+    longest += pi * (a.radius + p.robot_radius);
+  }
+  return p.vmax * p.tf >= longest * (1.0 + 1e-9);  // the margin: the sums' rounding
+}
+
+}  // namespace
+
 std::optional<Hint> shortest_path_proof(const Problem& p) {
+  if (ample_time(p)) return std::nullopt;
   const ShortestPath path = shortest_path(p);
   const std::string ends = "from the start (" + format(p.start(0)) + ", " + format(p.start(1)) + ") to the goal (" +
                            format(p.goal(0)) + ", " + format(p.goal(1)) + ")";
