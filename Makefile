@@ -23,8 +23,8 @@ demo: python
 	$(PYTHON) examples/01_paper_scenario.py
 
 test: cpp python
-	ctest --test-dir $(BUILD) --output-on-failure
-	$(PYTHON) -m pytest
+	ctest --test-dir $(BUILD) --output-on-failure --parallel 2
+	$(PYTHON) -m pytest -n auto
 
 # As Python users install: the sdist, a wheel built from it with build isolation, and that wheel with
 # its test extra in a new virtual environment, where the example, the console script and pytest run.
@@ -39,21 +39,22 @@ light: setup
 	  cmake -S . -B build/light -G Ninja -DCMAKE_BUILD_TYPE=Release -DOMNITRAJ_BUILD_SOLVER=OFF
 	cmake --build build/light
 	env PKG_CONFIG_LIBDIR=$(CURDIR)/build/no-pkgconfig PKG_CONFIG_PATH=$(CURDIR)/build/no-pkgconfig \
-	  ctest --test-dir build/light --output-on-failure
+	  ctest --test-dir build/light --output-on-failure --parallel 2
 
 # The C++ tests once more under AddressSanitizer (with LeakSanitizer) and UndefinedBehaviorSanitizer
-# (the examples, which call what the tests check, run in make test).
+# (the examples, which call what the tests check, run in make test), built at -O1 -g1: a sanitizer
+# needs line numbers, not an optimizer's best.
 sanitize: setup
-	cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOMNITRAJ_BUILD_BENCHMARKS=OFF \
+	cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=None -DOMNITRAJ_BUILD_BENCHMARKS=OFF \
 	  -DOMNITRAJ_BUILD_EXAMPLES=OFF \
-	  -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+	  -DCMAKE_CXX_FLAGS="-O1 -g1 -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 	cmake --build build/sanitize
-	OMNITRAJ_QUICK=1 ctest --test-dir build/sanitize --output-on-failure -E package
+	OMNITRAJ_QUICK=1 ctest --test-dir build/sanitize --output-on-failure --parallel 2 -E package
 
 # The concurrency test under ThreadSanitizer (only it: the other tests are single-threaded).
 tsan: setup
-	cmake -S . -B build/tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOMNITRAJ_BUILD_BENCHMARKS=OFF \
-	  -DOMNITRAJ_BUILD_EXAMPLES=OFF -DCMAKE_CXX_FLAGS="-fsanitize=thread"
+	cmake -S . -B build/tsan -G Ninja -DCMAKE_BUILD_TYPE=None -DOMNITRAJ_BUILD_BENCHMARKS=OFF \
+	  -DOMNITRAJ_BUILD_EXAMPLES=OFF -DCMAKE_CXX_FLAGS="-O1 -g1 -fsanitize=thread"
 	cmake --build build/tsan --target test_threads
 	OMNITRAJ_QUICK=1 build/tsan/tests/cpp/test_threads
 
