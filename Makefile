@@ -1,7 +1,8 @@
 # The two commands: `make demo` (set up, build, solve the paper's scenarios) and `make test`
 # (set up, build, run every C++ and Python test). Both install what is missing first: Debian's
 # packages, and the Python packages into the project's own virtual environment (.venv), never into
-# the system's Python, whose other packages may pin other versions of what the tests need.
+# the system's Python, whose other packages may pin other versions of what the tests need. pip runs
+# with -qq: its errors only (a machine's pip configuration may warn of index folders it lacks).
 VENV ?= .venv
 PYTHON := $(VENV)/bin/python
 export PATH := $(CURDIR)/$(VENV)/bin:$(PATH)
@@ -17,7 +18,7 @@ cpp: setup
 	cmake --build $(BUILD)
 
 python: setup
-	$(PYTHON) -m pip install -q --disable-pip-version-check --no-build-isolation .
+	$(PYTHON) -m pip install -qq --disable-pip-version-check --no-build-isolation .
 
 demo: python
 	$(PYTHON) examples/01_paper_scenario.py

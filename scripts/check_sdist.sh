@@ -12,13 +12,13 @@ python=${PYTHON:-python3}
 rm -rf "$work"
 mkdir -p "$work"
 "$python" -m venv "$work/tools"
-"$work/tools/bin/pip" install -q --disable-pip-version-check build
+"$work/tools/bin/pip" install -qq --disable-pip-version-check build
 # With no --sdist or --wheel, build makes the sdist and then the wheel from that sdist.
 "$work/tools/bin/python" -m build --outdir "$work/dist" "$root"
 
 "$python" -m venv "$work/venv"
 wheel=$(echo "$work"/dist/omnitraj-*.whl)
-"$work/venv/bin/pip" install -q --disable-pip-version-check "$wheel[test]"
+"$work/venv/bin/pip" install -qq --disable-pip-version-check "$wheel[test]"
 
 tar -xzf "$work"/dist/omnitraj-*.tar.gz -C "$work"
 cd "$work"/omnitraj-*/

@@ -26,4 +26,4 @@ requirements=(numpy pytest hypothesis "mpmath>=1.4" matplotlib "dask[distributed
   pytest-xdist)
 command -v cmake >/dev/null 2>&1 || requirements+=(cmake)
 command -v ninja >/dev/null 2>&1 || requirements+=(ninja)
-"$python" -m pip install -q --disable-pip-version-check "${requirements[@]}"
+"$python" -m pip install -qq --disable-pip-version-check "${requirements[@]}"

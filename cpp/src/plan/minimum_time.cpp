@@ -2,6 +2,7 @@
 
 #include "route.hpp"
 #include "shortest_path.hpp"
+#include "portfolio.hpp"
 #include "starting_points.hpp"
 
 #include <omnitraj/trajectory/invalid_input.hpp>
@@ -21,18 +22,21 @@ MinimumTime shortest_tf(const Problem& problem, const Options& options, double t
   quiet.diagnose = false;
   MinimumTime out;
   LocalSolve best;
-  // Each tf is tried from the last success's path (the same path in tau) and then the usual starts.
-  const auto attempt = [&](double tf) {
+  // The upper bracket's tf are solved as solve() solves them (the portfolio), so that where solve()
+  // certifies the problem's own tf the result is no longer; the bisection below it tries each tf
+  // from the last success's path (the same path in tau), then the default starting points.
+  const auto attempt = [&](double tf, bool bracket) {
     Problem q = problem;
     q.tf = tf;
-    if (problem.segments != 1) {  // a route: planned afresh for each tf, its way the same
-      ++out.solves;
-      return solve_route(q, quiet, nullptr, deadline);
-    }
-    ReducedNlp nlp(std::move(q), quiet.minima_per_constraint);
-    StartingPoints defaults(nlp);
     ++out.solves;
-    if (best.z.size() == 0) return solve_local(quiet, nlp, defaults, deadline);
+    if (problem.segments != 1) return solve_route(q, quiet, nullptr, deadline);  // a route: planned afresh for each tf
+    ReducedNlp nlp(std::move(q), quiet.minima_per_constraint);
+    if (bracket) {
+      Portfolio search(quiet, nlp, nullptr);
+      search.run(deadline);
+      return std::move(search.best());
+    }
+    StartingPoints defaults(nlp);
     std::vector<Eigen::VectorXd> points{best.z};
     std::vector<Start> kinds{best.result.start};
     for (std::size_t i = 0; i < defaults.size(); ++i) {
@@ -59,9 +63,9 @@ MinimumTime shortest_tf(const Problem& problem, const Options& options, double t
   if (problem.amax != no_limit && problem.start.tail<2>().isZero() && problem.goal.tail<2>().isZero())
     low = std::max(low, 2.0 * std::sqrt(distance / problem.amax));
   low = std::max(low, above);
-  double high = std::min(std::max(problem.tf, 2.0 * low), Problem::max_tf);
+  double high = std::min(problem.tf > low ? problem.tf : 2.0 * low, Problem::max_tf);
   for (;; high *= 2.0) {
-    LocalSolve s = attempt(high);
+    LocalSolve s = attempt(high, true);
     if (s.result.success()) {
       best = std::move(s);
       break;
@@ -73,7 +77,7 @@ MinimumTime shortest_tf(const Problem& problem, const Options& options, double t
   while (high - low > tf_tolerance * high && std::chrono::steady_clock::now() < deadline) {
     const double middle = low > 0.0 ? 0.5 * (low + high) : 0.5 * high;
     if (!(middle > low && middle < high)) break;  // the bracket is one rounding step wide
-    LocalSolve s = attempt(middle);
+    LocalSolve s = attempt(middle, false);
     if (s.result.success()) {
       high = middle;
       best = std::move(s);
