@@ -89,6 +89,7 @@ add_library(omnitraj_plan STATIC
   cpp/src/plan/reduced_nlp.cpp
   cpp/src/plan/roadmap.cpp
   cpp/src/plan/route.cpp
+  cpp/src/plan/rung.cpp
   cpp/src/plan/shortest_path.cpp
   cpp/src/plan/solve.cpp
   cpp/src/plan/space_time.cpp

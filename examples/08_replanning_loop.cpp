@@ -1,6 +1,6 @@
 // A control loop: the robot plans again every 20 ms from the state its plan gives, among three
 // robots crossing its route, and follows each new plan. omnitraj::Planner warm-starts each replan
-// from the last certified plan advanced by the time since and fills in the robot's acceleration,
+// from the plan it follows advanced by the time since and fills in the robot's acceleration,
 // so that the command does not step; each executed 20 ms piece is certified exactly.
 #include <omnitraj/omnitraj.hpp>
 
@@ -42,9 +42,9 @@ int main() {
     const auto begin = std::chrono::steady_clock::now();
     planner.plan(p, t == 0.0 ? 0.0 : period);
     latencies.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count());
-    if (!planner.last_success()) return 1;  // no plan at all: the robot must not start
-    // The certified plan to follow, and its executed piece certified against the others' motion.
-    const omnitraj::Trajectory plan = planner.last_success()->trajectory.tail(planner.age());
+    if (!planner.following()) return 1;  // no plan at all: the robot must not start
+    // The plan to follow, and its executed piece certified against the others' motion.
+    const omnitraj::Trajectory plan = planner.following()->trajectory.tail(planner.age());
     const omnitraj::Trajectory piece(plan.x_coeffs(), plan.y_coeffs(), period);
     omnitraj::Problem check = p;
     check.start = piece.state(0.0);
@@ -59,7 +59,7 @@ int main() {
   }
   std::vector<double> warm(latencies.begin() + 1, latencies.end());
   std::sort(warm.begin(), warm.end());
-  const omnitraj::Trajectory& last = planner.last_success()->trajectory;
+  const omnitraj::Trajectory& last = planner.following()->trajectory;
   const Eigen::Vector4d end = last.state(last.duration());
   std::printf("%zu plans; warm replans: median %.2f ms, p99 %.2f ms (the first, cold: %.2f ms)\n", latencies.size(),
               1e3 * warm[warm.size() / 2], 1e3 * warm[warm.size() * 99 / 100], 1e3 * latencies[0]);

@@ -1,10 +1,11 @@
 """A control loop: the robot plans again every 20 ms from the state its plan gives, among three robots
 crossing its route, and follows each new plan; omnitraj.Planner warm-starts each replan from the
-last certified plan advanced by the time since, and fills in the robot's acceleration so that the
+plan it follows advanced by the time since, and fills in the robot's acceleration so that the
 command does not step.
 
-Each executed 20 ms piece is certified exactly against the others' motion over it; the robot always
-has a certified plan to follow (Planner.last_success), also when a replan fails.
+Each executed 20 ms piece is certified exactly against the others' motion over it; where a plan to
+the goal fails, the Planner falls back to a certified one (a later arrival, a stop) and the robot
+follows that (Planner.following, Result.rung says which).
 """
 
 import time
@@ -30,7 +31,7 @@ while TF - t > 0.1:
     begin = time.perf_counter()
     result = planner.plan(p, elapsed)
     latencies.append(time.perf_counter() - begin)
-    plan, age = planner.last_success.trajectory, planner.age  # the certified plan to follow
+    plan, age = planner.following.trajectory, planner.age  # the plan to follow
     # The executed piece, certified against the others' motion over it.
     piece = omnitraj.Trajectory(plan.tail(age).x_coeffs, plan.tail(age).y_coeffs, PERIOD)
     check = omnitraj.Problem(start=piece.state(0.0), goal=piece.state(PERIOD), tf=PERIOD, obstacles=p.obstacles,
@@ -41,7 +42,7 @@ while TF - t > 0.1:
                                    if c.kind == omnitraj.ConstraintKind.obstacle])
     state, t, elapsed = plan.state(age + PERIOD), t + PERIOD, PERIOD
 
-final = planner.last_success.trajectory
+final = planner.following.trajectory
 arrival = final.state(final.duration)  # where the robot ends, following it to its end
 warm = np.array(latencies[1:])
 print(f"{len(latencies)} plans; warm replans: median {1e3 * np.median(warm):.2f} ms, "

@@ -29,7 +29,7 @@ if omnitraj.__version__ != sys.argv[1]:
     sys.exit(f"omnitraj.__version__ is {omnitraj.__version__}, the sdist {sys.argv[1]}")' "$version"
 "$work/venv/bin/python" examples/01_paper_scenario.py
 "$work/venv/bin/omnitraj" solve examples/paper_scenario_2.json
-"$work/venv/bin/python" -m pytest -p no:cacheprovider 2>&1 | tee "$work/pytest.log"
+"$work/venv/bin/python" -m pytest -p no:cacheprovider -n auto 2>&1 | tee "$work/pytest.log"
 if grep "nanobind: leaked" "$work/pytest.log"; then
   echo "check_sdist.sh: nanobind reported objects alive at exit (see $work/pytest.log)" >&2
   exit 1

@@ -20,10 +20,9 @@ fi
 venv=${VENV:-.venv}
 [ -x "$venv/bin/python" ] || python3 -m venv "$venv"
 python=$venv/bin/python
-# pyproject.toml's build requirements and its test extra, for pip install --no-build-isolation, and
-# pytest-xdist for make test's pytest on every core.
-requirements=(numpy pytest hypothesis "mpmath>=1.4" matplotlib "dask[distributed]" "scikit-build-core>=1.0" "nanobind>=2.0"
-  pytest-xdist)
+# pyproject.toml's build requirements and its test extra, for pip install --no-build-isolation.
+requirements=(numpy pytest pytest-xdist hypothesis "mpmath>=1.4" matplotlib "dask[distributed]" "scikit-build-core>=1.0"
+  "nanobind>=2.0")
 command -v cmake >/dev/null 2>&1 || requirements+=(cmake)
 command -v ninja >/dev/null 2>&1 || requirements+=(ninja)
 "$python" -m pip install -qq --disable-pip-version-check "${requirements[@]}"

@@ -132,8 +132,8 @@ bool replan() {
     omnitraj::Certificate again;
     measure("certify", label, [&] { again = omnitraj::certify(p, result.trajectory); });
     ok = report(label, p, result, again) && ok;
-    if (!planner.last_success()) return false;  // no plan: the robot must not move
-    state = planner.last_success()->trajectory.tail(planner.age()).state(period);
+    if (!planner.following()) return false;  // no plan: the robot must not move
+    state = planner.following()->trajectory.tail(planner.age()).state(period);
   }
   return ok;
 }

@@ -31,7 +31,8 @@ void bind_planner(nb::module_& m) {
   nb::class_<LockedPlanner> planner(
       m, "Planner",
       "Replanning at control rate: plan() again and again from the robot's state, each replan warm-started "
-      "from the last certified plan advanced by the time since; every result passes solve()'s certificate.");
+      "from the plan followed advanced by the time since; where no plan to the goal certifies, a ladder of "
+      "certified fallbacks (a slipped arrival, a stop) or the move that keeps the most clearance (Result.rung).");
   def_init<LockedPlanner, 1>(planner, {{"options", "Options | None", nb::none()}}, 1,
                              [](LockedPlanner* self, const std::vector<nb::object>& v) {
                                new (self) LockedPlanner(v[0].is_none() ? Planner::default_options()
@@ -49,9 +50,12 @@ void bind_planner(nb::module_& m) {
         return self.planner.plan(problem, elapsed);
       });
   planner
+      .def_prop_ro("following", [](LockedPlanner& p) { return p.planner.following(); },
+                   "The plan the robot follows (a Result): the last certified one (rung goal, slipped or stop), or an "
+                   "evasive move adopted after it; None before the first plan.")
       .def_prop_ro("last_success", [](LockedPlanner& p) { return p.planner.last_success(); },
-                   "The last certified plan (a Result), what the robot follows while a replan fails; None before one.")
-      .def_prop_ro("age", [](LockedPlanner& p) { return p.planner.age(); }, "The time since last_success's t = 0 [s].")
+                   "The last certified plan (a Result); None before one.")
+      .def_prop_ro("age", [](LockedPlanner& p) { return p.planner.age(); }, "The time since following's t = 0 [s].")
       .def_prop_rw(
           "options", [](LockedPlanner& p) { return p.planner.options(); },
           [](LockedPlanner& p, nb::handle options) {
@@ -63,9 +67,12 @@ void bind_planner(nb::module_& m) {
       .def("reset", [](LockedPlanner& p) {
         const auto lock = claim(p);
         p.planner.reset();
-      }, "Forgets the last plan: the next plan() solves cold.")
+      }, "Forgets the plans: the next plan() solves cold.")
       .def_static("default_options", &Planner::default_options,
-                  "The options a Planner uses unless given its own: no diagnosis, max_time = 0.05 s.");
+                  "The options a Planner uses unless given its own: no diagnosis, max_time = 0.05 s.")
+      .def_static("stop_problem", &Planner::stop_problem, nb::arg("problem"),
+                  "The stop a plan's ladder tries: the same start and world, the end position free, at rest, over "
+                  "the stop's horizon.");
 }
 
 }  // namespace omnitraj::python

@@ -43,6 +43,9 @@ inline constexpr std::array problem_fields{
                                                             "Acceleration at t = 0 [m/s^2]; None: free."),
     field<&Problem::goal_acceleration, to_vector2_or_none>("goal_acceleration", Kind::vector2_or_none,
                                                            "Acceleration at t = tf [m/s^2]; None: free."),
+    field<&Problem::free_goal_position, to_bool>("free_goal_position", Kind::boolean,
+                                                 "The end position is the plan's to choose: goal's (x, y) is not imposed, "
+                                                 "only its velocity (a stop anywhere clear of the shapes)."),
     Field<Problem>{"segments", Kind::segments,
                    "Pieces of the trajectory: 1 (one polynomial), K (a route of K, degree >= 5) or 'auto' (as the way needs).",
                    [](const Problem& p) {

@@ -93,6 +93,14 @@ void bind_results(nb::module_& m) {
       .value("route", Start::route, "A route of pieces along the shortest way round the static shapes.");
   named(start);
 
+  nb::enum_<Rung> rung(m, "Rung", "Which rung of the Planner's ladder a plan is of: goal, slipped, stop, evasive, last_success.");
+  rung.value("goal", Rung::goal, "The problem as given: the goal at tf.")
+      .value("slipped", Rung::slipped, "The goal reached later: tf extended (certified).")
+      .value("stop", Rung::stop, "A stop at rest anywhere clear of every shape, within a short horizon (certified).")
+      .value("evasive", Rung::evasive, "Nothing certified: the move that keeps the largest exact clearance.")
+      .value("last_success", Rung::last_success, "Nothing certified, and the plan followed keeps the most clearance.");
+  named(rung);
+
   nb::class_<Trajectory> trajectory(m, "Trajectory", "x(t), y(t), polynomials of degree n on [0, tf] (eqs. 12-17), or a route of such pieces one after the other.");
   def_init<Trajectory, 3>(
       trajectory,
@@ -273,6 +281,7 @@ void bind_results(nb::module_& m) {
       .field("certificate", &Result::certificate, "Exact worst margins of every constraint over [0, tf].")
       .field("engine", &Result::engine, "The engine whose local solve produced the trajectory; auto where none ran (proven first).")
       .field("start", &Result::start, "Where that local solve started (Start); none where none ran.")
+      .field("rung", &Result::rung, "Which rung of the Planner's ladder the plan is of (Rung); goal for solve().")
       .field("iterations", &Result::iterations, "The engines' iterations, summed over every local solve of the call.")
       .field("solve_time", &Result::solve_time, "Wall time of the call [s], set-up and certificate included.")
       .field("message", &Result::message, "The engine's own word on how it stopped.")
@@ -295,6 +304,7 @@ void bind_results(nb::module_& m) {
       .def("__repr__", [](const Result& r) {
         std::ostringstream out;
         out << "Result(status=" << to_string(r.status) << ", cost=" << r.cost << ", engine=" << to_string(r.engine) << ", start=" << to_string(r.start)
+            << (r.rung != Rung::goal ? ", rung=" + to_string(r.rung) : std::string())
             << ", iterations=" << r.iterations
             << ", solve_time=" << r.solve_time << ")";
         return out.str();

@@ -28,6 +28,7 @@ def result_to_dict(result):
         "cost": _finite(result.cost),
         "engine": str(result.engine),
         "start": str(result.start),
+        "rung": str(result.rung),
         "iterations": int(result.iterations),
         "solve_time": float(result.solve_time),
         "message": result.message,

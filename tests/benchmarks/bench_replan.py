@@ -228,7 +228,7 @@ def omnitraj_loop(seed, degree, options):
     while True:
         p = problem(state, acceleration, TF - t, scene.obstacles(), degree)
         # Ipopt's own warm start for comparison: from the same tail the Planner starts from.
-        tail = planner.last_success.trajectory.tail(planner.age + PERIOD) if elapsed is not None else None
+        tail = planner.following.trajectory.tail(planner.age + PERIOD) if elapsed is not None else None
         begin = time.perf_counter()
         warm = planner.plan(p, elapsed)
         warm_time = time.perf_counter() - begin
@@ -242,7 +242,7 @@ def omnitraj_loop(seed, degree, options):
             record["ipopt"] = omnitraj.solve(p, options=options, initial_guess=tail, engine="ipopt")
             record["ipopt_time"] = time.perf_counter() - begin
         plans.append(record)
-        plan = planner.last_success
+        plan = planner.following
         if plan is None:
             return plans, pieces, False
         age = planner.age
@@ -366,6 +366,8 @@ HOSTILE_TF, HOSTILE_VMAX, HOSTILE_AMAX = 9.0, 3.0, 3.0
 TURN_EVERY, TURN_ANGLE, SPEED_FACTOR = 1.0, math.pi / 3, (0.7, 1.3)  # [s] on average, [rad] at most, [-]
 CHASE = 0.5  # of a chaser's turns, the share that head for the robot
 LONG_BUDGET = 5.0  # [s]: the first plan's, and what a scene's start must certify within
+OVERTIME = 6.0  # [s] after the arrival time: a scene not arrived by then ends
+RUNGS = ("goal", "slipped", "stop", "evasive", "last_success")  # omnitraj.Rung's
 PROBE_TIME = 2.0  # [s]: each probe of --explain
 
 
@@ -463,7 +465,7 @@ def explain(p, result, planner, scene):
         options = omnitraj.Options(max_time=PROBE_TIME, search=search, diagnose=False)
         found[name] = omnitraj.solve(probe, options=options).success
     # The plan the robot goes on following, against the new prediction.
-    followed = omnitraj.certify(p, planner.last_success.trajectory.tail(planner.age)).worst()
+    followed = omnitraj.certify(p, planner.following.trajectory.tail(planner.age)).worst()
     worst = result.certificate.worst()
     nearest = scene.gaps(p.start[:2]).min()
     found["start inside"] = bool(nearest < 0.0)
@@ -492,9 +494,14 @@ def replaced(p, tf, goal=(*GOAL, 0.0, 0.0)):
     return hostile_problem(p.start, p.start_acceleration, tf, p.obstacles, p.degree, goal)
 
 
+def least_tf(state):
+    """The shortest tf a replan to the goal is given [s]: the straight way at half vmax, and a second."""
+    return np.hypot(*(GOAL - state[:2])) / (0.5 * HOSTILE_VMAX) + 1.0
+
+
 def hostile_loop(seed, degree, args):
-    """One scene of the non-cooperative world with omnitraj.Planner. Returns (replans, pieces, arrived,
-    the scene's draws rejected as infeasible at the start)."""
+    """One scene of the non-cooperative world with omnitraj.Planner. Returns (replans, pieces, ended
+    well or how not, the scene's draws rejected as infeasible at the start)."""
     budget = omnitraj.Options(max_time=args.budget)
     scene = HostileScene(seed, args.robots, args.chasers, args.radius, degree)
     planner = omnitraj.Planner(omnitraj.Options(max_time=LONG_BUDGET))
@@ -502,7 +509,9 @@ def hostile_loop(seed, degree, args):
     t, elapsed, arrival = 0.0, None, HOSTILE_TF
     replans, pieces = [], []
     while True:
-        p = hostile_problem(state, acceleration, arrival - t, scene.obstacles(), degree)
+        # The arrival a replan aims at: the plan followed's (moved by a slipped arrival), and after a
+        # stop or an evasive move no sooner than the straight way at half vmax allows.
+        p = hostile_problem(state, acceleration, max(arrival - t, least_tf(state)), scene.obstacles(), degree)
         begin = time.perf_counter()
         result = planner.plan(p, elapsed)
         latency = time.perf_counter() - begin
@@ -511,8 +520,11 @@ def hostile_loop(seed, degree, args):
                 raise RuntimeError(f"scene {seed}: the first plan failed: {result.status}")
             planner.options = budget
         else:
-            record = {"status": result.status, "latency": latency,
+            record = {"status": result.status, "latency": latency, "rung": str(result.rung),
                       "slip": result.success and result.trajectory.duration > p.tf * (1 + 1e-12)}
+            if result.rung in ("evasive", "last_success"):  # could a stop be certified, given 2 s?
+                stop = omnitraj.Planner.stop_problem(p)
+                record["stop exists"] = omnitraj.solve(stop, options=omnitraj.Options(max_time=PROBE_TIME)).success
             if not result.success or len(replans) % args.cold_every == 0:
                 cold = omnitraj.solve(p, options=budget)
                 record["cold"] = cold.success
@@ -523,21 +535,28 @@ def hostile_loop(seed, degree, args):
                 print(f"  scene {seed}, n={degree}, t = {t:.1f} s: {record['explained']}", file=sys.stderr,
                       flush=True)
             replans.append(record)
-        plan, age = planner.last_success.trajectory, planner.age
-        arrival = t - age + plan.duration
-        last = arrival - t - args.period < LAST_REPLAN
+        following = planner.following
+        plan, age = following.trajectory, planner.age
+        to_goal = following.rung in ("goal", "slipped")
+        if to_goal:
+            arrival = t - age + plan.duration
+        last = to_goal and plan.duration - age - args.period < LAST_REPLAN
         dt = plan.duration - age if last else args.period
         piece = piece_of(plan, age, dt)
         inside = scene.inside(state[:2])
         entries = entered(piece, scene.obstacles())
         pieces.append({"unexcused": bool(set(entries) - inside),
                        "excused": bool(entries) and set(entries) <= inside,
-                       "depth": max(entries.values(), default=0.0)})
+                       "depth": max(entries.values(), default=0.0), "rung": str(following.rung),
+                       "avoidable": bool(set(entries) - inside and replans) and replans[-1].get("stop exists", False)})
         state, acceleration = piece.state(dt), piece.acceleration(dt)
         scene.advance(dt)
         t += dt
         if last:
             return replans, pieces, bool(np.abs(state - [*GOAL, 0.0, 0.0]).max() < 1e-6), scene.redrawn
+        if t >= HOSTILE_TF + OVERTIME:  # not arrived: at rest, clear of every robot, ends it well
+            at_rest = np.hypot(*state[2:]) < 1e-6 and not scene.inside(state[:2])
+            return replans, pieces, "stopped clear" if at_rest else False, scene.redrawn
         scene.turn(state[:2], args.period)
         elapsed = args.period
 
@@ -549,22 +568,24 @@ def hostile_row(degree, scenes, budget):
     latency = [r["latency"] for r in replans]
     limited = [r for r in failed if r["status"] == omnitraj.Status.time_limit or r["latency"] >= budget]
     costs = [r["cost"] for r in replans if "cost" in r]
+    rungs = {name: sum(r["rung"] == name for r in replans) for name in RUNGS}
+    uncertified = [r for r in replans if r["rung"] in ("evasive", "last_success")]
 
     def ends_well(scene):
-        plans, steps, arrived, _ = scene
-        proven = all(r["status"] == omnitraj.Status.infeasible for r in plans
-                     if r["status"] != omnitraj.Status.solved)
-        return not any(q["unexcused"] for q in steps) and (arrived or proven)
+        plans, steps, ended, _ = scene
+        return not any(q["unexcused"] for q in steps) and bool(ended)
 
     unexcused = [q for q in pieces if q["unexcused"]]
     return ("| " + " | ".join([
         "noncooperative", str(degree), str(len(replans)), str(len(failed)),
-        str(sum(r["cold"] for r in failed)),
-        str(len(unexcused)) + (f" (deepest {max(q['depth'] for q in unexcused):.3f} m)" if unexcused else ""),
+        str(sum(r["cold"] for r in failed)), " / ".join(str(rungs[name]) for name in RUNGS),
+        f"{len(uncertified)} ({sum(r['stop exists'] for r in uncertified)})",
+        str(len(unexcused)) + (f" (deepest {max(q['depth'] for q in unexcused):.3f} m, "
+                               f"{sum(q['avoidable'] for q in unexcused)} avoidable)" if unexcused else ""),
         str(sum(q["excused"] for q in pieces)), ms(median(latency)), ms(p99(latency)),
         f"{100 * len(limited) / len(failed):.0f}" if failed else "-",
-        f"{sum(map(ends_well, scenes))}/{len(scenes)}", str(sum(r["slip"] for r in replans)),
-        f"{median(costs):+.1e} ({len(costs)})"]) + " |")
+        f"{sum(map(ends_well, scenes))}/{len(scenes)} ({sum(s[2] == 'stopped clear' for s in scenes)} stopped)",
+        str(sum(r["slip"] for r in replans)), f"{median(costs):+.1e} ({len(costs)})"]) + " |")
 
 
 def noncooperative(args):
@@ -579,10 +600,11 @@ def noncooperative(args):
           f"a replan every {1e3 * args.period:.0f} ms with Options(max_time={args.budget:g}); "
           f"{sum(s[3] for runs in scenes.values() for s in runs)} draws rejected as infeasible at the start; "
           f"{time.perf_counter() - begin:.0f} s in all\n")
-    print("| world | degree | replans | failed | failed, cold certifies | unexcused collisions "
-          "| excused collisions | p50 [ms] | p99 [ms] | failures at the time limit [%] "
-          "| scenes that end well | arrival slips | cost warm vs cold (median, of) |")
-    print("|" + "---|" * 13)
+    print("| world | degree | replans | failed | failed, cold certifies | rung: " + " / ".join(RUNGS)
+          + " | uncertified (a stop certifies in 2 s) | unexcused collisions | excused collisions | p50 [ms] "
+          "| p99 [ms] | failures at the time limit [%] | scenes that end well | arrival slips "
+          "| cost warm vs cold (median, of) |")
+    print("|" + "---|" * 15)
     for degree in degrees:
         print(hostile_row(degree, scenes[degree], args.budget))
     if args.explain:

@@ -162,22 +162,43 @@ void test_planner_loop() {
   }
   CHECK_MESSAGE(sqp >= 40, "warm plans by SQP: " + std::to_string(sqp) + " of 49");
 
-  // A failing step (the goal inside an obstacle at tf: proven infeasible) keeps last_success and
-  // adds its elapsed to the age; the next plan starts from last_success advanced by both.
-  const Result kept = *planner.last_success();
+  // A step whose goal is proven infeasible (inside an obstacle at tf, at every tf) falls back to a
+  // certified stop from the same start: at rest at its end, wherever the stop's problem, the same
+  // world over a short horizon, is met; the plan followed and the last success are the stop.
   Problem blocked = scene(state, acceleration, 1.0, tf);
   Obstacle on_goal;
   on_goal.x = 6.0;
   on_goal.y = 2.0;
   on_goal.radius = 0.3;
   blocked.obstacles.push_back(on_goal);
-  const Result failed = planner.plan(blocked, period);
-  CHECK(failed.status == Status::infeasible);
-  CHECK(planner.last_success() && planner.last_success()->trajectory.x_chebyshev() == kept.trajectory.x_chebyshev());
-  CHECK_NEAR(planner.age(), period, 1e-15);
-  const Result next = planner.plan(scene(kept.trajectory.state(2 * period), kept.trajectory.acceleration(2 * period), 1.02, tf), period);
-  CHECK(next.success());
+  const Result stop = planner.plan(blocked, period);
+  CHECK(stop.success() && stop.rung == Rung::stop);
+  const Problem stopping = Planner::stop_problem(blocked);
+  CHECK(stopping.free_goal_position && stopping.tf < blocked.tf);
+  CHECK(certify(stopping, stop.trajectory).feasible());
+  CHECK(stop.trajectory.velocity(stop.trajectory.duration()).norm() <= 1e-9 * stopping.vmax);
+  CHECK(planner.following() && planner.following()->rung == Rung::stop);
+  CHECK(planner.last_success() && planner.last_success()->rung == Rung::stop);
   CHECK_NEAR(planner.age(), 0.0, 0.0);
+  // The goal again, the obstacle gone: from the stop's tail, a plan to the goal.
+  const Result next = planner.plan(scene(stop.trajectory.state(period), stop.trajectory.acceleration(period), 1.02, tf), period);
+  CHECK(next.success() && next.rung == Rung::goal);
+  CHECK_NEAR(planner.age(), 0.0, 0.0);
+
+  // Nothing certifies (an obstacle on the robot itself: every rung from this start is proven
+  // infeasible) and no move tried keeps more clearance than the plan followed: it goes on, the
+  // age grows by the step, and the result says so.
+  const Result kept = *planner.following();
+  Problem engulfed = scene(kept.trajectory.state(period), kept.trajectory.acceleration(period), 1.04, tf);
+  Obstacle on_robot;
+  on_robot.x = engulfed.start(0);
+  on_robot.y = engulfed.start(1);
+  on_robot.radius = 0.3;
+  engulfed.obstacles.push_back(on_robot);
+  const Result failed = planner.plan(engulfed, period);
+  CHECK(failed.status == Status::infeasible && failed.rung == Rung::last_success);
+  CHECK(planner.following() && planner.following()->trajectory.x_chebyshev() == kept.trajectory.x_chebyshev());
+  CHECK_NEAR(planner.age(), period, 1e-15);
 
   bool thrown = false;
   try {

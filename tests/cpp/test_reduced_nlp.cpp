@@ -370,10 +370,12 @@ void test_slot_derivatives() {
   CHECK(stats.jacobian_failures == 0);
   CHECK(stats.hessian_failures == 0);
 
-  // The same for the world's constraints: moving, growing and followed obstacles, walls, bounds.
+  // The same for the world's constraints: moving, growing and followed obstacles, walls, bounds;
+  // in a third of them the goal position free (its end slots, and the end position's columns).
   SlotStats world;
   for (int trial = 0; trial < cases(40); ++trial) {
-    const Problem p = random_world_problem();
+    Problem p = random_world_problem();
+    p.free_goal_position = trial % 3 == 0;
     ReducedNlp nlp(p, integer(1, 3));
     const double size = omnitraj::problem_size(p);
     for (int point = 0; point < 4; ++point) {

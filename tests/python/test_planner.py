@@ -136,26 +136,45 @@ def test_start_acceleration_is_filled_in_from_the_last_plan():
     np.testing.assert_allclose(second.trajectory.acceleration(0.0), first.trajectory.acceleration(PERIOD), atol=1e-9)
 
 
-def test_last_success_survives_a_failing_step():
+def test_the_plan_followed_survives_a_step_where_nothing_certifies():
     planner = ot.Planner()
     (_, first), = run(planner, 1)
-    assert same(planner.last_success, first)
-    # The goal inside an obstacle at the arrival: proven infeasible, twice in a row.
-    state = first.trajectory.state(PERIOD)
-    blocked = ot.Problem(**{**{f[0]: getattr(scene(state, None, PERIOD), f[0]) for f in ot.Problem._fields},
-                            "obstacles": [ot.Obstacle(6.0, 2.0, 0.3)]})
+    assert same(planner.last_success, first) and same(planner.following, first)
+    # An obstacle on the robot itself: the goal, a slipped arrival and a stop from this start are all
+    # proven infeasible, twice in a row; nothing tried keeps more clearance than the plan followed.
     for k in (1, 2):
-        failed = planner.plan(blocked, PERIOD)
-        assert failed.status == ot.Status.infeasible
-        assert same(planner.last_success, first)
+        state = first.trajectory.state(k * PERIOD)
+        engulfed = ot.Problem(**{**{f[0]: getattr(scene(state, None, PERIOD), f[0]) for f in ot.Problem._fields},
+                                 "obstacles": [ot.Obstacle(state[0], state[1], 0.3)]})
+        failed = planner.plan(engulfed, PERIOD)
+        assert failed.status == ot.Status.infeasible and failed.rung == "last_success"
+        assert same(planner.last_success, first) and same(planner.following, first)
         assert planner.age == pytest.approx(k * PERIOD, abs=1e-15)
-    # The next plan starts from last_success advanced by all three periods.
+    # The next plan starts from the plan followed advanced by all three periods.
     t = 3 * PERIOD
     p = scene(first.trajectory.state(t), first.trajectory.acceleration(t), t)
     again = planner.plan(p, PERIOD)
-    assert again.success and planner.age == 0.0
+    assert again.success and again.rung == "goal" and planner.age == 0.0
     cold = ot.solve(p, options=ot.Planner.default_options())
     assert again.cost == pytest.approx(cold.cost, rel=1e-6)
+
+
+def test_a_failing_goal_falls_back_to_a_certified_stop():
+    planner = ot.Planner()
+    (_, first), = run(planner, 1)
+    # The goal inside an obstacle at the arrival, at every tf: a stop from the same start certifies.
+    state = first.trajectory.state(PERIOD)
+    blocked = ot.Problem(**{**{f[0]: getattr(scene(state, None, PERIOD), f[0]) for f in ot.Problem._fields},
+                            "obstacles": [ot.Obstacle(6.0, 2.0, 0.3)]})
+    stop = planner.plan(blocked, PERIOD)
+    assert stop.success and stop.rung == "stop"
+    assert same(planner.following, stop) and same(planner.last_success, stop) and planner.age == 0.0
+    stopping = ot.Planner.stop_problem(blocked)
+    assert stopping.free_goal_position and stopping.tf <= blocked.tf
+    assert_certificate_matches_dense(stopping, stop.x_coeffs, stop.y_coeffs, stop.certificate, samples=20_001)
+    end = stop.trajectory.state(stop.trajectory.duration)
+    assert np.hypot(*end[2:]) <= 1e-9 * stopping.vmax  # at rest where it ends
+    assert not np.allclose(end[:2], blocked.goal[:2])  # not at the goal: the end is the plan's
 
 
 def test_receding_horizon():

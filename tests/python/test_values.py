@@ -42,8 +42,19 @@ def other_value(cls, name, kind, default):
     raise AssertionError(f"{cls.__name__}.{name}: no test value for kind {kind!r}")
 
 
-def fields_unlike_defaults(cls, base=None):
-    return {name: other_value(cls, name, kind, default) for name, kind, _, default, _ in cls._fields} | (base or {})
+# Fields that exclude each other's values unlike their defaults (a free goal position needs one
+# segment): each is tested unlike its default with the other at its own.
+EXCLUSIVE = {"free_goal_position": "segments", "segments": "free_goal_position"}
+
+
+def fields_unlike_defaults(cls, base=None, keep=None):
+    """Every field unlike its default, but `keep` (left out: its default) and where a field excludes
+    another's, the first of the two."""
+    out = {}
+    for name, kind, _, default, _ in cls._fields:
+        if name != keep and EXCLUSIVE.get(name) not in out:
+            out[name] = other_value(cls, name, kind, default)
+    return out | (base or {})
 
 
 def assert_same(a, b):
@@ -52,14 +63,17 @@ def assert_same(a, b):
         np.testing.assert_array_equal(getattr(a, name), getattr(b, name), err_msg=name)
 
 
-@pytest.mark.parametrize("cls", [ot.Problem, ot.Options], ids=lambda c: c.__name__)
-def test_every_field_round_trips(cls):
-    values = fields_unlike_defaults(cls)
+@pytest.mark.parametrize("cls, keep", [(ot.Problem, None), (ot.Problem, "free_goal_position"), (ot.Options, None)],
+                         ids=["Problem", "Problem-segments", "Options"])
+def test_every_field_round_trips(cls, keep):
+    values = fields_unlike_defaults(cls, keep=keep)
     made = cls(**values)
     # Each field took its value, unlike the default's.
     defaults = cls(**{name: values[name] for name, _, required, *_ in cls._fields if required})
     for name, _, required, *_ in cls._fields:
-        assert required or not np.array_equal(np.asarray(getattr(made, name), dtype=object), np.asarray(getattr(defaults, name), dtype=object)), name
+        if name in values:
+            assert required or not np.array_equal(np.asarray(getattr(made, name), dtype=object),
+                                                  np.asarray(getattr(defaults, name), dtype=object)), name
     # Properties: set one by one on the defaults, they make the same object.
     built = copy.copy(defaults)
     for name, value in values.items():
@@ -71,8 +85,9 @@ def test_every_field_round_trips(cls):
     assert_same(copy.deepcopy(made), made)
 
 
-def test_every_problem_and_option_field_round_trips_through_json():
-    problem = ot.Problem(**fields_unlike_defaults(ot.Problem))
+@pytest.mark.parametrize("keep", [None, "free_goal_position"])
+def test_every_problem_and_option_field_round_trips_through_json(keep):
+    problem = ot.Problem(**fields_unlike_defaults(ot.Problem, keep=keep))
     options = ot.Options(**fields_unlike_defaults(ot.Options))
     data = json.loads(json.dumps(ot.scenario_to_dict(problem, options)))
     assert set(data) == {name for name, *_ in ot.Problem._fields} | {"options"}

@@ -11,6 +11,7 @@
 #include <omnitraj/plan/options.hpp>
 #include <omnitraj/plan/planner.hpp>
 #include <omnitraj/plan/result.hpp>
+#include <omnitraj/plan/rung.hpp>
 #include <omnitraj/plan/solve.hpp>
 #include <omnitraj/plan/start.hpp>
 #include <omnitraj/plan/status.hpp>

@@ -97,6 +97,9 @@ MinimumTime minimum_time(const Problem& problem, const Options& options, double 
   if (!(tf_tolerance > 0.0 && tf_tolerance < 1.0)) throw InvalidInput("tf_tolerance", "must be in (0, 1)");
   if (problem.vmax == no_limit && problem.amax == no_limit)
     throw InvalidInput("vmax", "minimum_time needs vmax or amax: without limits every tf > 0 may work");
+  if (problem.free_goal_position)
+    throw InvalidInput("free_goal_position", "minimum_time needs a goal position to reach: with a free one, every tf > 0 "
+                                             "may work");
   return detail::shortest_tf(problem, options, tf_tolerance, detail::deadline_after(options.max_time, started));
 }
 

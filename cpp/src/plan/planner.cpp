@@ -8,16 +8,40 @@
 #include "sqp.hpp"
 #include "trajectory/format.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 namespace omnitraj {
 namespace {
 
+using Clock = std::chrono::steady_clock;
+
 // SQP steps before a warm replan falls back to a cold solve: from a plan a control period old,
 // Newton's method needs one to three; more means the world changed more than a warm start follows.
 constexpr int sqp_iterations = 8;
+
+// The options of a solve that must end by `until` (none: no limit).
+Options until(Options options, Clock::time_point started, Clock::time_point end) {
+  if (end != Clock::time_point::max())
+    options.max_time = std::max(1e-6, std::chrono::duration<double>(end - started).count());
+  return options;
+}
+
+// The time `share` of max_time after started (none: no limit).
+Clock::time_point share_of(const Options& options, Clock::time_point started, double share) {
+  const detail::Deadline end = detail::deadline_after(options.max_time, started);
+  if (end == detail::Deadline::max()) return end;
+  return started + std::chrono::duration_cast<Clock::duration>(share * (end - started));
+}
+
+// A trajectory on [0, min(horizon, its duration)]: what the evasive move is judged on.
+Trajectory window(const Trajectory& t, double horizon) {
+  if (t.duration() <= horizon || t.piece_count() > 1) return t;
+  return Trajectory(t.x_coeffs(), t.y_coeffs(), horizon);
+}
 
 }  // namespace
 
@@ -31,32 +55,55 @@ Options Planner::default_options() {
 Planner::Planner(Options options) : options_(std::move(options)) {}
 
 void Planner::reset() {
+  following_.reset();
   last_success_.reset();
   multipliers_.resize(0);
   age_ = 0.0;
   started_ = false;
 }
 
+Problem Planner::stop_problem(const Problem& problem) {
+  Problem stop = problem;
+  stop.free_goal_position = true;
+  stop.segments = 1;
+  stop.goal.tail<2>().setZero();
+  stop.goal_acceleration = Eigen::Vector2d::Zero();
+  if (stop.degree < stop.min_degree()) stop.goal_acceleration.reset();
+  const double speed = problem.start.tail<2>().norm();
+  const double braking = problem.amax != no_limit ? 2.0 * speed / problem.amax : 0.0;
+  stop.tf = std::min(problem.tf, std::max(stop_least, braking));
+  return stop;
+}
+
+void Planner::adopt(Result result, Eigen::VectorXd multipliers) {
+  if (result.success()) last_success_ = result;
+  following_ = std::move(result);
+  multipliers_ = std::move(multipliers);
+  age_ = 0.0;
+}
+
 Result Planner::plan(const Problem& given, double elapsed) {
-  const auto started = std::chrono::steady_clock::now();
+  const auto started = Clock::now();
   if (!(std::isfinite(elapsed) && elapsed >= 0.0))
     throw InvalidInput("elapsed", "must be finite and >= 0 [s] (got " + detail::format(elapsed) + ")");
   Problem problem = given;
-  const bool warm = last_success_ && started_ && age_ + elapsed < last_success_->trajectory.duration();
+  const bool warm = following_ && started_ && age_ + elapsed < following_->trajectory.duration();
   // The command's continuity: start with the acceleration the robot has, where the degree allows.
   if (warm && !problem.start_acceleration && problem.degree > problem.min_degree())
-    problem.start_acceleration = last_success_->trajectory.acceleration(age_ + elapsed);
+    problem.start_acceleration = following_->trajectory.acceleration(age_ + elapsed);
   validate(given);
   validate(problem);
   validate(options_, problem);
   if (started_) age_ += elapsed;
   started_ = true;
 
+  const Clock::time_point goal_end = share_of(options_, started, goal_share);
+  const Options goal_options = until(options_, started, goal_end);
   detail::LocalSolve s;
   if (warm && detail::infeasibility_proofs(problem).empty()) {
     detail::ReducedNlp nlp(problem, options_.minima_per_constraint);
-    const Eigen::VectorXd z0 = nlp.from_trajectory(last_success_->trajectory.tail(age_));
-    const detail::Deadline deadline = detail::deadline_after(options_.max_time, started);
+    const Eigen::VectorXd z0 = nlp.from_trajectory(following_->trajectory.tail(age_));
+    const detail::Deadline deadline = detail::deadline_after(goal_options.max_time, started);
     if (options_.engine == Engine::ipopt) {
       s = detail::minimize(options_, nlp, z0, multipliers_, deadline);
     } else {
@@ -65,24 +112,75 @@ Result Planner::plan(const Problem& given, double elapsed) {
     }
     s.result.start = Start::last_plan;
     // Not converged in a few steps: the world changed more than a warm start follows (or a
-    // constraint's contact degenerated); the rest of the budget goes to a cold solve of the problem
-    // as given: the start acceleration filled in above takes free coefficients (a third of them at
-    // degree 6), and the filled-in problem can fail where the given one solves.
+    // constraint's contact degenerated); the rest of the goal's budget goes to a cold solve of the
+    // problem as given: the start acceleration filled in above takes free coefficients (a third of
+    // them at degree 6), and the filled-in problem can fail where the given one solves.
     if (!s.result.success()) {
       const int iterations = s.result.iterations;
-      s = detail::solve_validated(given, options_, nullptr, started);
+      s = detail::solve_validated(given, goal_options, nullptr, started);
       s.result.iterations += iterations;
     }
   } else {
-    s = detail::solve_validated(given, options_, nullptr, started);
+    s = detail::solve_validated(given, goal_options, nullptr, started);
   }
-  s.result.solve_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  Result result;
   if (s.result.success()) {
-    last_success_ = s.result;
-    multipliers_ = s.multipliers;
-    age_ = 0.0;
+    result = s.result;
+    adopt(std::move(s.result), std::move(s.multipliers));
+  } else {
+    result = fall_back(given, std::move(s.result), started);
   }
-  return std::move(s.result);
+  result.solve_time = std::chrono::duration<double>(Clock::now() - started).count();
+  return result;
+}
+
+Result Planner::fall_back(const Problem& given, Result goal, Clock::time_point started) {
+  const std::optional<Trajectory> tail =
+      following_ ? std::optional<Trajectory>(following_->trajectory.tail(age_)) : std::nullopt;
+  const Trajectory* guess = tail ? &*tail : nullptr;
+  // A proven infeasibility of the goal (a start inside a shape, out of bounds, too fast) would
+  // prove the fallbacks from the same start infeasible too, or be about the goal alone (its position
+  // inside a shape at tf, the way too long for tf): the slipped arrival and the stop try anyway.
+  std::vector<Result> tried{std::move(goal)};
+  const auto attempt = [&](const Problem& problem, double share, Rung rung) -> std::optional<Result> {
+    const Clock::time_point now = Clock::now(), end = share_of(options_, started, share);
+    if (now >= end) return std::nullopt;
+    validate(problem);
+    detail::LocalSolve s = detail::solve_validated(problem, until(options_, now, end), guess, now);
+    s.result.rung = rung;
+    tried.push_back(s.result);
+    if (!s.result.success()) return std::nullopt;
+    adopt(s.result, Eigen::VectorXd());  // its slots are not the goal's
+    return std::move(s.result);
+  };
+  Problem slipped = given;
+  slipped.tf = std::min(Problem::max_tf, std::max(slip_factor * given.tf, given.tf + slip_least));
+  if (std::optional<Result> r = attempt(slipped, slip_share, Rung::slipped)) return std::move(*r);
+  const Problem stop = stop_problem(given);
+  if (std::optional<Result> r = attempt(stop, stop_share, Rung::stop)) return std::move(*r);
+
+  // Nothing certified: of the moves tried and the plan followed so far, the one whose exact
+  // certificate against the stop's world, over the stop's horizon, keeps the largest worst margin.
+  const auto clearance = [&](const Trajectory& t) {
+    const ConstraintMargin* worst = certify(stop, window(t, stop.tf)).worst();
+    return worst ? worst->relative_margin() : std::numeric_limits<double>::infinity();
+  };
+  const double followed = tail ? clearance(*tail) : -std::numeric_limits<double>::infinity();
+  std::size_t best = 0;
+  double most = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < tried.size(); ++i)
+    if (const double c = clearance(tried[i].trajectory); c > most) {
+      most = c;
+      best = i;
+    }
+  if (tail && !(most > followed)) {
+    tried.front().rung = Rung::last_success;
+    return std::move(tried.front());
+  }
+  Result evasive = std::move(tried[best]);
+  evasive.rung = Rung::evasive;
+  adopt(evasive, Eigen::VectorXd());
+  return evasive;
 }
 
 }  // namespace omnitraj

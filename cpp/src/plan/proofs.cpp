@@ -55,6 +55,7 @@ std::vector<Hint> infeasibility_proofs(const Problem& p) {
   // The ends where the robot is at t = 0 and t = tf, against every shape at that time.
   for (const auto& [state, t, name] : {std::tuple{&p.start, 0.0, "start"}, std::tuple{&p.goal, tf, "goal"}}) {
     const bool start = t == 0.0;
+    if (!start && p.free_goal_position) continue;  // the end point is the plan's to choose
     const Eigen::Vector2d at = state->head<2>();
     for (std::size_t i = 0; i < p.obstacles.size(); ++i) {
       const Obstacle& o = p.obstacles[i];
@@ -93,7 +94,9 @@ std::vector<Hint> infeasibility_proofs(const Problem& p) {
   }
 
   // The motion checks below assume boundary speeds within vmax; above it, that proof stands alone.
+  // They measure the way to the goal position: with a free one, there is none.
   if (!proofs.empty() && proofs.front().code == HintCode::endpoint_speed_exceeds_vmax) return proofs;
+  if (p.free_goal_position) return proofs;
   const Eigen::Vector2d chord = p.goal.head<2>() - p.start.head<2>();
   const double distance = chord.norm();
   const bool at_rest = p.start.tail<2>().isZero() && p.goal.tail<2>().isZero();

@@ -92,17 +92,23 @@ ReducedNlp::ReducedNlp(Problem problem, int minima_per_constraint)
   piece.duration = tf_;
   piece.order0 = p.start_acceleration ? 3 : 2;
   piece.order1 = p.goal_acceleration ? 3 : 2;
-  piece.nf = piece.cols = n_ + 1 - piece.order0 - piece.order1;
+  piece.nf = n_ + 1 - piece.order0 - piece.order1;
+  // A free goal position is a variable of each axis, after q's: the Hermite polynomial whose value
+  // at tau = 1 is 1 and whose other boundary values are 0 (as a route's join position).
+  piece.cols = piece.nf + (p.free_goal_position ? 1 : 0);
   const Eigen::VectorXd bubble = bubble_series(piece.order0, piece.order1);
-  piece.basis[0] = Eigen::MatrixXd::Zero(n_ + 1, piece.nf);
+  piece.basis[0] = Eigen::MatrixXd::Zero(n_ + 1, piece.cols);
   for (int j = 0; j < piece.nf; ++j)
     cheb::multiply_add(bubble, Eigen::VectorXd::Unit(j + 1, j), 1.0, piece.basis[0].col(j).head(j + bubble.size()));
-  piece.x_offset[0] = hermite(boundary_values(p.start, p.start_acceleration, 0, tf_),
-                              boundary_values(p.goal, p.goal_acceleration, 0, tf_), n_);
-  piece.y_offset[0] = hermite(boundary_values(p.start, p.start_acceleration, 1, tf_),
-                              boundary_values(p.goal, p.goal_acceleration, 1, tf_), n_);
+  if (p.free_goal_position)
+    piece.basis[0].col(piece.nf) = hermite(Eigen::VectorXd::Zero(piece.order0), Eigen::VectorXd::Unit(piece.order1, 0), n_);
+  for (int axis = 0; axis < 2; ++axis) {
+    Eigen::VectorXd at1 = boundary_values(p.goal, p.goal_acceleration, axis, tf_);
+    if (p.free_goal_position) at1(0) = 0.0;
+    (axis == 0 ? piece.x_offset[0] : piece.y_offset[0]) = hermite(boundary_values(p.start, p.start_acceleration, axis, tf_), at1, n_);
+  }
   piece.specs = constraint_specs(p);
-  columns_ = piece.nf;
+  columns_ = piece.cols;
   add_piece(std::move(piece), true);
   finish();
 }
@@ -203,14 +209,16 @@ void ReducedNlp::add_piece(Piece piece, bool last) {
     piece.y[k].resize(n_ + 1);
   }
   // A piece's ends: the route's start and goal fix position and velocity there, and an
-  // acceleration unless it is free; a join's state is free, a slot of every constraint there.
+  // acceleration unless it is free; a join's state is free, a slot of every constraint there, and
+  // so is a free goal position of every shape's and bound's.
   const bool first = index == 0;
   for (std::size_t j = 0; j < piece.specs.size(); ++j) {
     const ConstraintSpec& spec = piece.specs[j];
     constraints_.push_back({index, static_cast<int>(j), static_cast<int>(slots_.size())});
     for (int k = 0; k < minima_per_constraint_; ++k) slots_.push_back({static_cast<int>(j), false, 0.0, index});
     if (!first || (spec.order >= 2 && !p.start_acceleration)) slots_.push_back({static_cast<int>(j), true, 0.0, index});
-    if (last && spec.order >= 2 && !p.goal_acceleration) slots_.push_back({static_cast<int>(j), true, 1.0, index});
+    if (last && ((spec.order >= 2 && !p.goal_acceleration) || (spec.order == 0 && p.free_goal_position)))
+      slots_.push_back({static_cast<int>(j), true, 1.0, index});
     piece.parts.emplace_back();
     const Eigen::Index length = n_ + 1 - spec.order;
     for (const ConstraintPart& part : spec.parts) {
@@ -254,8 +262,8 @@ void ReducedNlp::finish() {
   H_ = (0.5 * (H_ + H_.transpose())).eval();  // eval: H_ is read and written in one expression
   hz_.resize(2 * N);
 
-  const double motion = std::max({(p.goal.head<2>() - p.start.head<2>()).norm(), p.start.tail<2>().norm() * tf_,
-                                  p.goal.tail<2>().norm() * tf_});
+  const double chord = p.free_goal_position ? 0.0 : (p.goal.head<2>() - p.start.head<2>()).norm();
+  const double motion = std::max({chord, p.start.tail<2>().norm() * tf_, p.goal.tail<2>().norm() * tf_});
   double largest_radius = 0.0;
   for (const Obstacle& o : problem_.obstacles) largest_radius = std::max(largest_radius, o.radius);
   length_scale_ = motion > 0.0 ? motion : largest_radius > 0.0 ? largest_radius : 1.0;
@@ -339,6 +347,7 @@ Eigen::VectorXd ReducedNlp::from_trajectory(const Trajectory& guess) const {
       const double ratio = tf_ / piece.duration;
       for (int k = 0; k < piece.order0 && !first; ++k) block(k) = std::pow(ratio, k) * at0(k);
       for (int k = 0; k < piece.order1 && !last; ++k) block(piece.free_col + piece.nf + k) = std::pow(ratio, k) * at1(k);
+      if (last && problem_.free_goal_position) block(piece.free_col + piece.nf) = at1(0);
     }
   }
   return z;

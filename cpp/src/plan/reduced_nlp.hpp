@@ -35,8 +35,9 @@ struct Items {
 /// The reduced NLP (paper eqs. 18-25). Each axis is p(tau) = h(tau) + tau^a (1 - tau)^b q(tau) in
 /// tau = t / tf, with a = 2 (3 where the start acceleration is given) and b likewise at the goal:
 /// h is the Hermite polynomial of degree a + b - 1 that meets the boundary conditions of the axis,
-/// and the second term meets their homogeneous form for every q of degree n - a - b. The variables z are the
-/// Chebyshev coefficients of q for x, then for y [m]: the same affine space as the paper's free
+/// and the second term meets their homogeneous form for every q of degree n - a - b. With a free goal
+/// position (Problem::free_goal_position) h's value at tau = 1 is a variable of its own, after q's.
+/// The variables z are the Chebyshev coefficients of q for x, then for y [m]: the same affine space as the paper's free
 /// a_4..a_n, b_4..b_n (one invertible linear change of variables), in a basis that stays well
 /// conditioned at high degree. The cost is the exact quadratic 1/2 z'Hz + g'z + c. Constraints are "slots": values of a
 /// constraint polynomial at its lowest local minima (and at the ends where the boundary conditions

@@ -60,6 +60,7 @@ std::vector<int> shortest(const Grid& g, int from, int to, const std::vector<dou
 }  // namespace
 
 std::vector<std::vector<Eigen::Vector2d>> roadmap_ways(const Problem& problem, int count) {
+  if (problem.free_goal_position) return {};  // no goal to find a way to
   Grid g = static_grid(problem, max_cells, 0.1, band);
   const Eigen::Vector2d start = problem.start.head<2>(), goal = problem.goal.head<2>();
   const int from = g.cell_of(start), to = g.cell_of(goal);

@@ -14,7 +14,8 @@ namespace omnitraj::detail {
 /// obstacles, walls and bounds (the robot's radius included), each step's length weighted up near
 /// the shapes, so that a way keeps to the middle of its passages. The first is the shortest; each
 /// next one avoids the corridors of those before it (another way round). Polylines from the start
-/// to the goal position; fewer than `count`, or none, where the grid finds no more.
+/// to the goal position; fewer than `count`, or none, where the grid finds no more (none for a free
+/// goal position).
 std::vector<std::vector<Eigen::Vector2d>> roadmap_ways(const Problem& problem, int count);
 
 /// A way as a starting point of the NLP: the least squares path of the degree through points

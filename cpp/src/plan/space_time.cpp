@@ -46,9 +46,9 @@ std::vector<std::vector<Anchor>> space_time_ways(const Problem& problem, int cou
       const Eigen::Vector2d extent(r, r);
       g.mark(clear[k], c - extent, c + extent, [&](const Eigen::Vector2d& q) { return (q - c).norm() - r; });
     }
-  const int from = g.cell_of(start), to = g.cell_of(goal);
+  const int from = g.cell_of(start);
   clear[0][from] = std::max(clear[0][from], 0.0);
-  clear[steps][to] = std::max(clear[steps][to], 0.0);
+  if (!problem.free_goal_position) clear[steps][g.cell_of(goal)] = std::max(clear[steps][g.cell_of(goal)], 0.0);
 
   std::vector<std::pair<int, int>> moves;  // (di, dj) within reach
   for (int dj = -reach; dj <= reach; ++dj)
@@ -86,6 +86,9 @@ std::vector<std::vector<Anchor>> space_time_ways(const Problem& problem, int cou
       }
       std::swap(cost, next);
     }
+    // The walk ends at the goal, or with a free goal position wherever it costs least.
+    const int to = problem.free_goal_position ? static_cast<int>(std::min_element(cost.begin(), cost.end()) - cost.begin())
+                                              : g.cell_of(goal);
     if (cost[to] == unreached) break;
     std::vector<int> walk(steps + 1);
     walk[steps] = to;

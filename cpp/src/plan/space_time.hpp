@@ -9,7 +9,7 @@
 namespace omnitraj::detail {
 
 /// Ways through space and time, found before the NLP: the cheapest walks on a grid of the plane
-/// from the start at t = 0 to the goal at tf in equal time steps, each step at most vmax long,
+/// from the start at t = 0 to the goal at tf (anywhere, with a free goal position) in equal time steps, each step at most vmax long,
 /// every cell they stand on clear of every shape at that time (moving obstacles where they are
 /// then, grown by how far they move in half a step). A walk's cost is its kinetic
 /// energy (the sum of its squared steps, in metres: the chord's length for an even straight walk)

@@ -47,8 +47,8 @@ double boundary_error(const Problem& p, const Trajectory& t) {
   const double end = last.duration();
   double error = std::max({(first.position(0.0) - p.start.head<2>()).cwiseAbs().maxCoeff(),
                            tf * (first.velocity(0.0) - p.start.tail<2>()).cwiseAbs().maxCoeff(),
-                           (last.position(end) - p.goal.head<2>()).cwiseAbs().maxCoeff(),
                            tf * (last.velocity(end) - p.goal.tail<2>()).cwiseAbs().maxCoeff()});
+  if (!p.free_goal_position) error = std::max(error, (last.position(end) - p.goal.head<2>()).cwiseAbs().maxCoeff());
   if (p.start_acceleration) error = std::max(error, tf * tf * (first.acceleration(0.0) - *p.start_acceleration).cwiseAbs().maxCoeff());
   if (p.goal_acceleration) error = std::max(error, tf * tf * (last.acceleration(end) - *p.goal_acceleration).cwiseAbs().maxCoeff());
   for (std::size_t k = 1; k < pieces.size(); ++k) {

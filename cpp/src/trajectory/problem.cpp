@@ -123,6 +123,9 @@ void validate(const Problem& p) {
   if (p.segments < 0 || p.segments > Problem::max_segments)
     throw InvalidInput("segments", "must be in [1, " + std::to_string(Problem::max_segments) +
                                        "], or automatic (0): the route chooses (got " + std::to_string(p.segments) + ")");
+  if (p.free_goal_position && p.segments != 1)
+    throw InvalidInput("free_goal_position", "needs segments = 1: a route of pieces runs along the way to a given goal "
+                                             "position (got segments " + std::to_string(p.segments) + ")");
   if (p.segments != 1 && p.degree < 5)
     throw InvalidInput("degree", "must be at least 5 for a route of pieces: each join fixes position, velocity and "
                                  "acceleration at both its pieces' ends (got " + std::to_string(p.degree) + ")");

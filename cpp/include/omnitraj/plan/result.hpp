@@ -3,6 +3,7 @@
 #include <omnitraj/trajectory/certificate.hpp>
 #include <omnitraj/plan/engine.hpp>
 #include <omnitraj/plan/hint.hpp>
+#include <omnitraj/plan/rung.hpp>
 #include <omnitraj/plan/start.hpp>
 #include <omnitraj/plan/status.hpp>
 #include <omnitraj/trajectory/trajectory.hpp>
@@ -34,6 +35,8 @@ struct Result {
   Engine engine = Engine::automatic;
   /// Where that local solve started (Start::none where none ran).
   Start start = Start::none;
+  /// Which rung of the Planner's ladder the plan is of (Planner::plan); Rung::goal for solve().
+  Rung rung = Rung::goal;
   /// The engines' iterations, summed over every local solve of the call (starting points, degrees,
   /// nodes, an SQP run before Ipopt took over).
   int iterations = 0;

@@ -73,7 +73,7 @@ struct MinimumTime {
 /// at tf_tolerance or where the bracket is one rounding step wide. Bisection rather than tf as a
 /// variable: every bracket end is then a certified solve or a failed one, and the NLP keeps its
 /// fixed, well-scaled time normalization.
-/// Throws InvalidInput without vmax or amax, where every tf > 0 may work.
+/// Throws InvalidInput without vmax or amax, or with a free goal position, where every tf > 0 may work.
 MinimumTime minimum_time(const Problem& problem, const Options& options = {}, double tf_tolerance = 1e-3);
 
 /// Throws InvalidInput naming the first field of the options out of its domain for the problem.

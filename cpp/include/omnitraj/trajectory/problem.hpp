@@ -82,6 +82,10 @@ struct Problem {
   std::optional<Eigen::Vector2d> start_acceleration;
   /// Acceleration (ax, ay) at t = tf [m/s^2]; none: free. Given, as start_acceleration.
   std::optional<Eigen::Vector2d> goal_acceleration;
+  /// Whether the end position is free: goal's (x, y) is not imposed, only its velocity (and
+  /// goal_acceleration where given), and every constraint holds at the end point the plan
+  /// chooses as it does along the way (a stop anywhere clear of the shapes). One polynomial only.
+  bool free_goal_position = false;
   /// The trajectory's pieces: 1, one polynomial over [0, tf] (the paper's); K >= 2, a route of K
   /// polynomials of the degree, each in its own time, joined with position, velocity and
   /// acceleration continuous (jerk too from degree 7); automatic_segments: as many as the way
