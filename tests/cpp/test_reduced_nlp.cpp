@@ -671,7 +671,6 @@ void test_wall_crossings() {
 }
 
 int main() {
-  test_wall_crossings();
   test_boundary_conditions();
   test_quadrature_rule();
   test_cost();
@@ -681,5 +680,6 @@ int main() {
   test_optimum_and_round_trip();
   test_unconstrained_optimum_every_degree();
   test_certificate_edges();
+  test_wall_crossings();  // last: its draws leave the others' random cases as they were
   return check::report();
 }

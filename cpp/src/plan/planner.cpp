@@ -162,8 +162,8 @@ Result Planner::fall_back(const Problem& given, Result goal, Clock::time_point s
   // Nothing certified: of the moves tried and the plan followed so far, the one whose exact
   // certificate against the stop's world, over the stop's horizon, keeps the largest worst margin.
   const auto clearance = [&](const Trajectory& t) {
-    const ConstraintMargin* worst = certify(stop, window(t, stop.tf)).worst();
-    return worst ? worst->relative_margin() : std::numeric_limits<double>::infinity();
+    const Certificate c = certify(stop, window(t, stop.tf));
+    return c.worst() ? c.worst()->relative_margin() : std::numeric_limits<double>::infinity();
   };
   const double followed = tail ? clearance(*tail) : -std::numeric_limits<double>::infinity();
   std::size_t best = 0;
