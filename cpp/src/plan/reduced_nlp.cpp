@@ -8,6 +8,7 @@
 #include <Eigen/Cholesky>
 
 #include <Eigen/LU>
+#include <Eigen/QR>
 
 #include <algorithm>
 #include <cmath>
@@ -203,7 +204,10 @@ void ReducedNlp::add_piece(Piece piece, bool last) {
     differentiate(piece.x_offset[k - 1], piece.x_offset[k]);
     differentiate(piece.y_offset[k - 1], piece.y_offset[k]);
   }
-  piece.bubble_qr.compute(piece.basis[0].middleCols(piece.free_col, piece.nf));
+  // The least-squares map from a series to q's coefficients, by a rank-revealing QR, formed once
+  // here (its template kept out of the header, which a dozen files include).
+  const Eigen::MatrixXd bubble = piece.basis[0].middleCols(piece.free_col, piece.nf);
+  piece.bubble_fit = bubble.colPivHouseholderQr().solve(Eigen::MatrixXd::Identity(n_ + 1, n_ + 1));
   for (int k = 0; k < 4; ++k) {
     piece.x[k].resize(n_ + 1);
     piece.y[k].resize(n_ + 1);
@@ -342,7 +346,7 @@ Eigen::VectorXd ReducedNlp::from_trajectory(const Trajectory& guess) const {
         d = next;
       }
       auto block = z.segment(axis * columns_ + piece.col, piece.cols);
-      block.segment(piece.free_col, piece.nf) = piece.bubble_qr.solve(f - hermite(at0, at1, n_));
+      block.segment(piece.free_col, piece.nf).noalias() = piece.bubble_fit * (f - hermite(at0, at1, n_));
       // A join's variables: its k-th derivative times tf^k (its piece's value times (tf / T)^k).
       const double ratio = tf_ / piece.duration;
       for (int k = 0; k < piece.order0 && !first; ++k) block(k) = std::pow(ratio, k) * at0(k);

@@ -6,7 +6,6 @@
 #include <omnitraj/trajectory/trajectory.hpp>
 
 #include <Eigen/Core>
-#include <Eigen/QR>
 
 #include <algorithm>
 #include <utility>
@@ -162,7 +161,7 @@ class ReducedNlp {
     Eigen::VectorXd x_offset[4], y_offset[4];  // the fixed boundary values' Hermite part
     std::vector<ConstraintSpec> specs;  // indices into the problem's items
     std::vector<std::vector<PartCache>> parts;  // per spec, per part
-    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> bubble_qr;  // of its q columns, for from_trajectory
+    Eigen::MatrixXd bubble_fit;         // nf x (n + 1): q's least-squares columns of a series, for from_trajectory
     Eigen::VectorXd x[4], y[4];         // evaluate(): its series and derivatives at z
   };
   struct Constraint {

@@ -3,7 +3,7 @@
 
 #include "format.hpp"
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Core>
 
 #include <algorithm>
 #include <cmath>
@@ -36,6 +36,38 @@ void require_limit(double limit, const std::string& field) {
                                   "; leave it out for no limit");
 }
 
+// The smallest eigenvalue of a small symmetric matrix, by cyclic Jacobi rotations (quadratically
+// convergent, accurate to rounding): a few lines where Eigen's eigensolver, instantiated for the
+// weights alone, cost this file most of its compile time and the light layer's image a share.
+template <int N>
+double smallest_eigenvalue(Eigen::Matrix<double, N, N> a) {
+  for (int sweep = 0; sweep < 50; ++sweep) {
+    double off = 0.0;
+    for (int p = 0; p < N; ++p)
+      for (int q = p + 1; q < N; ++q) off += a(p, q) * a(p, q);
+    if (!(off > 1e-300 * a.squaredNorm())) break;
+    for (int p = 0; p < N; ++p)
+      for (int q = p + 1; q < N; ++q) {
+        if (a(p, q) == 0.0) continue;
+        // The rotation that zeroes a(p, q): t = tan(theta), the smaller root of t^2 + 2 theta t - 1.
+        const double theta = (a(q, q) - a(p, p)) / (2.0 * a(p, q));
+        const double t = (theta >= 0.0 ? 1.0 : -1.0) / (std::abs(theta) + std::sqrt(theta * theta + 1.0));
+        const double c = 1.0 / std::sqrt(t * t + 1.0), s = t * c;
+        for (int k = 0; k < N; ++k) {  // a <- J' a J
+          const double kp = a(k, p), kq = a(k, q);
+          a(k, p) = c * kp - s * kq;
+          a(k, q) = s * kp + c * kq;
+        }
+        for (int k = 0; k < N; ++k) {
+          const double pk = a(p, k), qk = a(q, k);
+          a(p, k) = c * pk - s * qk;
+          a(q, k) = s * pk + c * qk;
+        }
+      }
+  }
+  return a.diagonal().minCoeff();
+}
+
 // Symmetry to rounding level, then the smallest eigenvalue against a tolerance relative to the
 // matrix's size: weights computed in floating point are rarely exactly symmetric.
 template <int N>
@@ -44,7 +76,7 @@ void require_symmetric(const Eigen::Matrix<double, N, N>& m, const std::string& 
   const double size = m.cwiseAbs().maxCoeff();
   if (size > Problem::max_magnitude) throw InvalidInput(field, "entries must be at most " + max_text + " in magnitude");
   if ((m - m.transpose()).cwiseAbs().maxCoeff() > 1e-12 * size) throw InvalidInput(field, "must be symmetric");
-  const double lowest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>>(m, Eigen::EigenvaluesOnly).eigenvalues()(0);
+  const double lowest = smallest_eigenvalue<N>(0.5 * (m + m.transpose()));
   if (definite && !(lowest > 1e-12 * size))
     throw InvalidInput(field, "must be positive definite (smallest eigenvalue " + detail::format(lowest) + ")");
   if (!definite && lowest < -1e-12 * size)
