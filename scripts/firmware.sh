@@ -2,6 +2,7 @@
 # make firmware: the light and planning layers on two emulated Cortex-M boards, compared with the host.
 #
 #   bash scripts/firmware.sh [work-dir [build-type]]   (default: build/firmware MinSizeRel)
+#   bash scripts/firmware.sh --packages                 (step 1 alone)
 #
 # 1. Installs what is missing: gcc-arm-none-eabi, newlib, its libstdc++ and qemu-system-arm.
 # 2. Builds the light and planning layers (OMNITRAJ_BUILD_SOLVER=OFF) for the host and, with the
@@ -22,29 +23,21 @@
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+step() { printf '\n== %s\n' "$*"; }
+fail() { printf 'firmware: FAILED: %s\n' "$*" >&2; exit 1; }
+
+step "packages"
+packages=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm)
+bash "$root/scripts/debian.sh" "${packages[@]}"
+echo "installed: ${packages[*]}"
+[ "${1:-}" != --packages ] || exit 0  # the packages only
+
 work=${1:-build/firmware}
 build_type=${2:-MinSizeRel}
 cd "$root"
 mkdir -p "$work"
 work=$(cd "$work" && pwd)
 timeout_seconds=120
-
-step() { printf '\n== %s\n' "$*"; }
-fail() { printf 'firmware: FAILED: %s\n' "$*" >&2; exit 1; }
-
-step "packages"
-packages=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm)
-missing=()
-for package in "${packages[@]}"; do
-  dpkg -s "$package" >/dev/null 2>&1 || missing+=("$package")
-done
-if ((${#missing[@]})); then
-  sudo=""
-  [ "$(id -u)" -eq 0 ] || sudo="sudo"
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
-echo "installed: ${packages[*]}"
 
 # The programs of examples/firmware that are run and compared.
 programs=(certify plan)

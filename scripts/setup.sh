@@ -1,19 +1,10 @@
 #!/usr/bin/env bash
-# Installs what omnitraj needs to build and test, skipping what is already there: Debian's packages,
-# and the Python packages into the project's virtual environment.
+# Installs what omnitraj needs to build and test, skipping what is already there: Debian's packages
+# (alone with --packages), and the Python packages into the project's virtual environment.
 set -euo pipefail
 
-packages=(g++ pkg-config coinor-libipopt-dev libeigen3-dev liblapack-dev libblas-dev)
-missing=()
-for package in "${packages[@]}"; do
-  dpkg -s "$package" >/dev/null 2>&1 || missing+=("$package")
-done
-if ((${#missing[@]})); then
-  sudo=""
-  [ "$(id -u)" -eq 0 ] || sudo="sudo"
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}"
-fi
+bash "$(dirname "$0")/debian.sh" g++ pkg-config coinor-libipopt-dev libeigen3-dev liblapack-dev libblas-dev
+[ "${1:-}" != --packages ] || exit 0  # Debian's packages only
 
 # The project's virtual environment (VENV, default .venv), made from python3 where missing: what
 # the build and the tests need goes there, so no package of the system's Python is changed.
