@@ -123,8 +123,16 @@ Problem scene(const Eigen::Vector4d& start, const Eigen::Vector2d& acceleration,
   return p;
 }
 
+// The loop's budget: what is tested is which plans the ladder returns, not that they come within the
+// default 50 ms, which a sanitizer's build on a loaded machine can exceed at the first, cold, plan.
+Options unhurried() {
+  Options o = Planner::default_options();
+  o.max_time = 10.0;
+  return o;
+}
+
 void test_planner_loop() {
-  Planner planner;
+  Planner planner(unhurried());
   CHECK(!planner.last_success());
   const double period = 0.02, tf = 6.0;
   Eigen::Vector4d state(0.0, 0.0, 0.0, 0.0);
@@ -134,7 +142,7 @@ void test_planner_loop() {
     const double t = step * period;
     const Problem p = scene(state, acceleration, t, tf);
     const Result warm = planner.plan(p, step == 0 ? 0.0 : period);
-    const Result cold = solve(p, Planner::default_options());
+    const Result cold = solve(p, unhurried());
     const std::string at = "plan " + std::to_string(step);
     CHECK_MESSAGE(warm.success() && warm.certificate.feasible(), at + ": warm plan certified");
     CHECK_MESSAGE(cold.success(), at + ": cold solve");

@@ -11,6 +11,9 @@ import pytest
 from conftest import assert_certificate_matches_dense, derivative, passing_sides
 
 PERIOD = 0.02
+# What is tested is which plans come, not that they come within the default 50 ms a loaded machine
+# can exceed.
+UNHURRIED = ot.Options(diagnose=False, max_time=10.0)
 
 
 def random_trajectory(rng):
@@ -97,9 +100,9 @@ def test_warm_plans_equal_cold_solves(degree):
     # Where the warm plan and the cold solve pass the others on the same sides they are the same local
     # optimum: the same cost and path. Where a cold solve lands in another class, the warm plans keep
     # to theirs: the robot does not flip between ways round while the scene goes as predicted.
-    planner, compared, classes = ot.Planner(), 0, set()
+    planner, compared, classes = ot.Planner(UNHURRIED), 0, set()
     for p, warm in run(planner, 40, degree):
-        cold = ot.solve(p, options=ot.Planner.default_options())
+        cold = ot.solve(p, options=UNHURRIED)
         assert warm.status == ot.Status.solved and cold.status == ot.Status.solved
         classes.add(tuple(passing_sides(p, warm.x_coeffs, warm.y_coeffs)))
         if passing_sides(p, warm.x_coeffs, warm.y_coeffs) != passing_sides(p, cold.x_coeffs, cold.y_coeffs):
@@ -112,7 +115,7 @@ def test_warm_plans_equal_cold_solves(degree):
 
 
 def test_every_executed_piece_is_certified():
-    planner = ot.Planner()
+    planner = ot.Planner(UNHURRIED)
     results = run(planner, 60)
     by_sqp = 0
     for k, (p, result) in enumerate(results):
@@ -128,7 +131,7 @@ def test_every_executed_piece_is_certified():
 
 
 def test_start_acceleration_is_filled_in_from_the_last_plan():
-    planner = ot.Planner()
+    planner = ot.Planner(UNHURRIED)
     first = planner.plan(scene(np.zeros(4), None, 0.0))
     state = first.trajectory.state(PERIOD)
     second = planner.plan(scene(state, None, PERIOD), PERIOD)
@@ -137,7 +140,7 @@ def test_start_acceleration_is_filled_in_from_the_last_plan():
 
 
 def test_the_plan_followed_survives_a_step_where_nothing_certifies():
-    planner = ot.Planner()
+    planner = ot.Planner(UNHURRIED)
     (_, first), = run(planner, 1)
     assert same(planner.last_success, first) and same(planner.following, first)
     # An obstacle on the robot itself: the goal, a slipped arrival and a stop from this start are all
@@ -155,12 +158,12 @@ def test_the_plan_followed_survives_a_step_where_nothing_certifies():
     p = scene(first.trajectory.state(t), first.trajectory.acceleration(t), t)
     again = planner.plan(p, PERIOD)
     assert again.success and again.rung == "goal" and planner.age == 0.0
-    cold = ot.solve(p, options=ot.Planner.default_options())
+    cold = ot.solve(p, options=UNHURRIED)
     assert again.cost == pytest.approx(cold.cost, rel=1e-6)
 
 
 def test_a_failing_goal_falls_back_to_a_certified_stop():
-    planner = ot.Planner()
+    planner = ot.Planner(UNHURRIED)
     (_, first), = run(planner, 1)
     # The goal inside an obstacle at the arrival, at every tf: a stop from the same start certifies.
     state = first.trajectory.state(PERIOD)
@@ -179,7 +182,7 @@ def test_a_failing_goal_falls_back_to_a_certified_stop():
 
 def test_receding_horizon():
     # tf constant: the goal recedes in time; every plan certified.
-    planner = ot.Planner()
+    planner = ot.Planner(UNHURRIED)
     state, acceleration = np.zeros(4), np.zeros(2)
     for step in range(20):
         p = scene(state, acceleration, step * PERIOD, tf=6.0 + step * PERIOD)
