@@ -3,6 +3,9 @@ cmake_minimum_required(VERSION 3.18)
 project(omnitraj VERSION 0.1.0 LANGUAGES CXX)
 
 option(OMNITRAJ_BUILD_SOLVER "Build the Ipopt layer (needs Ipopt); OFF: the light and planning layers alone, Eigen only" ON)
+# The firmware profile (the Cortex-M toolchain files' default): the light and planning layers built
+# with -fno-exceptions -fno-rtti, misuse reported by status (invalid_input.hpp) instead of thrown.
+option(OMNITRAJ_EXCEPTIONS "Misuse throws InvalidInput; OFF: the firmware profile, without exceptions or RTTI" ON)
 # Cross-compiled (cmake/toolchains), a program needs a board's start-up code to link and an
 # emulator to run: the tests, examples and benchmarks are host programs, examples/firmware the target's.
 if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_CROSSCOMPILING)
@@ -17,6 +20,10 @@ option(OMNITRAJ_BUILD_PYTHON "Build the Python extension (set by pip install .)"
 if(OMNITRAJ_BUILD_PYTHON AND NOT OMNITRAJ_BUILD_SOLVER)
   message(FATAL_ERROR "OMNITRAJ_BUILD_PYTHON needs OMNITRAJ_BUILD_SOLVER")
 endif()
+if(OMNITRAJ_BUILD_SOLVER AND NOT OMNITRAJ_EXCEPTIONS)
+  message(FATAL_ERROR "OMNITRAJ_EXCEPTIONS=OFF is the firmware profile of the light and planning layers: "
+                      "it needs OMNITRAJ_BUILD_SOLVER=OFF (Ipopt and Python report through exceptions)")
+endif()
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -28,6 +35,11 @@ if(MSVC)
   set(OMNITRAJ_WARNINGS /W4)
 else()
   set(OMNITRAJ_WARNINGS -Wall -Wextra -Wpedantic)
+endif()
+# The layers' own flags: their warnings, and the firmware profile's.
+set(OMNITRAJ_LAYER_FLAGS ${OMNITRAJ_WARNINGS})
+if(NOT OMNITRAJ_EXCEPTIONS)
+  list(APPEND OMNITRAJ_LAYER_FLAGS -fno-exceptions -fno-rtti)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -41,6 +53,7 @@ add_library(omnitraj_trajectory STATIC
   cpp/src/trajectory/cost.cpp
   cpp/src/trajectory/extrema.cpp
   cpp/src/trajectory/hessenberg.cpp
+  cpp/src/trajectory/invalid_input.cpp
   cpp/src/trajectory/paper.cpp
   cpp/src/trajectory/polynomial.cpp
   cpp/src/trajectory/problem.cpp
@@ -51,7 +64,7 @@ target_include_directories(omnitraj_trajectory PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(omnitraj_trajectory PUBLIC Eigen3::Eigen)
 target_compile_features(omnitraj_trajectory PUBLIC cxx_std_17)
-target_compile_options(omnitraj_trajectory PRIVATE ${OMNITRAJ_WARNINGS})
+target_compile_options(omnitraj_trajectory PRIVATE ${OMNITRAJ_LAYER_FLAGS})
 set_target_properties(omnitraj_trajectory PROPERTIES EXPORT_NAME trajectory)
 # Position independent for the Python extension; bare-metal firmware links at fixed addresses.
 if(NOT CMAKE_SYSTEM_NAME STREQUAL "Generic")
@@ -102,7 +115,7 @@ target_link_libraries(omnitraj_plan PUBLIC omnitraj_trajectory)
 if(OMNITRAJ_PLAN_THREADS)
   target_link_libraries(omnitraj_plan PRIVATE Threads::Threads)
 endif()
-target_compile_options(omnitraj_plan PRIVATE ${OMNITRAJ_WARNINGS})
+target_compile_options(omnitraj_plan PRIVATE ${OMNITRAJ_LAYER_FLAGS})
 set_target_properties(omnitraj_plan PROPERTIES EXPORT_NAME plan)
 if(NOT CMAKE_SYSTEM_NAME STREQUAL "Generic")
   set_target_properties(omnitraj_plan PROPERTIES POSITION_INDEPENDENT_CODE ON)

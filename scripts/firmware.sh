@@ -91,7 +91,7 @@ run() {
   done
 }
 
-build host -DCMAKE_CXX_FLAGS=-DEIGEN_DONT_VECTORIZE
+build host -DCMAKE_CXX_FLAGS=-DEIGEN_DONT_VECTORIZE -DOMNITRAJ_EXCEPTIONS=OFF
 run host
 
 boards=("cortex-m7 mps2-an500" "cortex-m4f mps2-an386")

@@ -45,3 +45,7 @@ set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE ONLY)
 if(NOT DEFINED Eigen3_DIR AND EXISTS /usr/share/eigen3/cmake/Eigen3Config.cmake)
   set(Eigen3_DIR /usr/share/eigen3/cmake CACHE PATH "Eigen's package file (headers only, from the host)")
 endif()
+
+# The firmware profile by default: the light and planning layers without exceptions or RTTI, misuse
+# reported by status (omnitraj/trajectory/invalid_input.hpp). -DOMNITRAJ_EXCEPTIONS=ON restores throwing.
+set(OMNITRAJ_EXCEPTIONS OFF CACHE BOOL "Misuse throws InvalidInput; OFF: the firmware profile, without exceptions or RTTI")

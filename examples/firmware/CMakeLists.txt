@@ -40,10 +40,11 @@ endif()
 target_include_directories(board PUBLIC board)
 target_compile_options(board PRIVATE -Wall -Wextra)
 
+# As firmware is built: without exceptions or RTTI, against the layers' firmware profile.
 add_executable(certify certify.cpp)
 target_link_libraries(certify PRIVATE board omnitraj::trajectory)
-target_compile_options(certify PRIVATE -Wall -Wextra)
+target_compile_options(certify PRIVATE -Wall -Wextra -fno-exceptions -fno-rtti)
 
 add_executable(plan plan.cpp)
 target_link_libraries(plan PRIVATE board omnitraj::plan)
-target_compile_options(plan PRIVATE -Wall -Wextra)
+target_compile_options(plan PRIVATE -Wall -Wextra -fno-exceptions -fno-rtti)

@@ -139,16 +139,20 @@ int main() {
     std::snprintf(label, sizeof label, "scenario 1 bent to degree %d", degree);
     computed = run(label, s.problem, s.published_x, s.published_y, degree) && computed;
   }
-  // Misuse is refused with a message naming the field (InvalidInput), on a board as on the host.
-  try {
-    omnitraj::Problem late = s.problem;
-    late.tf = -1.0;
-    omnitraj::validate(late);
-    std::printf("result misuse: tf = -1 s accepted\n");
-    computed = false;
-  } catch (const omnitraj::InvalidInput& e) {
-    std::printf("result misuse: %s\n", e.what());
-  }
+  // Misuse is refused with a message naming the field: built without exceptions (the firmware
+  // profile), the layer records it for take_misuse() and returns a placeholder (a trajectory at rest).
+  const auto refused = [&](const char* what) {
+    const omnitraj::Misuse misuse = omnitraj::take_misuse();
+    std::printf("result misuse, %s: %s: %s\n", what, misuse ? misuse.field : "accepted", misuse.reason);
+    computed = misuse && computed;
+  };
+  omnitraj::Problem late = s.problem;
+  late.tf = -1.0;
+  omnitraj::validate(late);
+  refused("tf = -1 s in a Problem");
+  const omnitraj::Trajectory reversed(s.published_x, s.published_y, -1.0);
+  refused("tf = -1 s in a Trajectory");
+  std::printf("result misuse, the trajectory returned: degree %d, duration %g s\n", reversed.degree(), reversed.duration());
   std::printf("measure memory: heap high water %ld bytes, stack high water %ld bytes\n", board_heap_high_water(),
               std::max(deepest_stack, board_stack_high_water()));
   return computed ? 0 : 1;

@@ -12,7 +12,8 @@
 //
 // Lines that start with "result" must be alike on every board to the last digit (%.17g; make
 // firmware compares them with the host's); "measure" lines are the board's own, as in certify.cpp.
-// The exit status is 0 when every plan solved and certified and its certificate was reproduced.
+// The exit status is 0 when every plan solved and certified and its certificate was reproduced, and
+// each misuse came back as a status naming its field.
 
 #include "board.h"
 
@@ -138,6 +139,28 @@ bool replan() {
   return ok;
 }
 
+// Misuse on the board: the layers are built without exceptions (the firmware profile), so a
+// problem out of its domain comes back as Status::invalid_input with the field and the reason, and
+// nothing aborts. True when each names its field.
+bool misuse() {
+  bool ok = true;
+  const auto expect = [&](const char* label, const omnitraj::Result& result, const char* field) {
+    const bool named = result.status == omnitraj::Status::invalid_input && result.message.rfind(field, 0) == 0;
+    std::printf("result misuse %s: status %s, message \"%s\"\n", label, omnitraj::to_string(result.status).c_str(),
+                result.message.c_str());
+    ok = named && ok;
+  };
+  omnitraj::Problem negative = omnitraj::paper_scenario(1).problem;
+  negative.tf = -1.0;
+  expect("negative tf", omnitraj::solve(negative, board_options({})), "tf");
+  omnitraj::Problem high = omnitraj::paper_scenario(1).problem;
+  high.degree = omnitraj::Problem::max_degree + 1;
+  expect("degree over the largest", omnitraj::solve(high, board_options({})), "degree");
+  omnitraj::Planner planner(board_options(omnitraj::Planner::default_options()));
+  expect("negative elapsed", planner.plan(moving(Eigen::Vector4d::Zero(), 0.0), -1.0), "elapsed");
+  return ok && !planner.following();
+}
+
 }  // namespace
 
 int main() {
@@ -150,6 +173,7 @@ int main() {
   // other (cpp/src/plan/parallel.hpp).
   ok = solve_scenario(1, 4, omnitraj::Search::global) && ok;
   ok = replan() && ok;
+  ok = misuse() && ok;
   std::printf("measure memory: heap high water %ld bytes, stack high water %ld bytes\n", board_heap_high_water(),
               std::max(deepest_stack, board_stack_high_water()));
   return ok ? 0 : 1;

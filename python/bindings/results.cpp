@@ -61,7 +61,9 @@ void bind_results(nb::module_& m) {
       .value("max_iterations", Status::max_iterations, "The iteration limit was reached first.")
       .value("time_limit", Status::time_limit, "The wall-time limit (Options.max_time) was reached first.")
       .value("uncertified", Status::uncertified, "The optimizer converged, but the exact certificate found a violation.")
-      .value("numerical_error", Status::numerical_error, "The optimizer stopped on a numerical failure.");
+      .value("numerical_error", Status::numerical_error, "The optimizer stopped on a numerical failure.")
+      .value("invalid_input", Status::invalid_input,
+             "Misuse, in the C++ firmware profile alone (built without exceptions); Python raises InvalidInput.");
   named(status);
 
   nb::enum_<ConstraintKind> kind(m, "ConstraintKind", "Which family of the paper a constraint belongs to.");

@@ -1,10 +1,12 @@
 """Completeness: of problems built to be feasible, how many each engine certifies within the budget a
 user gives it, how fast, and which rung of solve's portfolio certified them.
 
-Usage: python tests/benchmarks/bench_complete.py [--quick] [--sets NAME ...] [--engines auto ipopt sqp]
-  [--max-time S]
+Usage: python tests/benchmarks/bench_complete.py [--quick] [--sets NAME ...]
+  [--engines auto first-rung ipopt sqp] [--max-time S]
 --quick: a fifth of the problems. Each set is solved by each engine in turn, in one process, with
-Options(max_time=1 s, engine=...) and every other option and weight at its default, as a new user would.
+Options(max_time=1 s, engine=...) and every other option and weight at its default, as a new user would;
+`first-rung` is engine auto with Options(portfolio=False): one local solve from the default starts,
+what solve did before it went on through the portfolio.
 
 Sets (tests/python/generators.py; each problem feasible by construction, so `infeasible` is false and
 a solve that does not certify is incomplete, not right):
@@ -95,7 +97,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="a fifth of the problems")
     parser.add_argument("--sets", nargs="+", default=["moving worlds", "ambushes", "rooms", "clutter", "random"])
-    parser.add_argument("--engines", nargs="+", default=["auto", "ipopt", "sqp"])
+    parser.add_argument("--engines", nargs="+", default=["auto", "first-rung", "ipopt", "sqp"])
     parser.add_argument("--random", type=int, default=200, help="random problems (default 200)")
     parser.add_argument("--max-time", type=float, help="every set's max_time [s] (default 1, random 0.5)")
     args = parser.parse_args()
@@ -111,7 +113,8 @@ def main():
             continue
         max_time = args.max_time or max_time
         for engine in args.engines:
-            options = omnitraj.Options(max_time=max_time, engine=engine)
+            options = (omnitraj.Options(max_time=max_time, portfolio=False) if engine == "first-rung"
+                       else omnitraj.Options(max_time=max_time, engine=engine))
             results = []
             for k, p in enumerate(problems):
                 search = "global" if name == "random" and k % 5 == 0 else "local"

@@ -3,6 +3,7 @@
 #include "route.hpp"
 #include "shortest_path.hpp"
 #include "portfolio.hpp"
+#include "solve_validated.hpp"
 #include "starting_points.hpp"
 
 #include <omnitraj/trajectory/invalid_input.hpp>
@@ -94,12 +95,13 @@ MinimumTime minimum_time(const Problem& problem, const Options& options, double 
   const auto started = std::chrono::steady_clock::now();
   validate(problem);
   validate(options, problem);
-  if (!(tf_tolerance > 0.0 && tf_tolerance < 1.0)) throw InvalidInput("tf_tolerance", "must be in (0, 1)");
+  if (!(tf_tolerance > 0.0 && tf_tolerance < 1.0)) detail::reject("tf_tolerance", "must be in (0, 1)");
   if (problem.vmax == no_limit && problem.amax == no_limit)
-    throw InvalidInput("vmax", "minimum_time needs vmax or amax: without limits every tf > 0 may work");
+    detail::reject("vmax", "minimum_time needs vmax or amax: without limits every tf > 0 may work");
   if (problem.free_goal_position)
-    throw InvalidInput("free_goal_position", "minimum_time needs a goal position to reach: with a free one, every tf > 0 "
-                                             "may work");
+    detail::reject("free_goal_position", "minimum_time needs a goal position to reach: with a free one, every tf > 0 "
+                                         "may work");
+  if (detail::rejected()) return {std::numeric_limits<double>::quiet_NaN(), detail::misuse_result(), 0};
   return detail::shortest_tf(problem, options, tf_tolerance, detail::deadline_after(options.max_time, started));
 }
 

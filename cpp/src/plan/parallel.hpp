@@ -1,5 +1,7 @@
 #pragma once
 
+#include <omnitraj/version_config.hpp>
+
 #include <algorithm>
 #include <cstddef>
 #include <exception>
@@ -39,37 +41,43 @@ inline std::size_t hardware_threads() {
 /// the calling thread in the order of i, with the same outcome (the work items are independent).
 template <class Work>
 void parallel_for(std::size_t count, int threads, const Work& work) {
+#if OMNITRAJ_EXCEPTIONS
+  std::exception_ptr failure;
+#endif
+#if OMNITRAJ_THREADS
+  std::mutex failure_mutex;
+#endif
+  // work(i), the first exception kept for the caller (the firmware profile has none).
+  const auto guarded = [&](std::size_t i) {
+#if OMNITRAJ_EXCEPTIONS
+    try {
+      work(i);
+    } catch (...) {
+#if OMNITRAJ_THREADS
+      const std::lock_guard<std::mutex> lock(failure_mutex);
+#endif
+      if (!failure) failure = std::current_exception();
+    }
+#else
+    work(i);
+#endif
+  };
 #if OMNITRAJ_THREADS
   const std::size_t workers = std::min<std::size_t>(threads > 0 ? static_cast<std::size_t>(threads) : hardware_threads(),
                                                     std::max<std::size_t>(count, 1));
   std::atomic<std::size_t> next{0};
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
   auto run = [&] {
-    for (std::size_t i; (i = next++) < count;) {
-      try {
-        work(i);
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
-      }
-    }
+    for (std::size_t i; (i = next++) < count;) guarded(i);
   };
   std::vector<std::thread> pool;
   for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(run);
   run();
   for (std::thread& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
 #else
   (void)threads;
-  std::exception_ptr failure;
-  for (std::size_t i = 0; i < count; ++i) {
-    try {
-      work(i);
-    } catch (...) {
-      if (!failure) failure = std::current_exception();
-    }
-  }
+  for (std::size_t i = 0; i < count; ++i) guarded(i);
+#endif
+#if OMNITRAJ_EXCEPTIONS
   if (failure) std::rethrow_exception(failure);
 #endif
 }

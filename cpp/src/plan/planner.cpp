@@ -84,8 +84,10 @@ void Planner::adopt(Result result, Eigen::VectorXd multipliers) {
 
 Result Planner::plan(const Problem& given, double elapsed) {
   const auto started = Clock::now();
-  if (!(std::isfinite(elapsed) && elapsed >= 0.0))
-    throw InvalidInput("elapsed", "must be finite and >= 0 [s] (got " + detail::format(elapsed) + ")");
+  if (!(std::isfinite(elapsed) && elapsed >= 0.0)) {
+    detail::reject("elapsed", "must be finite and >= 0 [s] (got " + detail::format(elapsed) + ")");
+    return detail::misuse_result();
+  }
   Problem problem = given;
   const bool warm = following_ && started_ && age_ + elapsed < following_->trajectory.duration();
   // The command's continuity: start with the acceleration the robot has, where the degree allows.
@@ -94,6 +96,7 @@ Result Planner::plan(const Problem& given, double elapsed) {
   validate(given);
   validate(problem);
   validate(options_, problem);
+  if (detail::rejected()) return detail::misuse_result();  // the firmware profile's misuse: nothing changes
   if (started_) age_ += elapsed;
   started_ = true;
 

@@ -1,5 +1,7 @@
 #include "reduced_nlp.hpp"
 
+#include <omnitraj/version_config.hpp>
+
 #include "distance_bound.hpp"
 
 #include <omnitraj/trajectory/cost.hpp>
@@ -403,7 +405,13 @@ Eigen::VectorXd ReducedNlp::unconstrained_optimum() const {
   // H is positive definite (R is, and no nonzero z has a zero second derivative); a failed
   // Cholesky factorization would be a numerical breakdown, not a property of the problem.
   const Eigen::LLT<Eigen::MatrixXd> llt(H_);
-  if (llt.info() != Eigen::Success) throw std::runtime_error("cost Hessian is not numerically positive definite");
+  if (llt.info() != Eigen::Success) {
+#if OMNITRAJ_EXCEPTIONS
+    throw std::runtime_error("cost Hessian is not numerically positive definite");
+#else  // the firmware profile: a point no engine accepts, which ends the solve as a numerical error
+    return Eigen::VectorXd::Constant(g_.size(), std::numeric_limits<double>::quiet_NaN());
+#endif
+  }
   return llt.solve(-g_);
 }
 

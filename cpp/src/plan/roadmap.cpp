@@ -17,37 +17,45 @@ constexpr int max_cells = 160;
 // way keeps to the middle of a passage where it can; a way used before costs `used_weight` times
 // more within its corridor, which sends the next one round another way.
 constexpr double band = 4.0, near_weight = 2.0, used_weight = 20.0;
+// The straight-line distance to the goal counted this many times in A*'s estimate: a way at most
+// that much longer than the cheapest, found with a fraction of the cells expanded (a starting
+// point needs a passage, not the shortest one).
+constexpr double greed = 2.0;
 
 // A* from start to goal over the free cells (8 neighbours), each step's length weighted by
-// nearness and by `extra` (the corridors of earlier ways); the cells of the way, goal first.
-std::vector<int> shortest(const Grid& g, int from, int to, const std::vector<double>& extra) {
+// nearness and by `extra` (the corridors of earlier ways), toward the straight-line distance to the
+// goal of each cell (`remaining`, admissible: no weight is below 1); the cells of the way, goal first.
+std::vector<int> shortest(const Grid& g, int from, int to, const std::vector<double>& remaining,
+                          const std::vector<double>& extra) {
   const int cells = g.cells();
   std::vector<double> cost(cells, std::numeric_limits<double>::infinity());
   std::vector<int> parent(cells, -1);
+  std::vector<char> closed(cells, 0);  // expanded once: the estimate is inflated, not consistent
   using Entry = std::pair<double, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-  const Eigen::Vector2d target = g.centre(to);
   std::vector<double> weight(cells);
   for (int k = 0; k < cells; ++k) weight[k] = 1.0 + near_weight * std::max(0.0, 1.0 - g.clearance[k] / (band * g.h)) + extra[k];
+  const double diagonal = g.h * std::sqrt(2.0);
   cost[from] = 0.0;
-  open.emplace((g.centre(from) - target).norm(), from);
+  open.emplace(remaining[from], from);
   while (!open.empty()) {
-    const auto [estimate, k] = open.top();
+    const int k = open.top().second;
     open.pop();
     if (k == to) break;
-    if (estimate - (g.centre(k) - target).norm() > cost[k] + 1e-12) continue;  // a stale entry
+    if (closed[k]) continue;
+    closed[k] = 1;
     const int i = k % g.nx, j = k / g.nx;
     for (int dj = -1; dj <= 1; ++dj)
       for (int di = -1; di <= 1; ++di) {
         const int ni = i + di, nj = j + dj;
         if ((di == 0 && dj == 0) || ni < 0 || nj < 0 || ni >= g.nx || nj >= g.ny) continue;
         const int n = g.index(ni, nj);
-        if (g.clearance[n] < 0.0 && n != to) continue;
-        const double step = g.h * (di != 0 && dj != 0 ? std::sqrt(2.0) : 1.0) * 0.5 * (weight[k] + weight[n]);
+        if (closed[n] || (g.clearance[n] < 0.0 && n != to)) continue;
+        const double step = (di != 0 && dj != 0 ? diagonal : g.h) * 0.5 * (weight[k] + weight[n]);
         if (cost[k] + step < cost[n]) {
           cost[n] = cost[k] + step;
           parent[n] = k;
-          open.emplace(cost[n] + (g.centre(n) - target).norm(), n);
+          open.emplace(cost[n] + remaining[n], n);
         }
       }
   }
@@ -67,10 +75,11 @@ std::vector<std::vector<Eigen::Vector2d>> roadmap_ways(const Problem& problem, i
   // The robot starts and ends where it is, whatever the grid's rounding says of those cells.
   g.clearance[from] = std::max(g.clearance[from], 0.0);
   g.clearance[to] = std::max(g.clearance[to], 0.0);
-  std::vector<double> extra(g.clearance.size(), 0.0);
+  std::vector<double> remaining(g.clearance.size()), extra(g.clearance.size(), 0.0);
+  for (int k = 0; k < g.cells(); ++k) remaining[k] = greed * (g.centre(k) - g.centre(to)).norm();
   std::vector<std::vector<Eigen::Vector2d>> ways;
   for (int w = 0; w < count; ++w) {
-    const std::vector<int> cells = shortest(g, from, to, extra);
+    const std::vector<int> cells = shortest(g, from, to, remaining, extra);
     if (cells.empty()) break;
     std::vector<Eigen::Vector2d> way{start};
     for (auto k = cells.rbegin() + 1; k + 1 < cells.rend(); ++k) way.push_back(g.centre(*k));

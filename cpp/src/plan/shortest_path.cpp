@@ -495,10 +495,10 @@ ShortestPath Search::run() {
 }  // namespace
 
 std::vector<Eigen::Vector2d> ShortestPath::polyline(double max_chord_error) const {
-  if (!(max_chord_error > 0.0 && max_chord_error < infinity))
-    throw InvalidInput("max_chord_error", "must be a positive finite length [m], not " + format(max_chord_error));
   std::vector<Eigen::Vector2d> out;
-  if (!found) return out;
+  if (!(max_chord_error > 0.0 && max_chord_error < infinity))
+    detail::reject("max_chord_error", "must be a positive finite length [m], not " + format(max_chord_error));
+  if (!found || detail::rejected()) return out;
   out.push_back(points.front());
   for (std::size_t k = 0; k < arcs.size(); ++k) {
     const PathArc& arc = arcs[k];

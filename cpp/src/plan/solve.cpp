@@ -23,40 +23,40 @@ namespace omnitraj {
 void validate_guess(const Eigen::VectorXd& x_coeffs, const Eigen::VectorXd& y_coeffs, const Problem& p) {
   for (const auto& [guess, name] : {std::pair{&x_coeffs, "initial_x"}, std::pair{&y_coeffs, "initial_y"}}) {
     if (guess->size() > p.degree + 1)
-      throw InvalidInput(name, "has " + std::to_string(guess->size()) + " coefficients, more than degree + 1 = " +
+      detail::reject(name, "has " + std::to_string(guess->size()) + " coefficients, more than degree + 1 = " +
                                    std::to_string(p.degree + 1));
-    if (!guess->allFinite()) throw InvalidInput(name, "must be finite");
+    if (!guess->allFinite()) detail::reject(name, "must be finite");
     // In normalized time the coefficients are a_m tf^m [m]. A bound far above any path within
     // Problem::max_magnitude keeps the squares in the constraint polynomials finite.
     double power = 1.0;
     for (Eigen::Index m = 0; m < guess->size(); ++m, power *= p.tf)
       if (std::abs((*guess)(m)) * power > 1e30)
-        throw InvalidInput(name, "coefficient " + std::to_string(m) + " times tf^" + std::to_string(m) +
+        detail::reject(name, "coefficient " + std::to_string(m) + " times tf^" + std::to_string(m) +
                                      " exceeds 1e30 m: far beyond any path of the problem");
   }
   if (x_coeffs.size() != y_coeffs.size())
-    throw InvalidInput("initial_y", "has " + std::to_string(y_coeffs.size()) + " coefficients, initial_x has " +
+    detail::reject("initial_y", "has " + std::to_string(y_coeffs.size()) + " coefficients, initial_x has " +
                                         std::to_string(x_coeffs.size()) + ": give both the same length");
 }
 
 void validate(const Options& o, const Problem& p) {
   if (!std::isfinite(o.tolerance) || !(o.tolerance > 0.0))
-    throw InvalidInput("tolerance", "must be finite and > 0 (got " + detail::format(o.tolerance) + ")");
-  if (o.max_iterations < 0) throw InvalidInput("max_iterations", "must be >= 0");
+    detail::reject("tolerance", "must be finite and > 0 (got " + detail::format(o.tolerance) + ")");
+  if (o.max_iterations < 0) detail::reject("max_iterations", "must be >= 0");
   if (std::isnan(o.max_time) || !(o.max_time > 0.0))
-    throw InvalidInput("max_time", "must be > 0 [s] (infinity: no limit; got " + detail::format(o.max_time) + ")");
+    detail::reject("max_time", "must be > 0 [s] (infinity: no limit; got " + detail::format(o.max_time) + ")");
   if (o.engine == Engine::ipopt && !detail::ipopt_engine())
-    throw InvalidInput("engine", "ipopt is not in this build (link omnitraj::omnitraj and include <omnitraj/omnitraj.hpp>); "
+    detail::reject("engine", "ipopt is not in this build (link omnitraj::omnitraj and include <omnitraj/omnitraj.hpp>); "
                                  "sqp and auto work without it");
-  if (o.verbosity < 0 || o.verbosity > 12) throw InvalidInput("verbosity", "must be in [0, 12] (Ipopt's print_level)");
-  if (o.minima_per_constraint < 1) throw InvalidInput("minima_per_constraint", "must be >= 1");
-  if (o.search_threads < 0) throw InvalidInput("search_threads", "must be >= 0 (0: one per core)");
+  if (o.verbosity < 0 || o.verbosity > 12) detail::reject("verbosity", "must be in [0, 12] (Ipopt's print_level)");
+  if (o.minima_per_constraint < 1) detail::reject("minima_per_constraint", "must be >= 1");
+  if (o.search_threads < 0) detail::reject("search_threads", "must be >= 0 (0: one per core)");
   if (!std::isfinite(o.degree_tolerance) || !(o.degree_tolerance > 0.0))
-    throw InvalidInput("degree_tolerance", "must be finite and > 0");
+    detail::reject("degree_tolerance", "must be finite and > 0");
   if (!(o.diagnosis_time > 0.0))
-    throw InvalidInput("diagnosis_time", "must be > 0 [s] (got " + detail::format(o.diagnosis_time) + ")");
+    detail::reject("diagnosis_time", "must be > 0 [s] (got " + detail::format(o.diagnosis_time) + ")");
   if (o.auto_degree && (o.max_auto_degree < p.degree || o.max_auto_degree > Problem::max_degree))
-    throw InvalidInput("max_auto_degree", "must be in [degree, " + std::to_string(Problem::max_degree) + "] (got " +
+    detail::reject("max_auto_degree", "must be in [degree, " + std::to_string(Problem::max_degree) + "] (got " +
                                               std::to_string(o.max_auto_degree) + ")");
 }
 
@@ -141,12 +141,24 @@ Result solve_from(const Problem& problem, const Options& options, const Trajecto
   validate(problem);
   validate(options, problem);
   if (guess) validate_guess(guess->x_coeffs(), guess->y_coeffs(), problem);
+  if (detail::rejected()) return detail::misuse_result();
   return detail::solve_validated(problem, options, guess, started).result;
 }
 
 }  // namespace
 
 namespace detail {
+
+Result misuse_result() {
+  Result r;
+  r.status = Status::invalid_input;
+  r.trajectory = Trajectory(Eigen::VectorXd::Zero(1), Eigen::VectorXd::Zero(1), 1.0);
+#if !OMNITRAJ_EXCEPTIONS
+  const Misuse misuse = take_misuse();
+  r.message = std::string(misuse.field) + ": " + misuse.reason;
+#endif
+  return r;
+}
 
 LocalSolve solve_validated(const Problem& problem, const Options& options, const Trajectory* guess,
                            std::chrono::steady_clock::time_point started) {
@@ -202,15 +214,26 @@ Result solve(const Problem& problem, const Options& options, const Trajectory& i
 }
 
 std::vector<Result> solve_many(const std::vector<Problem>& problems, const Options& options, int threads) {
-  if (threads < 0) throw InvalidInput("threads", "must be >= 0 (0: one per core)");
-  for (std::size_t i = 0; i < problems.size(); ++i) {
+  if (threads < 0) detail::reject("threads", "must be >= 0 (0: one per core)");
+  for (std::size_t i = 0; i < problems.size() && !detail::rejected(); ++i) {
+#if OMNITRAJ_EXCEPTIONS
     try {
       validate(problems[i]);
       validate(options, problems[i]);
     } catch (const InvalidInput& e) {
       throw InvalidInput("problems[" + std::to_string(i) + "]." + e.field(), e.reason());
     }
+#else
+    validate(problems[i]);
+    validate(options, problems[i]);
+    if (detail::rejected()) {
+      const Misuse misuse = take_misuse();
+      detail::reject("problems[" + std::to_string(i) + "]." + misuse.field, misuse.reason);
+    }
+#endif
   }
+  // Misuse in the firmware profile: every result says so, none solves.
+  if (detail::rejected()) return std::vector<Result>(std::max<std::size_t>(problems.size(), 1), detail::misuse_result());
   std::vector<Result> results(problems.size());
   detail::parallel_for(problems.size(), threads, [&](std::size_t i) { results[i] = solve(problems[i], options); });
   return results;

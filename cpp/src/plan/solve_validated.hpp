@@ -17,4 +17,8 @@ namespace omnitraj::detail {
 LocalSolve solve_validated(const Problem& problem, const Options& options, const Trajectory* guess,
                            std::chrono::steady_clock::time_point started);
 
+/// The result of a call whose input was rejected, in the firmware profile (invalid_input.hpp):
+/// Status::invalid_input, the message "field: reason" (the misuse taken), a trajectory at rest.
+Result misuse_result();
+
 }  // namespace omnitraj::detail

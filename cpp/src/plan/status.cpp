@@ -11,6 +11,7 @@ std::string to_string(Status status) {
     case Status::time_limit: return "time_limit";
     case Status::uncertified: return "uncertified";
     case Status::numerical_error: return "numerical_error";
+    case Status::invalid_input: return "invalid_input";
   }
   return "unknown";
 }

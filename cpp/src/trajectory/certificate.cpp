@@ -64,8 +64,10 @@ double boundary_error(const Problem& p, const Trajectory& t) {
 }  // namespace
 
 Extremum constraint_minimum(const ConstraintSpec& spec, const Trajectory& trajectory) {
-  if (trajectory.piece_count() > 1)
-    throw InvalidInput("trajectory", "must be a single polynomial: a constraint of pieces is of each piece's time window");
+  if (trajectory.piece_count() > 1) {
+    detail::reject("trajectory", "must be a single polynomial: a constraint of pieces is of each piece's time window");
+    return {std::numeric_limits<double>::quiet_NaN(), 0.0};
+  }
   const int n = trajectory.degree(), k = spec.order;
   const double tf = trajectory.duration();
   if (k > n) return {spec.value(0.0, Eigen::Vector2d::Zero(), trajectory.position(0.0)), 0.0};  // the derivative vanishes
@@ -131,7 +133,10 @@ Certificate certify(const Problem& problem, const Trajectory& trajectory) {
 }
 
 double peak_norm(const Trajectory& trajectory, int k) {
-  if (k < 0) throw InvalidInput("k", "must be >= 0 (the order of the derivative)");
+  if (k < 0) {
+    detail::reject("k", "must be >= 0 (the order of the derivative)");
+    return std::numeric_limits<double>::quiet_NaN();
+  }
   if (k > trajectory.degree()) return 0.0;
   // max |p^(k)|^2 = -min of g = -tf^-2k |d^k p / dtau^k|^2.
   ConstraintSpec spec{ConstraintKind::velocity, -1, k, -std::pow(trajectory.duration(), -2 * k), Eigen::Vector2d::Zero(), 1.0,

@@ -82,13 +82,16 @@ IntervalMinimizer::IntervalMinimizer(int max_degree)
       real_(colleague_.rows()),
       imaginary_(colleague_.rows()),
       critical_(std::max(1, max_degree)) {
-  if (max_degree < 0) throw InvalidInput("max_degree", "must be >= 0");
+  if (max_degree < 0) detail::reject("max_degree", "must be >= 0");
 }
 
 int IntervalMinimizer::find_critical_points(const Eigen::Ref<const Eigen::VectorXd>& p) {
   count_ = 0;
   const Eigen::Index degree = p.size() - 1;
-  if (degree > max_degree_) throw InvalidInput("p", "degree exceeds the workspace");
+  if (degree > max_degree_) {
+    detail::reject("p", "degree exceeds the workspace");
+    return -1;
+  }
   if (!p.allFinite()) return -1;
   if (degree < 2) return 0;  // constant or linear: extrema only at the end points
   auto q = derivative_.head(degree);

@@ -22,7 +22,7 @@ PaperScenario paper_scenario(int number) {
     s.published_x << 0.0, 0.0, -0.0141, 0.1575, -0.0386;
     s.published_y << 0.0, 0.0, 0.5781, -0.2373, 0.0272;
   } else {
-    throw InvalidInput("number", "the paper has scenarios 1 and 2");
+    detail::reject("number", "the paper has scenarios 1 and 2");
   }
   return s;
 }

@@ -23,16 +23,16 @@ std::string range_reason(double low, double high, const std::string& unit, doubl
 void require_state(const Eigen::Vector4d& state, const std::string& field) {
   static const char* const names[] = {"x", "y", "vx", "vy"};
   for (int i = 0; i < 4; ++i) {
-    if (!std::isfinite(state(i))) throw InvalidInput(field, std::string("must be finite, ") + names[i] + " is " + detail::format(state(i)));
+    if (!std::isfinite(state(i))) detail::reject(field, std::string("must be finite, ") + names[i] + " is " + detail::format(state(i)));
     if (std::abs(state(i)) > Problem::max_magnitude)
-      throw InvalidInput(field, std::string(names[i]) + " = " + detail::format(state(i)) + " exceeds " + max_text + " in magnitude");
+      detail::reject(field, std::string(names[i]) + " = " + detail::format(state(i)) + " exceeds " + max_text + " in magnitude");
   }
 }
 
 void require_limit(double limit, const std::string& field) {
-  if (std::isnan(limit)) throw InvalidInput(field, "is NaN; leave it out (or +infinity) for no limit");
+  if (std::isnan(limit)) detail::reject(field, "is NaN; leave it out (or +infinity) for no limit");
   if (!(limit >= Problem::min_magnitude && limit <= Problem::max_magnitude))
-    throw InvalidInput(field, range_reason(Problem::min_magnitude, Problem::max_magnitude, "", limit) +
+    detail::reject(field, range_reason(Problem::min_magnitude, Problem::max_magnitude, "", limit) +
                                   "; leave it out for no limit");
 }
 
@@ -72,15 +72,15 @@ double smallest_eigenvalue(Eigen::Matrix<double, N, N> a) {
 // matrix's size: weights computed in floating point are rarely exactly symmetric.
 template <int N>
 void require_symmetric(const Eigen::Matrix<double, N, N>& m, const std::string& field, bool definite) {
-  if (!m.allFinite()) throw InvalidInput(field, "must be finite");
+  if (!m.allFinite()) detail::reject(field, "must be finite");
   const double size = m.cwiseAbs().maxCoeff();
-  if (size > Problem::max_magnitude) throw InvalidInput(field, "entries must be at most " + max_text + " in magnitude");
-  if ((m - m.transpose()).cwiseAbs().maxCoeff() > 1e-12 * size) throw InvalidInput(field, "must be symmetric");
+  if (size > Problem::max_magnitude) detail::reject(field, "entries must be at most " + max_text + " in magnitude");
+  if ((m - m.transpose()).cwiseAbs().maxCoeff() > 1e-12 * size) detail::reject(field, "must be symmetric");
   const double lowest = smallest_eigenvalue<N>(0.5 * (m + m.transpose()));
   if (definite && !(lowest > 1e-12 * size))
-    throw InvalidInput(field, "must be positive definite (smallest eigenvalue " + detail::format(lowest) + ")");
+    detail::reject(field, "must be positive definite (smallest eigenvalue " + detail::format(lowest) + ")");
   if (!definite && lowest < -1e-12 * size)
-    throw InvalidInput(field, "must be positive semi-definite (smallest eigenvalue " + detail::format(lowest) + ")");
+    detail::reject(field, "must be positive semi-definite (smallest eigenvalue " + detail::format(lowest) + ")");
 }
 
 }  // namespace
@@ -135,34 +135,34 @@ void validate(const Problem& p) {
   require_state(p.start, "start");
   require_state(p.goal, "goal");
   if (!(p.tf >= Problem::min_tf && p.tf <= Problem::max_tf))
-    throw InvalidInput("tf", range_reason(Problem::min_tf, Problem::max_tf, "s", p.tf));
+    detail::reject("tf", range_reason(Problem::min_tf, Problem::max_tf, "s", p.tf));
   if (p.degree < 4 || p.degree > Problem::max_degree)
-    throw InvalidInput("degree", "must be in [4, " + std::to_string(Problem::max_degree) + "] (got " + std::to_string(p.degree) +
+    detail::reject("degree", "must be in [4, " + std::to_string(Problem::max_degree) + "] (got " + std::to_string(p.degree) +
                                      "); eight boundary conditions fix four coefficients per axis");
   for (const auto& [acceleration, name] :
        {std::pair{&p.start_acceleration, "start_acceleration"}, std::pair{&p.goal_acceleration, "goal_acceleration"}}) {
     if (!*acceleration) continue;
-    if (!(*acceleration)->allFinite()) throw InvalidInput(name, "must be finite");
+    if (!(*acceleration)->allFinite()) detail::reject(name, "must be finite");
     if ((*acceleration)->cwiseAbs().maxCoeff() > Problem::max_magnitude)
-      throw InvalidInput(name, "exceeds " + max_text + " m/s^2 in magnitude");
+      detail::reject(name, "exceeds " + max_text + " m/s^2 in magnitude");
   }
   if (p.degree < p.min_degree())
-    throw InvalidInput("degree", "must be at least " + std::to_string(p.min_degree()) + " with " +
+    detail::reject("degree", "must be at least " + std::to_string(p.min_degree()) + " with " +
                                      (p.start_acceleration && p.goal_acceleration ? "both boundary accelerations"
                                       : p.start_acceleration                       ? "start_acceleration"
                                                                                    : "goal_acceleration") +
                                      " given: each takes one more coefficient per axis (got " + std::to_string(p.degree) + ")");
   if (p.segments < 0 || p.segments > Problem::max_segments)
-    throw InvalidInput("segments", "must be in [1, " + std::to_string(Problem::max_segments) +
+    detail::reject("segments", "must be in [1, " + std::to_string(Problem::max_segments) +
                                        "], or automatic (0): the route chooses (got " + std::to_string(p.segments) + ")");
   if (p.free_goal_position && p.segments != 1)
-    throw InvalidInput("free_goal_position", "needs segments = 1: a route of pieces runs along the way to a given goal "
+    detail::reject("free_goal_position", "needs segments = 1: a route of pieces runs along the way to a given goal "
                                              "position (got segments " + std::to_string(p.segments) + ")");
   if (p.segments != 1 && p.degree < 5)
-    throw InvalidInput("degree", "must be at least 5 for a route of pieces: each join fixes position, velocity and "
+    detail::reject("degree", "must be at least 5 for a route of pieces: each join fixes position, velocity and "
                                  "acceleration at both its pieces' ends (got " + std::to_string(p.degree) + ")");
   if (!(p.robot_radius >= 0.0 && p.robot_radius <= Problem::max_magnitude))
-    throw InvalidInput("robot_radius", range_reason(0.0, Problem::max_magnitude, "m", p.robot_radius));
+    detail::reject("robot_radius", range_reason(0.0, Problem::max_magnitude, "m", p.robot_radius));
   if (p.vmax != no_limit) require_limit(p.vmax, "vmax");
   if (p.amax != no_limit) require_limit(p.amax, "amax");
   require_symmetric<4>(p.Q, "Q", false);
@@ -170,19 +170,19 @@ void validate(const Problem& p) {
   for (std::size_t i = 0; i < p.obstacles.size(); ++i) {
     const Obstacle& o = p.obstacles[i];
     const std::string field = "obstacles[" + std::to_string(i) + "]";
-    if (!std::isfinite(o.x) || !std::isfinite(o.y)) throw InvalidInput(field, "centre must be finite");
+    if (!std::isfinite(o.x) || !std::isfinite(o.y)) detail::reject(field, "centre must be finite");
     if (std::max(std::abs(o.x), std::abs(o.y)) > Problem::max_magnitude)
-      throw InvalidInput(field, "centre exceeds " + max_text + " m in magnitude");
+      detail::reject(field, "centre exceeds " + max_text + " m in magnitude");
     if (!(o.radius >= Problem::min_magnitude && o.radius <= Problem::max_magnitude))
-      throw InvalidInput(field + ".radius", range_reason(Problem::min_magnitude, Problem::max_magnitude, "m", o.radius));
+      detail::reject(field + ".radius", range_reason(Problem::min_magnitude, Problem::max_magnitude, "m", o.radius));
     for (const auto& [value, name] : {std::pair{o.vx, ".vx"}, std::pair{o.vy, ".vy"}})
       if (!(std::abs(value) <= Problem::max_magnitude))
-        throw InvalidInput(field + name, "must be finite and at most " + max_text + " m/s in magnitude (got " +
+        detail::reject(field + name, "must be finite and at most " + max_text + " m/s in magnitude (got " +
                                              detail::format(value) + ")");
     if (!(o.growth >= 0.0 && o.growth <= Problem::max_magnitude))
-      throw InvalidInput(field + ".growth", range_reason(0.0, Problem::max_magnitude, "m/s", o.growth));
+      detail::reject(field + ".growth", range_reason(0.0, Problem::max_magnitude, "m/s", o.growth));
     if (o.path && o.path->degree() > Problem::max_degree)
-      throw InvalidInput(field + ".path", "degree " + std::to_string(o.path->degree()) + " exceeds " +
+      detail::reject(field + ".path", "degree " + std::to_string(o.path->degree()) + " exceeds " +
                                               std::to_string(Problem::max_degree) + ", the largest the constraints take");
   }
   for (std::size_t i = 0; i < p.walls.size(); ++i) {
@@ -190,19 +190,19 @@ void validate(const Problem& p) {
     const std::string field = "walls[" + std::to_string(i) + "]";
     for (const double v : {w.x1, w.y1, w.x2, w.y2})
       if (!(std::abs(v) <= Problem::max_magnitude))
-        throw InvalidInput(field, "end points must be finite and at most " + max_text + " m in magnitude");
+        detail::reject(field, "end points must be finite and at most " + max_text + " m in magnitude");
     if (!(w.clearance >= 0.0 && w.clearance <= Problem::max_magnitude))
-      throw InvalidInput(field + ".clearance", range_reason(0.0, Problem::max_magnitude, "m", w.clearance));
+      detail::reject(field + ".clearance", range_reason(0.0, Problem::max_magnitude, "m", w.clearance));
     if (w.clearance + p.robot_radius < Problem::min_magnitude)
-      throw InvalidInput(field + ".clearance", "must be > 0 where robot_radius is 0: with none, nothing keeps a path "
+      detail::reject(field + ".clearance", "must be > 0 where robot_radius is 0: with none, nothing keeps a path "
                                                "from crossing the wall");
   }
   if (p.bounds) {
     const Eigen::Vector4d& b = *p.bounds;
     if (!(b.cwiseAbs().maxCoeff() <= Problem::max_magnitude))
-      throw InvalidInput("bounds", "must be finite and at most " + max_text + " m in magnitude");
+      detail::reject("bounds", "must be finite and at most " + max_text + " m in magnitude");
     if (!(b(0) + 2.0 * p.robot_radius < b(2)) || !(b(1) + 2.0 * p.robot_radius < b(3)))
-      throw InvalidInput("bounds", "must be (xmin, ymin, xmax, ymax) with xmin < xmax and ymin < ymax, wider than the "
+      detail::reject("bounds", "must be (xmin, ymin, xmax, ymax) with xmin < xmax and ymin < ymax, wider than the "
                                    "robot (robot_radius " + detail::format(p.robot_radius) + " m on each side)");
   }
 }

@@ -26,9 +26,14 @@ Eigen::MatrixXd derivative_table(const Eigen::VectorXd& c) {
   return table;
 }
 
-void require(bool ok, const char* field, const char* reason) {
-  if (!ok) throw InvalidInput(field, reason);
+bool require(bool ok, const char* field, const char* reason) {
+  if (!ok) detail::reject(field, reason);
+  return ok;
 }
+
+// What the firmware profile returns for a misused trajectory (invalid_input.hpp): at rest at the
+// origin for 1 s.
+Trajectory at_rest() { return Trajectory(Eigen::VectorXd::Zero(1), Eigen::VectorXd::Zero(1), 1.0); }
 
 const std::string too_many = "at most " + std::to_string(Trajectory::max_coefficients) + " coefficients";
 
@@ -38,8 +43,9 @@ Trajectory::Trajectory(Eigen::VectorXd x_coeffs, Eigen::VectorXd y_coeffs, doubl
     : Trajectory(x_coeffs, y_coeffs, Eigen::VectorXd(), Eigen::VectorXd(), tf) {}
 
 Trajectory Trajectory::from_chebyshev(Eigen::VectorXd x_chebyshev, Eigen::VectorXd y_chebyshev, double tf) {
-  require(std::isfinite(tf) && tf > 0.0, "tf", "must be finite and > 0");
-  require(x_chebyshev.size() <= max_coefficients, "x_chebyshev", too_many.c_str());
+  if (!require(std::isfinite(tf) && tf > 0.0, "tf", "must be finite and > 0") ||
+      !require(x_chebyshev.size() <= max_coefficients, "x_chebyshev", too_many.c_str()))
+    return at_rest();
   Eigen::VectorXd x = rescale(cheb::to_monomial(x_chebyshev), 1.0 / tf);
   Eigen::VectorXd y = rescale(cheb::to_monomial(y_chebyshev), 1.0 / tf);
   return Trajectory(std::move(x), std::move(y), std::move(x_chebyshev), std::move(y_chebyshev), tf);
@@ -48,27 +54,39 @@ Trajectory Trajectory::from_chebyshev(Eigen::VectorXd x_chebyshev, Eigen::Vector
 Trajectory::Trajectory(Eigen::VectorXd x_coeffs, Eigen::VectorXd y_coeffs, Eigen::VectorXd x_chebyshev,
                        Eigen::VectorXd y_chebyshev, double tf)
     : x_(std::move(x_coeffs)), y_(std::move(y_coeffs)), tf_(tf) {
-  require(std::isfinite(tf) && tf > 0.0, "tf", "must be finite and > 0");
-  require(x_.size() > 0 && x_.size() == y_.size(), "y_coeffs", "must have as many coefficients as x_coeffs, at least one");
-  require(x_.size() <= max_coefficients, "x_coeffs", too_many.c_str());
-  require(x_.allFinite() && y_.allFinite(), "x_coeffs, y_coeffs", "must be finite");
+  if (!require(std::isfinite(tf) && tf > 0.0, "tf", "must be finite and > 0") ||
+      !require(x_.size() > 0 && x_.size() == y_.size(), "y_coeffs", "must have as many coefficients as x_coeffs, at least one") ||
+      !require(x_.size() <= max_coefficients, "x_coeffs", too_many.c_str()) ||
+      !require(x_.allFinite() && y_.allFinite(), "x_coeffs, y_coeffs", "must be finite")) {
+    x_ = y_ = Eigen::VectorXd::Zero(1);  // the firmware profile's placeholder (at_rest)
+    tf_ = 1.0;
+    x_chebyshev.resize(0);
+    y_chebyshev.resize(0);
+  }
   // Given Chebyshev series are kept as they are: they are what the solver computed with, and a
   // round trip through the monomial form would round them.
-  if (x_chebyshev.size() == 0) x_chebyshev = cheb::from_monomial(rescale(x_, tf));
-  if (y_chebyshev.size() == 0) y_chebyshev = cheb::from_monomial(rescale(y_, tf));
+  if (x_chebyshev.size() == 0) x_chebyshev = cheb::from_monomial(rescale(x_, tf_));
+  if (y_chebyshev.size() == 0) y_chebyshev = cheb::from_monomial(rescale(y_, tf_));
   x_derivatives_ = derivative_table(x_chebyshev);
   y_derivatives_ = derivative_table(y_chebyshev);
 }
 
 Trajectory Trajectory::from_pieces(std::vector<Trajectory> pieces) {
-  if (pieces.empty()) throw InvalidInput("pieces", "must hold at least one trajectory");
+  if (pieces.empty()) {
+    detail::reject("pieces", "must hold at least one trajectory");
+    return at_rest();
+  }
   for (std::size_t k = 0; k < pieces.size(); ++k) {
-    if (pieces[k].pieces_)
-      throw InvalidInput("pieces[" + std::to_string(k) + "]", "must be a single polynomial, not itself pieces");
-    if (pieces[k].degree() != pieces[0].degree())
-      throw InvalidInput("pieces[" + std::to_string(k) + "]", "has degree " + std::to_string(pieces[k].degree()) +
-                                                             ", the first " + std::to_string(pieces[0].degree()) +
-                                                             ": the pieces must be of one degree");
+    if (pieces[k].pieces_) {
+      detail::reject("pieces[" + std::to_string(k) + "]", "must be a single polynomial, not itself pieces");
+      return at_rest();
+    }
+    if (pieces[k].degree() != pieces[0].degree()) {
+      detail::reject("pieces[" + std::to_string(k) + "]", "has degree " + std::to_string(pieces[k].degree()) +
+                                                            ", the first " + std::to_string(pieces[0].degree()) +
+                                                            ": the pieces must be of one degree");
+      return at_rest();
+    }
   }
   if (pieces.size() == 1) return std::move(pieces.front());
   Trajectory out = pieces.front();
@@ -117,7 +135,10 @@ Eigen::Vector2d Trajectory::derivative(double t, int k) const {
     return k == 1 ? velocity : Eigen::Vector2d(derivative(end, 0) + (t - end) * velocity);
   }
   const double tau = t / tf_;
-  const double chain = std::pow(tf_, -k);  // d^k/dt^k = tf^-k d^k/dtau^k
+  // d^k/dt^k = tf^-k d^k/dtau^k, by k divisions: std::pow took a third of a 1 kHz tick on a
+  // Cortex-M4F, whose doubles are software.
+  double chain = 1.0;
+  for (int i = 0; i < k; ++i) chain /= tf_;
   return {chain * cheb::evaluate(x_derivatives_.col(k), tau), chain * cheb::evaluate(y_derivatives_.col(k), tau)};
 }
 
@@ -128,8 +149,10 @@ Eigen::Vector4d Trajectory::state(double t) const {
 }
 
 Trajectory Trajectory::tail(double t0) const {
-  if (!(t0 >= 0.0 && t0 < tf_))
-    throw InvalidInput("t0", "must be in [0, tf) = [0, " + std::to_string(tf_) + ") s (got " + std::to_string(t0) + ")");
+  if (!(t0 >= 0.0 && t0 < tf_)) {
+    detail::reject("t0", "must be in [0, tf) = [0, " + std::to_string(tf_) + ") s (got " + std::to_string(t0) + ")");
+    return at_rest();
+  }
   if (pieces_) {
     double local = 0.0;
     const Trajectory& first = piece_at(t0, local);

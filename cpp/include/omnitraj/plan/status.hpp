@@ -13,6 +13,7 @@ enum class Status {
   time_limit,       ///< the wall-time limit (Options::max_time) was reached first
   uncertified,      ///< the optimizer converged, but the exact certificate found a violation
   numerical_error,  ///< the optimizer stopped on a numerical failure
+  invalid_input,    ///< misuse, in the firmware profile alone (elsewhere InvalidInput is thrown): Result::message names the field and the reason
 };
 
 /// The status's name: "solved", "infeasible", "no_solution_found", "max_iterations", ...
