@@ -23,8 +23,8 @@ constexpr double band = 4.0, near_weight = 2.0, used_weight = 20.0;
 constexpr double greed = 2.0;
 
 // A* from start to goal over the free cells (8 neighbours), each step's length weighted by
-// nearness and by `extra` (the corridors of earlier ways), toward the straight-line distance to the
-// goal of each cell (`remaining`, admissible: no weight is below 1); the cells of the way, goal first.
+// nearness and by `extra` (the corridors of earlier ways), toward each cell's estimate `remaining`
+// (greed times its straight-line distance to the goal); the cells of the way, goal first.
 std::vector<int> shortest(const Grid& g, int from, int to, const std::vector<double>& remaining,
                           const std::vector<double>& extra) {
   const int cells = g.cells();

@@ -24,7 +24,7 @@ void validate_guess(const Eigen::VectorXd& x_coeffs, const Eigen::VectorXd& y_co
   for (const auto& [guess, name] : {std::pair{&x_coeffs, "initial_x"}, std::pair{&y_coeffs, "initial_y"}}) {
     if (guess->size() > p.degree + 1)
       detail::reject(name, "has " + std::to_string(guess->size()) + " coefficients, more than degree + 1 = " +
-                                   std::to_string(p.degree + 1));
+                               std::to_string(p.degree + 1));
     if (!guess->allFinite()) detail::reject(name, "must be finite");
     // In normalized time the coefficients are a_m tf^m [m]. A bound far above any path within
     // Problem::max_magnitude keeps the squares in the constraint polynomials finite.
@@ -32,11 +32,11 @@ void validate_guess(const Eigen::VectorXd& x_coeffs, const Eigen::VectorXd& y_co
     for (Eigen::Index m = 0; m < guess->size(); ++m, power *= p.tf)
       if (std::abs((*guess)(m)) * power > 1e30)
         detail::reject(name, "coefficient " + std::to_string(m) + " times tf^" + std::to_string(m) +
-                                     " exceeds 1e30 m: far beyond any path of the problem");
+                                 " exceeds 1e30 m: far beyond any path of the problem");
   }
   if (x_coeffs.size() != y_coeffs.size())
     detail::reject("initial_y", "has " + std::to_string(y_coeffs.size()) + " coefficients, initial_x has " +
-                                        std::to_string(x_coeffs.size()) + ": give both the same length");
+                                    std::to_string(x_coeffs.size()) + ": give both the same length");
 }
 
 void validate(const Options& o, const Problem& p) {
@@ -47,7 +47,7 @@ void validate(const Options& o, const Problem& p) {
     detail::reject("max_time", "must be > 0 [s] (infinity: no limit; got " + detail::format(o.max_time) + ")");
   if (o.engine == Engine::ipopt && !detail::ipopt_engine())
     detail::reject("engine", "ipopt is not in this build (link omnitraj::omnitraj and include <omnitraj/omnitraj.hpp>); "
-                                 "sqp and auto work without it");
+                             "sqp and auto work without it");
   if (o.verbosity < 0 || o.verbosity > 12) detail::reject("verbosity", "must be in [0, 12] (Ipopt's print_level)");
   if (o.minima_per_constraint < 1) detail::reject("minima_per_constraint", "must be >= 1");
   if (o.search_threads < 0) detail::reject("search_threads", "must be >= 0 (0: one per core)");
@@ -57,7 +57,7 @@ void validate(const Options& o, const Problem& p) {
     detail::reject("diagnosis_time", "must be > 0 [s] (got " + detail::format(o.diagnosis_time) + ")");
   if (o.auto_degree && (o.max_auto_degree < p.degree || o.max_auto_degree > Problem::max_degree))
     detail::reject("max_auto_degree", "must be in [degree, " + std::to_string(Problem::max_degree) + "] (got " +
-                                              std::to_string(o.max_auto_degree) + ")");
+                                          std::to_string(o.max_auto_degree) + ")");
 }
 
 namespace {

@@ -33,7 +33,7 @@ void require_limit(double limit, const std::string& field) {
   if (std::isnan(limit)) detail::reject(field, "is NaN; leave it out (or +infinity) for no limit");
   if (!(limit >= Problem::min_magnitude && limit <= Problem::max_magnitude))
     detail::reject(field, range_reason(Problem::min_magnitude, Problem::max_magnitude, "", limit) +
-                                  "; leave it out for no limit");
+                              "; leave it out for no limit");
 }
 
 // The smallest eigenvalue of a small symmetric matrix, by cyclic Jacobi rotations (quadratically
@@ -138,7 +138,7 @@ void validate(const Problem& p) {
     detail::reject("tf", range_reason(Problem::min_tf, Problem::max_tf, "s", p.tf));
   if (p.degree < 4 || p.degree > Problem::max_degree)
     detail::reject("degree", "must be in [4, " + std::to_string(Problem::max_degree) + "] (got " + std::to_string(p.degree) +
-                                     "); eight boundary conditions fix four coefficients per axis");
+                                 "); eight boundary conditions fix four coefficients per axis");
   for (const auto& [acceleration, name] :
        {std::pair{&p.start_acceleration, "start_acceleration"}, std::pair{&p.goal_acceleration, "goal_acceleration"}}) {
     if (!*acceleration) continue;
@@ -148,19 +148,19 @@ void validate(const Problem& p) {
   }
   if (p.degree < p.min_degree())
     detail::reject("degree", "must be at least " + std::to_string(p.min_degree()) + " with " +
-                                     (p.start_acceleration && p.goal_acceleration ? "both boundary accelerations"
-                                      : p.start_acceleration                       ? "start_acceleration"
-                                                                                   : "goal_acceleration") +
-                                     " given: each takes one more coefficient per axis (got " + std::to_string(p.degree) + ")");
+                                 (p.start_acceleration && p.goal_acceleration ? "both boundary accelerations"
+                                  : p.start_acceleration                       ? "start_acceleration"
+                                                                               : "goal_acceleration") +
+                                 " given: each takes one more coefficient per axis (got " + std::to_string(p.degree) + ")");
   if (p.segments < 0 || p.segments > Problem::max_segments)
     detail::reject("segments", "must be in [1, " + std::to_string(Problem::max_segments) +
-                                       "], or automatic (0): the route chooses (got " + std::to_string(p.segments) + ")");
+                                   "], or automatic (0): the route chooses (got " + std::to_string(p.segments) + ")");
   if (p.free_goal_position && p.segments != 1)
     detail::reject("free_goal_position", "needs segments = 1: a route of pieces runs along the way to a given goal "
-                                             "position (got segments " + std::to_string(p.segments) + ")");
+                                         "position (got segments " + std::to_string(p.segments) + ")");
   if (p.segments != 1 && p.degree < 5)
     detail::reject("degree", "must be at least 5 for a route of pieces: each join fixes position, velocity and "
-                                 "acceleration at both its pieces' ends (got " + std::to_string(p.degree) + ")");
+                             "acceleration at both its pieces' ends (got " + std::to_string(p.degree) + ")");
   if (!(p.robot_radius >= 0.0 && p.robot_radius <= Problem::max_magnitude))
     detail::reject("robot_radius", range_reason(0.0, Problem::max_magnitude, "m", p.robot_radius));
   if (p.vmax != no_limit) require_limit(p.vmax, "vmax");
@@ -178,12 +178,12 @@ void validate(const Problem& p) {
     for (const auto& [value, name] : {std::pair{o.vx, ".vx"}, std::pair{o.vy, ".vy"}})
       if (!(std::abs(value) <= Problem::max_magnitude))
         detail::reject(field + name, "must be finite and at most " + max_text + " m/s in magnitude (got " +
-                                             detail::format(value) + ")");
+                                         detail::format(value) + ")");
     if (!(o.growth >= 0.0 && o.growth <= Problem::max_magnitude))
       detail::reject(field + ".growth", range_reason(0.0, Problem::max_magnitude, "m/s", o.growth));
     if (o.path && o.path->degree() > Problem::max_degree)
       detail::reject(field + ".path", "degree " + std::to_string(o.path->degree()) + " exceeds " +
-                                              std::to_string(Problem::max_degree) + ", the largest the constraints take");
+                                          std::to_string(Problem::max_degree) + ", the largest the constraints take");
   }
   for (std::size_t i = 0; i < p.walls.size(); ++i) {
     const Wall& w = p.walls[i];
@@ -195,7 +195,7 @@ void validate(const Problem& p) {
       detail::reject(field + ".clearance", range_reason(0.0, Problem::max_magnitude, "m", w.clearance));
     if (w.clearance + p.robot_radius < Problem::min_magnitude)
       detail::reject(field + ".clearance", "must be > 0 where robot_radius is 0: with none, nothing keeps a path "
-                                               "from crossing the wall");
+                                           "from crossing the wall");
   }
   if (p.bounds) {
     const Eigen::Vector4d& b = *p.bounds;
@@ -203,7 +203,7 @@ void validate(const Problem& p) {
       detail::reject("bounds", "must be finite and at most " + max_text + " m in magnitude");
     if (!(b(0) + 2.0 * p.robot_radius < b(2)) || !(b(1) + 2.0 * p.robot_radius < b(3)))
       detail::reject("bounds", "must be (xmin, ymin, xmax, ymax) with xmin < xmax and ymin < ymax, wider than the "
-                                   "robot (robot_radius " + detail::format(p.robot_radius) + " m on each side)");
+                               "robot (robot_radius " + detail::format(p.robot_radius) + " m on each side)");
   }
 }
 
