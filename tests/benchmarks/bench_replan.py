@@ -195,9 +195,26 @@ def problem(state, acceleration, tf, obstacles, degree):
 
 
 def piece_of(trajectory, t0, dt):
-    """The trajectory on [t0, t0 + dt] as a trajectory of its own (its monomials cut at dt)."""
+    """The robot's motion on [t0, t0 + dt] as a trajectory of its own: the plan's tail cut at dt, and
+    where the plan ends before t0 + dt (a stop of 1 s followed for a while) its end state continued
+    at its velocity after it (Trajectory.state's convention: at rest after a stop), a second piece.
+    A tail within rounding of the plan's end is that state alone: its monomials, stretched to dt,
+    would hold powers of 1/1e-16."""
+    remaining = trajectory.duration - t0
+    if remaining >= dt:
+        tail = trajectory.tail(t0)
+        return omnitraj.Trajectory(tail.x_coeffs, tail.y_coeffs, dt)
+    x, y, vx, vy = trajectory.state(trajectory.duration)
+    zeros = np.zeros(trajectory.degree - 1)
+
+    def continued(duration):
+        return omnitraj.Trajectory(np.r_[x, vx, zeros], np.r_[y, vy, zeros], duration)
+
+    if remaining <= 1e-9 * trajectory.duration:
+        return continued(dt)
     tail = trajectory.tail(t0)
-    return omnitraj.Trajectory(tail.x_coeffs, tail.y_coeffs, dt)
+    return omnitraj.Trajectory.from_pieces([omnitraj.Trajectory(tail.x_coeffs, tail.y_coeffs, remaining),
+                                            continued(dt - remaining)])
 
 
 def executed(piece, scene):

@@ -180,6 +180,25 @@ def test_a_failing_goal_falls_back_to_a_certified_stop():
     assert not np.allclose(end[:2], blocked.goal[:2])  # not at the goal: the end is the plan's
 
 
+def test_a_stop_followed_past_its_end_is_held_where_it_ends():
+    planner = ot.Planner(UNHURRIED)
+    (_, first), = run(planner, 1)
+    state = first.trajectory.state(PERIOD)
+    blocked = ot.Problem(**{**{f[0]: getattr(scene(state, None, PERIOD), f[0]) for f in ot.Problem._fields},
+                            "obstacles": [ot.Obstacle(6.0, 2.0, 0.3)]})
+    stop = planner.plan(blocked, PERIOD)
+    assert stop.rung == "stop"
+    # A period past the stop's end the robot rests where it ended; an obstacle there fails every rung
+    # (each proven infeasible) and the plan followed is that rest, not a tail past the stop's end.
+    duration = stop.trajectory.duration
+    end = stop.trajectory.state(duration)
+    engulfed = ot.Problem(**{**{f[0]: getattr(blocked, f[0]) for f in ot.Problem._fields},
+                             "start": end, "start_acceleration": None, "obstacles": [ot.Obstacle(end[0], end[1], 0.3)]})
+    failed = planner.plan(engulfed, duration + PERIOD)
+    assert failed.status == ot.Status.infeasible and failed.rung in ("last_success", "evasive")
+    assert planner.age == pytest.approx(duration + PERIOD) or failed.rung == "evasive"
+
+
 def test_receding_horizon():
     # tf constant: the goal recedes in time; every plan certified.
     planner = ot.Planner(UNHURRIED)

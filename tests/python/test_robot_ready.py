@@ -5,6 +5,7 @@ The room is a user's first try: 6 m x 4 m, ten chairs, from (0.5, 0.5) moving at
 (5.5, 3.5) at rest in 8 s, vmax = 1.2 m/s, amax = 1 m/s^2 (generators.room)."""
 
 import math
+import time
 
 import numpy as np
 import omnitraj as ot
@@ -133,11 +134,18 @@ def test_failures_are_bounded_by_the_diagnosis_budget():
     # get Options.diagnosis_time and say so when it ends them.
     wall = [(3.0, y, 0.3) for y in np.arange(-0.25, 4.3, 0.5)]
     problem = problem_like(room(), obstacles=wall)
+    # Compared in the process's CPU time, which other processes on a loaded machine do not stretch
+    # (wall time did: CI's concurrent builds made the same work take half as long again).
+    def timed(options):
+        begin = time.process_time()
+        result = ot.solve(problem, options=options)
+        return result, time.process_time() - begin
+
     for budget in (0.02, 0.2):
-        r = ot.solve(problem, options=ot.Options(diagnosis_time=budget))
+        r, seconds = timed(ot.Options(diagnosis_time=budget))
         assert r.status in ("no_solution_found", "max_iterations")
-        plain = ot.solve(problem, options=ot.Options(diagnose=False))
-        assert r.solve_time < plain.solve_time + budget + 0.1
+        plain, plain_seconds = timed(ot.Options(diagnose=False))
+        assert seconds < plain_seconds + budget + 0.1
         if budget == 0.02:
             assert "diagnosis_time_limit" in [h.code for h in r.hints]
 

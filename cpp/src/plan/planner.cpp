@@ -43,6 +43,15 @@ Trajectory window(const Trajectory& t, double horizon) {
   return Trajectory(t.x_coeffs(), t.y_coeffs(), horizon);
 }
 
+// The plan followed from `age` on: its tail, or where it has ended (a stop followed to its end) its
+// end state continued at its velocity (Trajectory::state's convention; at rest after a stop) for
+// `horizon` [s].
+Trajectory remainder(const Trajectory& t, double age, double horizon) {
+  if (age < t.duration()) return t.tail(age);
+  const Eigen::Vector4d end = t.state(t.duration());
+  return Trajectory(Eigen::Vector2d(end(0), end(2)), Eigen::Vector2d(end(1), end(3)), horizon);
+}
+
 }  // namespace
 
 Options Planner::default_options() {
@@ -138,8 +147,9 @@ Result Planner::plan(const Problem& given, double elapsed) {
 }
 
 Result Planner::fall_back(const Problem& given, Result goal, Clock::time_point started) {
+  const Problem stop = stop_problem(given);
   const std::optional<Trajectory> tail =
-      following_ ? std::optional<Trajectory>(following_->trajectory.tail(age_)) : std::nullopt;
+      following_ ? std::optional<Trajectory>(remainder(following_->trajectory, age_, stop.tf)) : std::nullopt;
   const Trajectory* guess = tail ? &*tail : nullptr;
   // A proven infeasibility of the goal (a start inside a shape, out of bounds, too fast) would
   // prove the fallbacks from the same start infeasible too, or be about the goal alone (its position
@@ -159,7 +169,6 @@ Result Planner::fall_back(const Problem& given, Result goal, Clock::time_point s
   Problem slipped = given;
   slipped.tf = std::min(Problem::max_tf, std::max(slip_factor * given.tf, given.tf + slip_least));
   if (std::optional<Result> r = attempt(slipped, slip_share, Rung::slipped)) return std::move(*r);
-  const Problem stop = stop_problem(given);
   if (std::optional<Result> r = attempt(stop, stop_share, Rung::stop)) return std::move(*r);
 
   // Nothing certified: of the moves tried and the plan followed so far, the one whose exact
