@@ -481,16 +481,20 @@ def explain(p, result, planner, scene):
                                 ("tf+2s", replaced(p, tf=p.tf + 2.0), "local"), ("stop", stop(p), "local")):
         options = omnitraj.Options(max_time=PROBE_TIME, search=search, diagnose=False)
         found[name] = omnitraj.solve(probe, options=options).success
-    # The plan the robot goes on following, against the new prediction.
-    followed = omnitraj.certify(p, planner.following.trajectory.tail(planner.age)).worst()
+    # The plan the robot goes on following, against the new prediction (its end state continued
+    # where it has ended).
+    plan = planner.following.trajectory
+    followed = omnitraj.certify(p, piece_of(plan, min(planner.age, plan.duration), p.tf)).worst()
     worst = result.certificate.worst()
     nearest = scene.gaps(p.start[:2]).min()
     found["start inside"] = bool(nearest < 0.0)
-    found["followed conflicts"] = followed.relative_margin < -FEASIBILITY_TOLERANCE
+    found["followed conflicts"] = followed is not None and followed.relative_margin < -FEASIBILITY_TOLERANCE
+
+    def margin(m):
+        return f"{m.name} {m.relative_margin:+.2e} at {m.time:.2f} s" if m else "no constraint"
+
     hints = ",".join(sorted({str(h.code) for h in result.hints})) or "-"
-    text = (f"{result.status} ({hints}); "
-            f"returned: {worst.name} {worst.relative_margin:+.2e} at {worst.time:.2f} s; "
-            f"followed plan: {followed.name} {followed.relative_margin:+.2e} at {followed.time:.2f} s; "
+    text = (f"{result.status} ({hints}); returned: {margin(worst)}; followed plan: {margin(followed)}; "
             f"nearest other {nearest:+.3f} m; certified: "
             + " ".join(f"{k}={'yes' if found[k] else 'no'}" for k in ("long", "global", "tf+2s", "stop")))
     return text, found

@@ -1,11 +1,11 @@
 #include "reduced_nlp.hpp"
 
-#include <omnitraj/version_config.hpp>
-
 #include "distance_bound.hpp"
+#include "trajectory/integer_power.hpp"
 
-#include <omnitraj/trajectory/cost.hpp>
 #include <omnitraj/trajectory/chebyshev.hpp>
+#include <omnitraj/trajectory/cost.hpp>
+#include <omnitraj/version_config.hpp>
 
 #include <Eigen/Cholesky>
 
@@ -164,11 +164,11 @@ ReducedNlp::ReducedNlp(Problem problem, const std::vector<double>& durations, co
     const double ratio = piece.duration / tf_;
     for (int d = 0; d < joins; ++d) {
       if (k > 0)
-        piece.basis[0].col(d) = std::pow(ratio, d) * hermite(Eigen::VectorXd::Unit(piece.order0, d),
+        piece.basis[0].col(d) = detail::integer_power(ratio, d) * hermite(Eigen::VectorXd::Unit(piece.order0, d),
                                                              Eigen::VectorXd::Zero(piece.order1), n_);
       if (k + 1 < count)
         piece.basis[0].col(piece.free_col + piece.nf + d) =
-            std::pow(ratio, d) * hermite(Eigen::VectorXd::Zero(piece.order0), Eigen::VectorXd::Unit(piece.order1, d), n_);
+            detail::integer_power(ratio, d) * hermite(Eigen::VectorXd::Zero(piece.order0), Eigen::VectorXd::Unit(piece.order1, d), n_);
     }
     for (int axis = 0; axis < 2; ++axis) {
       Eigen::VectorXd& offset = axis == 0 ? piece.x_offset[0] : piece.y_offset[0];
@@ -339,7 +339,7 @@ Eigen::VectorXd ReducedNlp::from_trajectory(const Trajectory& guess) const {
       Eigen::VectorXd at0(piece.order0), at1(piece.order1), d = f;
       const bool first = piece.t0 == 0.0, last = &piece == &pieces_.back();
       for (int k = 0; k < std::max(piece.order0, piece.order1); ++k) {
-        const double chain = std::pow(piece.duration, k);  // d^k/dtau^k = T^k d^k/dt^k
+        const double chain = detail::integer_power(piece.duration, k);  // d^k/dtau^k = T^k d^k/dt^k
         if (k < piece.order0) at0(k) = first ? cheb::evaluate(d, 0.0) : chain * guess.derivative(piece.t0, k)(axis);
         if (k < piece.order1)
           at1(k) = last ? cheb::evaluate(d, 1.0) : chain * guess.derivative(piece.t0 + piece.duration, k)(axis);
@@ -351,8 +351,8 @@ Eigen::VectorXd ReducedNlp::from_trajectory(const Trajectory& guess) const {
       block.segment(piece.free_col, piece.nf).noalias() = piece.bubble_fit * (f - hermite(at0, at1, n_));
       // A join's variables: its k-th derivative times tf^k (its piece's value times (tf / T)^k).
       const double ratio = tf_ / piece.duration;
-      for (int k = 0; k < piece.order0 && !first; ++k) block(k) = std::pow(ratio, k) * at0(k);
-      for (int k = 0; k < piece.order1 && !last; ++k) block(piece.free_col + piece.nf + k) = std::pow(ratio, k) * at1(k);
+      for (int k = 0; k < piece.order0 && !first; ++k) block(k) = detail::integer_power(ratio, k) * at0(k);
+      for (int k = 0; k < piece.order1 && !last; ++k) block(piece.free_col + piece.nf + k) = detail::integer_power(ratio, k) * at1(k);
       if (last && problem_.free_goal_position) block(piece.free_col + piece.nf) = at1(0);
     }
   }
@@ -379,14 +379,14 @@ Eigen::VectorXd ReducedNlp::through_points(const std::vector<Anchor>& points) co
 // The first basis function is tau^a (1 - tau)^b T_0, with its peak at tau = a / (a + b).
 double ReducedNlp::bump_shape(double tau) const {
   const Piece& piece = pieces_.front();
-  const auto bubble = [&](double t) { return std::pow(t, piece.order0) * std::pow(1.0 - t, piece.order1); };
+  const auto bubble = [&](double t) { return detail::integer_power(t, piece.order0) * detail::integer_power(1.0 - t, piece.order1); };
   return bubble(tau) / bubble(static_cast<double>(piece.order0) / (piece.order0 + piece.order1));
 }
 
 Eigen::VectorXd ReducedNlp::bend(const Eigen::Ref<const Eigen::VectorXd>& z, const Eigen::Vector2d& height) const {
   const Piece& piece = pieces_.front();
   const double peak = static_cast<double>(piece.order0) / (piece.order0 + piece.order1);
-  const double bubble = std::pow(peak, piece.order0) * std::pow(1.0 - peak, piece.order1);
+  const double bubble = detail::integer_power(peak, piece.order0) * detail::integer_power(1.0 - peak, piece.order1);
   Eigen::VectorXd bent = z;
   bent(piece.free_col) += height(0) / bubble;
   bent(columns_ + piece.free_col) += height(1) / bubble;
@@ -567,7 +567,7 @@ void ReducedNlp::fill_slot(int s, double tau, int part_index, double curvature) 
     const double rho = std::sqrt(spec.scale);
     const double norm = std::max(std::sqrt(std::max(0.0, spec.scale + sign * g)), distance_floor * rho);
     slot.first = rho / (2.0 * norm);
-    slot.second = -sign * std::pow(rho / norm, 3) / 4.0;
+    slot.second = -sign * detail::integer_power(rho / norm, 3) / 4.0;
     values_(s) = sign * (norm - rho) / rho;
   }
   jacobian_.row(s) = slot.first * grad_g_.row(s);

@@ -3,6 +3,8 @@
 #include <omnitraj/trajectory/extrema.hpp>
 #include <omnitraj/trajectory/invalid_input.hpp>
 
+#include "integer_power.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -139,7 +141,7 @@ double peak_norm(const Trajectory& trajectory, int k) {
   }
   if (k > trajectory.degree()) return 0.0;
   // max |p^(k)|^2 = -min of g = -tf^-2k |d^k p / dtau^k|^2.
-  ConstraintSpec spec{ConstraintKind::velocity, -1, k, -std::pow(trajectory.duration(), -2 * k), Eigen::Vector2d::Zero(), 1.0,
+  ConstraintSpec spec{ConstraintKind::velocity, -1, k, -detail::integer_power(trajectory.duration(), -2 * k), Eigen::Vector2d::Zero(), 1.0,
                       {ConstraintPart{}}};
   const double peak_squared = -constraint_minimum(spec, trajectory).value;
   return std::isnan(peak_squared) ? peak_squared : std::sqrt(std::max(0.0, peak_squared));

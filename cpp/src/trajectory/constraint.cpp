@@ -1,6 +1,8 @@
 #include <omnitraj/trajectory/chebyshev.hpp>
 #include <omnitraj/trajectory/constraint.hpp>
 
+#include "integer_power.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -164,13 +166,13 @@ std::vector<ConstraintSpec> constraint_specs(const Problem& p) {
   }
   if (p.vmax != no_limit) {
     const double v2 = p.vmax * p.vmax;
-    ConstraintSpec spec{ConstraintKind::velocity, -1, 1, -std::pow(p.tf, -2), Eigen::Vector2d::Zero(), v2, {ConstraintPart{}}};
+    ConstraintSpec spec{ConstraintKind::velocity, -1, 1, -detail::integer_power(p.tf, -2), Eigen::Vector2d::Zero(), v2, {ConstraintPart{}}};
     spec.parts[0].offset(0) = v2;
     specs.push_back(std::move(spec));
   }
   if (p.amax != no_limit) {
     const double a2 = p.amax * p.amax;
-    ConstraintSpec spec{ConstraintKind::acceleration, -1, 2, -std::pow(p.tf, -4), Eigen::Vector2d::Zero(), a2, {ConstraintPart{}}};
+    ConstraintSpec spec{ConstraintKind::acceleration, -1, 2, -detail::integer_power(p.tf, -4), Eigen::Vector2d::Zero(), a2, {ConstraintPart{}}};
     spec.parts[0].offset(0) = a2;
     specs.push_back(std::move(spec));
   }

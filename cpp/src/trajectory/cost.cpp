@@ -1,6 +1,8 @@
 #include <omnitraj/trajectory/chebyshev.hpp>
 #include <omnitraj/trajectory/cost.hpp>
 
+#include "integer_power.hpp"
+
 #include <cmath>
 #include <cstdlib>
 
@@ -27,7 +29,7 @@ Eigen::MatrixXd cost_matrix(int degree, double tf, const Eigen::Matrix4d& Q, con
   Eigen::MatrixXd L[6];
   for (int i = 0; i < 6; ++i) {
     L[i] = Eigen::MatrixXd::Zero(m, 2 * m);
-    L[i].middleCols(axis[i] * m, m) = std::pow(tf, -order[i]) * power[order[i]];
+    L[i].middleCols(axis[i] * m, m) = detail::integer_power(tf, -order[i]) * power[order[i]];
   }
   Eigen::MatrixXd P = Eigen::MatrixXd::Zero(2 * m, 2 * m);
   for (int i = 0; i < 6; ++i)

@@ -2,6 +2,8 @@
 #include <omnitraj/trajectory/invalid_input.hpp>
 #include <omnitraj/trajectory/trajectory.hpp>
 
+#include "integer_power.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -135,10 +137,7 @@ Eigen::Vector2d Trajectory::derivative(double t, int k) const {
     return k == 1 ? velocity : Eigen::Vector2d(derivative(end, 0) + (t - end) * velocity);
   }
   const double tau = t / tf_;
-  // d^k/dt^k = tf^-k d^k/dtau^k, by k divisions: std::pow took a third of a 1 kHz tick on a
-  // Cortex-M4F, whose doubles are software.
-  double chain = 1.0;
-  for (int i = 0; i < k; ++i) chain /= tf_;
+  const double chain = detail::integer_power(tf_, -k);  // d^k/dt^k = tf^-k d^k/dtau^k
   return {chain * cheb::evaluate(x_derivatives_.col(k), tau), chain * cheb::evaluate(y_derivatives_.col(k), tau)};
 }
 
