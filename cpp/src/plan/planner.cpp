@@ -3,6 +3,7 @@
 #include <omnitraj/trajectory/invalid_input.hpp>
 
 #include "local_engine.hpp"
+#include "portable_math.hpp"
 #include "proofs.hpp"
 #include "solve_validated.hpp"
 #include "sqp.hpp"
@@ -28,6 +29,14 @@ Options until(Options options, Clock::time_point started, Clock::time_point end)
   if (end != Clock::time_point::max())
     options.max_time = std::max(1e-6, std::chrono::duration<double>(end - started).count());
   return options;
+}
+
+// A fallback's options: until `end`, and no diagnosis, which would take half of a short budget;
+// the goal's failure is the one whose reasons are reported.
+Options fallback_options(const Options& options, Clock::time_point started, Clock::time_point end) {
+  Options o = until(options, started, end);
+  o.diagnose = false;
+  return o;
 }
 
 // The time `share` of max_time after started (none: no limit).
@@ -140,13 +149,13 @@ Result Planner::plan(const Problem& given, double elapsed) {
     result = s.result;
     adopt(std::move(s.result), std::move(s.multipliers));
   } else {
-    result = fall_back(given, std::move(s.result), started);
+    result = fall_back(given, std::move(s.result), started, elapsed);
   }
   result.solve_time = std::chrono::duration<double>(Clock::now() - started).count();
   return result;
 }
 
-Result Planner::fall_back(const Problem& given, Result goal, Clock::time_point started) {
+Result Planner::fall_back(const Problem& given, Result goal, Clock::time_point started, double elapsed) {
   const Problem stop = stop_problem(given);
   const std::optional<Trajectory> tail =
       following_ ? std::optional<Trajectory>(remainder(following_->trajectory, age_, stop.tf)) : std::nullopt;
@@ -159,7 +168,7 @@ Result Planner::fall_back(const Problem& given, Result goal, Clock::time_point s
     const Clock::time_point now = Clock::now(), end = share_of(options_, started, share);
     if (now >= end) return std::nullopt;
     validate(problem);
-    detail::LocalSolve s = detail::solve_validated(problem, until(options_, now, end), guess, now);
+    detail::LocalSolve s = detail::solve_validated(problem, fallback_options(options_, now, end), guess, now);
     s.result.rung = rung;
     tried.push_back(s.result);
     if (!s.result.success()) return std::nullopt;
@@ -170,6 +179,48 @@ Result Planner::fall_back(const Problem& given, Result goal, Clock::time_point s
   slipped.tf = std::min(Problem::max_tf, std::max(slip_factor * given.tf, given.tf + slip_least));
   if (std::optional<Result> r = attempt(slipped, slip_share, Rung::slipped)) return std::move(*r);
   if (std::optional<Result> r = attempt(stop, stop_share, Rung::stop)) return std::move(*r);
+  // No stop: moves clear of every shape until the next replan (in `elapsed`, the time since the
+  // last), each ending its step at full acceleration in one of step_directions headings, the end
+  // point free: candidates for the evasive move, which such a step, certified over its own
+  // horizon, wins against the failed solves (their least violating points enter shapes).
+  if (elapsed > 0.0 && elapsed < stop.tf && given.amax != no_limit) {
+    // An emergency: the command may step (an evasive move followed before may have left the robot
+    // an acceleration beyond amax, from which every plan keeping it is proven infeasible), and
+    // where the robot has left the field's bounds they yield to the shapes.
+    Problem step = stop;
+    step.tf = elapsed;
+    step.goal_acceleration.reset();
+    step.start_acceleration.reset();
+    if (step.bounds) {
+      const Eigen::Vector4d& b = *step.bounds;
+      const double r = step.robot_radius;
+      const Eigen::Vector2d at = step.start.head<2>();
+      if (at(0) - r < b(0) || at(1) - r < b(1) || at(0) + r > b(2) || at(1) + r > b(3)) step.bounds.reset();
+    }
+    // Away from the nearest obstacle first, then turning from there to either side in turn.
+    double away = 0.0, nearest = std::numeric_limits<double>::infinity();
+    for (const Obstacle& o : given.obstacles) {
+      const Eigen::Vector2d off = given.start.head<2>() - Eigen::Vector2d(o.x, o.y);
+      if (const double gap = off.norm() - o.radius; gap < nearest) {
+        nearest = gap;
+        away = detail::portable::atan2(off(1), off(0));
+      }
+    }
+    for (int k = 0; k < step_directions; ++k) {
+      const Clock::time_point now = Clock::now(), end = share_of(options_, started, step_share);
+      if (now >= end) break;
+      const int turn = (k + 1) / 2 * (k % 2 == 0 ? -1 : 1);  // 0, +1, -1, +2, -2, ...
+      const double heading = away + 2.0 * 3.141592653589793 * turn / step_directions;
+      Eigen::Vector2d v = given.start.tail<2>() +
+                          given.amax * elapsed * Eigen::Vector2d(detail::portable::cos(heading), detail::portable::sin(heading));
+      if (given.vmax != no_limit && v.norm() > given.vmax) v *= given.vmax / v.norm();
+      step.goal.tail<2>() = v;
+      Result r = detail::solve_validated(step, fallback_options(options_, now, end), nullptr, now).result;
+      const bool clear = r.success();
+      tried.push_back(std::move(r));
+      if (clear) break;
+    }
+  }
 
   // Nothing certified: of the moves tried and the plan followed so far, the one whose exact
   // certificate against the stop's world, over the stop's horizon, keeps the largest worst margin.

@@ -37,16 +37,20 @@ double largest_displacement(double u0, double u1, double T, double V, double A) 
 std::vector<Hint> infeasibility_proofs(const Problem& p) {
   std::vector<Hint> proofs;
   const double vmax = p.vmax, amax = p.amax, tf = p.tf;
+  // A boundary speed or acceleration over its limit proves infeasibility only beyond what the
+  // certificate tolerates (a relative margin down to -feasibility_tolerance): a robot at vmax,
+  // rounded a few ulps above it, can still follow a certified plan.
+  const double over = 1.0 + feasibility_tolerance;
   for (const auto& [state, name] : {std::pair{&p.start, "start"}, std::pair{&p.goal, "goal"}}) {
     const double speed = state->tail<2>().norm();
-    if (speed > vmax)
+    if (speed * speed > vmax * vmax * over)
       proofs.push_back({HintCode::endpoint_speed_exceeds_vmax,
                         std::string("the ") + name + " speed " + format(speed) + " m/s exceeds vmax = " + format(vmax) + " m/s",
                         speed});
   }
   for (const auto& [acceleration, name] :
        {std::pair{&p.start_acceleration, "start"}, std::pair{&p.goal_acceleration, "goal"}}) {
-    if (*acceleration && (*acceleration)->norm() > amax)
+    if (*acceleration && (*acceleration)->squaredNorm() > amax * amax * over)
       proofs.push_back({HintCode::endpoint_acceleration_exceeds_amax,
                         std::string("the given ") + name + " acceleration " + format((*acceleration)->norm()) +
                             " m/s^2 exceeds amax = " + format(amax) + " m/s^2",

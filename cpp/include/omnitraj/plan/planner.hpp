@@ -45,7 +45,9 @@ class Planner {
 
   /// Of a plan's budget (Options::max_time), the part by which the goal's solves end, then the
   /// slipped arrival's, then the stop's; the evasive move is chosen in the rest.
-  static constexpr double goal_share = 0.5, slip_share = 0.7, stop_share = 0.95;
+  static constexpr double goal_share = 0.45, slip_share = 0.6, stop_share = 0.75, step_share = 0.95;
+  /// The headings of the evasive steps tried (one every 360 / step_directions degrees).
+  static constexpr int step_directions = 8;
   /// A slipped arrival's tf: the problem's times this, at least slip_least [s] more.
   static constexpr double slip_factor = 1.5, slip_least = 1.0;
   /// A stop's horizon [s]: twice the time amax needs to stop the start's speed, at least
@@ -79,7 +81,7 @@ class Planner {
 
  private:
   // The ladder after the goal failed: the result to return, adopted where it is certified or evasive.
-  Result fall_back(const Problem& given, Result goal, std::chrono::steady_clock::time_point started);
+  Result fall_back(const Problem& given, Result goal, std::chrono::steady_clock::time_point started, double elapsed);
   void adopt(Result result, Eigen::VectorXd multipliers);
 
   Options options_;
