@@ -590,7 +590,7 @@ def hostile_row(degree, scenes, budget):
     limited = [r for r in failed if r["status"] == omnitraj.Status.time_limit or r["latency"] >= budget]
     costs = [r["cost"] for r in replans if "cost" in r]
     rungs = {name: sum(r["rung"] == name for r in replans) for name in RUNGS}
-    uncertified = [r for r in replans if r["rung"] in ("evasive", "last_success")]
+    evading = [r for r in replans if r["rung"] in ("evasive", "last_success")]
 
     def ends_well(scene):
         plans, steps, ended, _ = scene
@@ -600,7 +600,7 @@ def hostile_row(degree, scenes, budget):
     return ("| " + " | ".join([
         "noncooperative", str(degree), str(len(replans)), str(len(failed)),
         str(sum(r["cold"] for r in failed)), " / ".join(str(rungs[name]) for name in RUNGS),
-        f"{len(uncertified)} ({sum(r['stop exists'] for r in uncertified)})",
+        f"{len(evading)} ({sum(r['stop exists'] for r in evading)})",
         str(len(unexcused)) + (f" (deepest {max(q['depth'] for q in unexcused):.3f} m, "
                                f"{sum(q['avoidable'] for q in unexcused)} avoidable)" if unexcused else ""),
         str(sum(q["excused"] for q in pieces)), ms(median(latency)), ms(p99(latency)),
@@ -622,7 +622,7 @@ def noncooperative(args):
           f"{sum(s[3] for runs in scenes.values() for s in runs)} draws rejected as infeasible at the start; "
           f"{time.perf_counter() - begin:.0f} s in all\n")
     print("| world | degree | replans | failed | failed, cold certifies | rung: " + " / ".join(RUNGS)
-          + " | uncertified (a stop certifies in 2 s) | unexcused collisions | excused collisions | p50 [ms] "
+          + " | evasive or kept (a stop certifies in 2 s) | unexcused collisions | excused collisions | p50 [ms] "
           "| p99 [ms] | failures at the time limit [%] | scenes that end well | arrival slips "
           "| cost warm vs cold (median, of) |")
     print("|" + "---|" * 15)

@@ -29,10 +29,11 @@ namespace omnitraj {
 /// the goal reached later (Rung::slipped: tf extended by slip_factor, within slip_share of the
 /// budget); a stop at rest anywhere clear of every shape (Rung::stop: Problem::free_goal_position,
 /// the end velocity and, where the degree leaves room, acceleration zero, within stop_horizon,
-/// within stop_share); and where none certifies, the move among those tried and the plan followed
-/// so far that keeps the largest exact clearance of the predicted shapes over that horizon
-/// (Rung::evasive, not certified, or Rung::last_success where it is the plan followed so far, which
-/// goes on). Every certified result passes the same certificate as solve()'s. A start acceleration
+/// within stop_share); and where none certifies, the move among those tried (with the steps of
+/// step_directions) and the plan followed so far that keeps the largest exact clearance of the
+/// predicted shapes over that horizon (Rung::evasive: a step's certificate covers the step alone,
+/// a failed solve's none; or Rung::last_success where it is the plan followed so far, which goes
+/// on). Every certified result passes the same certificate as solve()'s. A start acceleration
 /// left unset is filled in from the plan followed (when the degree leaves room for it,
 /// Problem::min_degree), so the command does not step at each replan. Either horizon is the
 /// caller's tf: a fixed arrival time (tf shrinking by elapsed) or a receding one. Keeps the plan
@@ -44,9 +45,13 @@ class Planner {
   static Options default_options();
 
   /// Of a plan's budget (Options::max_time), the part by which the goal's solves end, then the
-  /// slipped arrival's, then the stop's; the evasive move is chosen in the rest.
+  /// slipped arrival's, then the stop's, then the evasive steps'; the evasive move is chosen in
+  /// the rest. The fallbacks run without diagnosis.
   static constexpr double goal_share = 0.45, slip_share = 0.6, stop_share = 0.75, step_share = 0.95;
-  /// The headings of the evasive steps tried (one every 360 / step_directions degrees).
+  /// Where no stop certifies: steps clear of every shape over the time since the last plan (the
+  /// next replan's, presumably), the end point free and the command free to step, at full
+  /// acceleration toward one of this many headings, away from the nearest obstacle first; a step
+  /// certified over its own horizon is a candidate for the evasive move like the failed solves.
   static constexpr int step_directions = 8;
   /// A slipped arrival's tf: the problem's times this, at least slip_least [s] more.
   static constexpr double slip_factor = 1.5, slip_least = 1.0;
