@@ -61,6 +61,39 @@ Trajectory remainder(const Trajectory& t, double age, double horizon) {
   return Trajectory(Eigen::Vector2d(end(0), end(2)), Eigen::Vector2d(end(1), end(3)), horizon);
 }
 
+// The problem of an evasive step from the stop's start over `horizon` [s], its end velocity to be
+// set: an emergency, so the command may step (an evasive move followed before may have left the
+// robot an acceleration beyond amax, from which every plan keeping it is proven infeasible), and
+// where the robot has left the field's bounds they yield to the shapes.
+Problem emergency_step(const Problem& stop, double horizon) {
+  Problem step = stop;
+  step.tf = horizon;
+  step.goal_acceleration.reset();
+  step.start_acceleration.reset();
+  if (step.bounds) {
+    const Eigen::Vector4d& b = *step.bounds;
+    const double r = step.robot_radius;
+    const Eigen::Vector2d at = step.start.head<2>();
+    if (at(0) - r < b(0) || at(1) - r < b(1) || at(0) + r > b(2) || at(1) + r > b(3)) step.bounds.reset();
+  }
+  return step;
+}
+
+// The heading [rad] from the obstacle nearest the start (its edge, at t = 0) to the start.
+double away_from_nearest(const Problem& p) {
+  double away = 0.0, nearest = std::numeric_limits<double>::infinity();
+  for (const Obstacle& o : p.obstacles) {
+    const Eigen::Vector2d off = p.start.head<2>() - Eigen::Vector2d(o.x, o.y);
+    if (const double gap = off.norm() - o.radius; gap < nearest) {
+      nearest = gap;
+      away = detail::portable::atan2(off(1), off(0));
+    }
+  }
+  return away;
+}
+
+constexpr double two_pi = 6.283185307179586;
+
 }  // namespace
 
 Options Planner::default_options() {
@@ -184,33 +217,13 @@ Result Planner::fall_back(const Problem& given, Result goal, Clock::time_point s
   // point free: candidates for the evasive move, which such a step, certified over its own
   // horizon, wins against the failed solves (their least violating points enter shapes).
   if (elapsed > 0.0 && elapsed < stop.tf && given.amax != no_limit) {
-    // An emergency: the command may step (an evasive move followed before may have left the robot
-    // an acceleration beyond amax, from which every plan keeping it is proven infeasible), and
-    // where the robot has left the field's bounds they yield to the shapes.
-    Problem step = stop;
-    step.tf = elapsed;
-    step.goal_acceleration.reset();
-    step.start_acceleration.reset();
-    if (step.bounds) {
-      const Eigen::Vector4d& b = *step.bounds;
-      const double r = step.robot_radius;
-      const Eigen::Vector2d at = step.start.head<2>();
-      if (at(0) - r < b(0) || at(1) - r < b(1) || at(0) + r > b(2) || at(1) + r > b(3)) step.bounds.reset();
-    }
-    // Away from the nearest obstacle first, then turning from there to either side in turn.
-    double away = 0.0, nearest = std::numeric_limits<double>::infinity();
-    for (const Obstacle& o : given.obstacles) {
-      const Eigen::Vector2d off = given.start.head<2>() - Eigen::Vector2d(o.x, o.y);
-      if (const double gap = off.norm() - o.radius; gap < nearest) {
-        nearest = gap;
-        away = detail::portable::atan2(off(1), off(0));
-      }
-    }
+    Problem step = emergency_step(stop, elapsed);
+    const double away = away_from_nearest(given);
     for (int k = 0; k < step_directions; ++k) {
       const Clock::time_point now = Clock::now(), end = share_of(options_, started, step_share);
       if (now >= end) break;
       const int turn = (k + 1) / 2 * (k % 2 == 0 ? -1 : 1);  // 0, +1, -1, +2, -2, ...
-      const double heading = away + 2.0 * 3.141592653589793 * turn / step_directions;
+      const double heading = away + two_pi * turn / step_directions;
       Eigen::Vector2d v = given.start.tail<2>() +
                           given.amax * elapsed * Eigen::Vector2d(detail::portable::cos(heading), detail::portable::sin(heading));
       if (given.vmax != no_limit && v.norm() > given.vmax) v *= given.vmax / v.norm();
