@@ -7,7 +7,7 @@ import os
 import numpy as np
 import omnitraj as ot
 import pytest
-from conftest import assert_certificate_matches_dense, derivative
+from conftest import assert_certificate_matches_dense, derivative, problem_like
 
 CASES = int(os.environ.get("OMNITRAJ_CASES", "20"))
 
@@ -65,14 +65,12 @@ def test_the_end_point_keeps_clear_of_a_shape_where_the_robot_would_stop():
     coasting = ot.solve(free)
     assert coasting.success
     end = coasting.trajectory.position(free.tf)
-    blocked = ot.Problem(**{**{f[0]: getattr(free, f[0]) for f in ot.Problem._fields},
-                            "obstacles": [(end[0], end[1], 0.2)]})
+    blocked = problem_like(free, obstacles=[(end[0], end[1], 0.2)])
     r = ot.solve(blocked)
     assert r.success
     assert np.hypot(*(r.trajectory.position(blocked.tf) - end)) >= 0.2 - 1e-9
     # No proof is made of the goal's position: a shape on it does not make the problem infeasible.
-    on_goal = ot.Problem(**{**{f[0]: getattr(free, f[0]) for f in ot.Problem._fields},
-                            "obstacles": [(0.0, 0.0, 0.5)], "start": (1.0, 0.0, 1.0, 0.0)})
+    on_goal = problem_like(free, obstacles=[(0.0, 0.0, 0.5)], start=(1.0, 0.0, 1.0, 0.0))
     assert ot.solve(on_goal).success
 
 

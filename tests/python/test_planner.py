@@ -8,7 +8,7 @@ import pickle
 import numpy as np
 import omnitraj as ot
 import pytest
-from conftest import assert_certificate_matches_dense, derivative, passing_sides
+from conftest import assert_certificate_matches_dense, derivative, passing_sides, problem_like
 
 PERIOD = 0.02
 # What is tested is which plans come, not that they come within the default 50 ms a loaded machine
@@ -147,8 +147,7 @@ def test_the_plan_followed_survives_a_step_where_nothing_certifies():
     # proven infeasible, twice in a row; nothing tried keeps more clearance than the plan followed.
     for k in (1, 2):
         state = first.trajectory.state(k * PERIOD)
-        engulfed = ot.Problem(**{**{f[0]: getattr(scene(state, None, PERIOD), f[0]) for f in ot.Problem._fields},
-                                 "obstacles": [ot.Obstacle(state[0], state[1], 0.3)]})
+        engulfed = problem_like(scene(state, None, PERIOD), obstacles=[ot.Obstacle(state[0], state[1], 0.3)])
         failed = planner.plan(engulfed, PERIOD)
         assert failed.status == ot.Status.infeasible and failed.rung == "last_success"
         assert same(planner.last_success, first) and same(planner.following, first)
@@ -162,14 +161,17 @@ def test_the_plan_followed_survives_a_step_where_nothing_certifies():
     assert again.cost == pytest.approx(cold.cost, rel=1e-6)
 
 
+def stopped(planner):
+    """A first plan, then a step whose goal is inside an obstacle at the arrival, at every tf, from
+    which a stop from the same start certifies: (the blocked problem, the stop)."""
+    (_, first), = run(planner, 1)
+    blocked = problem_like(scene(first.trajectory.state(PERIOD), None, PERIOD), obstacles=[ot.Obstacle(6.0, 2.0, 0.3)])
+    return blocked, planner.plan(blocked, PERIOD)
+
+
 def test_a_failing_goal_falls_back_to_a_certified_stop():
     planner = ot.Planner(UNHURRIED)
-    (_, first), = run(planner, 1)
-    # The goal inside an obstacle at the arrival, at every tf: a stop from the same start certifies.
-    state = first.trajectory.state(PERIOD)
-    blocked = ot.Problem(**{**{f[0]: getattr(scene(state, None, PERIOD), f[0]) for f in ot.Problem._fields},
-                            "obstacles": [ot.Obstacle(6.0, 2.0, 0.3)]})
-    stop = planner.plan(blocked, PERIOD)
+    blocked, stop = stopped(planner)
     assert stop.success and stop.rung == "stop"
     assert same(planner.following, stop) and same(planner.last_success, stop) and planner.age == 0.0
     stopping = ot.Planner.stop_problem(blocked)
@@ -182,18 +184,13 @@ def test_a_failing_goal_falls_back_to_a_certified_stop():
 
 def test_a_stop_followed_past_its_end_is_held_where_it_ends():
     planner = ot.Planner(UNHURRIED)
-    (_, first), = run(planner, 1)
-    state = first.trajectory.state(PERIOD)
-    blocked = ot.Problem(**{**{f[0]: getattr(scene(state, None, PERIOD), f[0]) for f in ot.Problem._fields},
-                            "obstacles": [ot.Obstacle(6.0, 2.0, 0.3)]})
-    stop = planner.plan(blocked, PERIOD)
+    blocked, stop = stopped(planner)
     assert stop.rung == "stop"
     # A period past the stop's end the robot rests where it ended; an obstacle there fails every rung
     # (each proven infeasible) and the plan followed is that rest, not a tail past the stop's end.
     duration = stop.trajectory.duration
     end = stop.trajectory.state(duration)
-    engulfed = ot.Problem(**{**{f[0]: getattr(blocked, f[0]) for f in ot.Problem._fields},
-                             "start": end, "start_acceleration": None, "obstacles": [ot.Obstacle(end[0], end[1], 0.3)]})
+    engulfed = problem_like(blocked, start=end, start_acceleration=None, obstacles=[ot.Obstacle(end[0], end[1], 0.3)])
     failed = planner.plan(engulfed, duration + PERIOD)
     assert failed.status == ot.Status.infeasible and failed.rung in ("last_success", "evasive")
     assert planner.age == pytest.approx(duration + PERIOD) or failed.rung == "evasive"
