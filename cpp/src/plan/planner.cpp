@@ -64,18 +64,15 @@ Trajectory remainder(const Trajectory& t, double age, double horizon) {
 // The problem of an evasive step from the stop's start over `horizon` [s], its end velocity to be
 // set: an emergency, so the command may step (an evasive move followed before may have left the
 // robot an acceleration beyond amax, from which every plan keeping it is proven infeasible), and
-// where the robot has left the field's bounds they yield to the shapes.
+// where the robot has left the field's bounds (the proof of it stands) they yield to the shapes.
 Problem emergency_step(const Problem& stop, double horizon) {
   Problem step = stop;
   step.tf = horizon;
   step.goal_acceleration.reset();
   step.start_acceleration.reset();
-  if (step.bounds) {
-    const Eigen::Vector4d& b = *step.bounds;
-    const double r = step.robot_radius;
-    const Eigen::Vector2d at = step.start.head<2>();
-    if (at(0) - r < b(0) || at(1) - r < b(1) || at(0) + r > b(2) || at(1) + r > b(3)) step.bounds.reset();
-  }
+  const std::vector<Hint> proofs = detail::infeasibility_proofs(step);
+  if (std::any_of(proofs.begin(), proofs.end(), [](const Hint& h) { return h.code == HintCode::start_out_of_bounds; }))
+    step.bounds.reset();
   return step;
 }
 

@@ -8,7 +8,6 @@
 #include <omnitraj/version_config.hpp>
 
 #include <Eigen/Cholesky>
-
 #include <Eigen/LU>
 #include <Eigen/QR>
 
