@@ -517,7 +517,7 @@ VectorXd random_polynomial(std::mt19937& rng, int family) {
 void test_property_against_sampling(std::mt19937& rng) {
   IntervalMinimizer minimizer(max_degree);
   constexpr int cases = 1500;
-  int above = 0, below = 0, inconsistent = 0, incomplete = 0;
+  int above = 0, below = 0, inconsistent = 0, incomplete = 0, pruned_too_much = 0;
   double worst_above = 0.0, worst_below = 0.0;
   int per_family[5] = {0, 0, 0, 0, 0};
   for (int trial = 0; trial < cases; ++trial) {
@@ -544,7 +544,14 @@ void test_property_against_sampling(std::mt19937& rng) {
     if (deficit > 1e-6) ++below;
     if (!consistent(e, p)) ++inconsistent;
     if (!critical_points_complete(minimizer, p)) ++incomplete;
+    // minimize() leaves out the pieces of [0, 1] proven above a candidate: the lowest of every
+    // critical point and both ends must not lie below it beyond rounding.
+    double lowest = std::min(cheb::evaluate(p, 0.0), cheb::evaluate(p, 1.0));
+    for (int i = 0, count = minimizer.find_critical_points(p); i < count; ++i)
+      lowest = std::min(lowest, cheb::evaluate(p, minimizer.critical_point(i)));
+    if ((e.value - lowest) / size > 1e-13) ++pruned_too_much;
   }
+  CHECK(pruned_too_much == 0);
   CHECK(above == 0);
   CHECK(below == 0);
   CHECK(inconsistent == 0);

@@ -92,7 +92,7 @@ Extremum constraint_minimum(const ConstraintSpec& spec, const Trajectory& trajec
     Eigen::VectorXd g(constraint_length(spec, part, px.size()));
     constraint_polynomial(spec, part, px, py, g);
     IntervalMinimizer minimizer(static_cast<int>(g.size()) - 1);
-    const int count = minimizer.find_critical_points(g);
+    const int count = minimizer.find_minimum_candidates(g);
     if (count < 0) return {std::numeric_limits<double>::quiet_NaN(), 0.0};  // no extremum known: no proof
     consider(part.lo);
     consider(part.hi);

@@ -70,10 +70,44 @@ double at_end(cheb::ConstRef c, double e) {
   return value;
 }
 
+// find_minimum_candidates: the pieces [0, 1] is cut into, and the lowest degree worth it (below,
+// one colleague matrix of order < 8 costs less than restricting p to every piece).
+constexpr int candidate_pieces = 8;
+constexpr int pieces_from_degree = 15;
+
+// The series in sigma of c (n + 1 values) restricted to tau = lo + (hi - lo) sigma, into out:
+// Clenshaw's recurrence b_k = c_k + 2 s b_{k+1} - b_{k+2}, p = c_0 + s b_1 - b_2, in series
+// arithmetic, where s = 2 tau - 1 = alpha + beta s' in the piece's own s' and s' T_j = (T_{j+1} +
+// T_{j-1}) / 2, s' T_0 = T_1. b1, b2: work of n + 1 values each.
+void restrict_series(const double* c, int n, double lo, double hi, double* b1, double* b2, double* out) {
+  const double beta = hi - lo, alpha = 2.0 * lo - 1.0 + beta;
+  for (int j = 0; j <= n; ++j) b1[j] = b2[j] = 0.0;
+  // b1 holds b_{k+1} (degree n - k - 1), b2 b_{k+2}; b_k = c_k + 2 s b_{k+1} - b_{k+2} overwrites b2.
+  for (int k = n; k >= 0; --k) {
+    const int d = n - k - 1;  // b_{k+1}'s degree; -1: zero
+    const double f = k == 0 ? 1.0 : 2.0;
+    for (int j = 0; j <= d + 1; ++j) b2[j] = -b2[j];
+    for (int j = 0; j <= d; ++j) {
+      const double v = f * b1[j], half = 0.5 * beta * v;
+      b2[j] += alpha * v;
+      if (j == 0) {
+        b2[1] += beta * v;
+      } else {
+        b2[j + 1] += half;
+        b2[j - 1] += half;
+      }
+    }
+    b2[0] += c[k];
+    std::swap(b1, b2);
+  }
+  for (int j = 0; j <= n; ++j) out[j] = b1[j];
+}
+
 }  // namespace
 
 IntervalMinimizer::IntervalMinimizer(int max_degree)
     : max_degree_(max_degree),
+      pieces_(std::max(1, max_degree + 1), candidate_pieces),
       derivative_(std::max(1, max_degree)),
       curvature_(std::max(1, max_degree)),
       deflated_(std::max(1, max_degree)),
@@ -81,19 +115,56 @@ IntervalMinimizer::IntervalMinimizer(int max_degree)
       colleague_(std::max(1, max_degree - 1), std::max(1, max_degree - 1)),
       real_(colleague_.rows()),
       imaginary_(colleague_.rows()),
-      critical_(std::max(1, max_degree)) {
+      critical_(candidate_pieces * std::max(1, max_degree) + 1) {
   if (max_degree < 0) detail::reject("max_degree", "must be >= 0");
+  for (Eigen::VectorXd& v : clenshaw_) v.resize(std::max(1, max_degree + 1));
 }
 
 int IntervalMinimizer::find_critical_points(const Eigen::Ref<const Eigen::VectorXd>& p) {
   count_ = 0;
-  const Eigen::Index degree = p.size() - 1;
-  if (degree > max_degree_) {
+  if (p.size() - 1 > max_degree_) {
     detail::reject("p", "degree exceeds the workspace");
     return -1;
   }
   if (!p.allFinite()) return -1;
-  if (degree < 2) return 0;  // constant or linear: extrema only at the end points
+  return append_critical_points(p, 0.0, 1.0);
+}
+
+int IntervalMinimizer::find_minimum_candidates(const Eigen::Ref<const Eigen::VectorXd>& p) {
+  const Eigen::Index size = p.size();
+  if (size - 1 < pieces_from_degree || size - 1 > max_degree_ || !p.allFinite()) return find_critical_points(p);
+  count_ = 0;
+  // The lowest value at a piece's centre (T_k(0) = cos(k pi / 2)) or an end: each piece whose lower
+  // bound lies above it is left out, with an allowance for the restriction's rounding.
+  double upper = std::min(cheb::evaluate(p, 0.0), cheb::evaluate(p, 1.0)), centre = -1.0;
+  const double allowance = 1e-12 * p.cwiseAbs().sum();
+  for (int j = 0; j < candidate_pieces; ++j) {
+    auto r = pieces_.col(j).head(size);
+    restrict_series(p.data(), static_cast<int>(size - 1), double(j) / candidate_pieces, double(j + 1) / candidate_pieces,
+                    clenshaw_[0].data(), clenshaw_[1].data(), r.data());
+    double value = 0.0;
+    for (Eigen::Index k = 0; k < size; k += 2) value += (k % 4 == 0 ? 1.0 : -1.0) * r(k);
+    if (value < upper) {
+      upper = value;
+      centre = (j + 0.5) / candidate_pieces;
+    }
+  }
+  if (centre >= 0.0) critical_(count_++) = centre;
+  for (int j = 0; j < candidate_pieces; ++j) {
+    const auto r = pieces_.col(j).head(size);
+    if (r(0) - r.tail(size - 1).cwiseAbs().sum() > upper + allowance) continue;
+    // No critical point where p' keeps its sign: its constant term outweighs the rest.
+    auto slope = derivative_.head(size - 1);
+    cheb::derivative(r, slope);
+    if (std::abs(slope(0)) > slope.tail(size - 2).cwiseAbs().sum()) continue;
+    if (append_critical_points(r, double(j) / candidate_pieces, double(j + 1) / candidate_pieces) < 0) return -1;
+  }
+  return count_;
+}
+
+int IntervalMinimizer::append_critical_points(const Eigen::Ref<const Eigen::VectorXd>& p, double lo, double hi) {
+  const Eigen::Index degree = p.size() - 1;
+  if (degree < 2) return count_;  // constant or linear: extrema only at the end points
   auto q = derivative_.head(degree);
   cheb::derivative(p, q);
   auto q_tau = curvature_.head(std::max<Eigen::Index>(1, degree - 1));
@@ -103,14 +174,14 @@ int IntervalMinimizer::find_critical_points(const Eigen::Ref<const Eigen::Vector
   // rounding level relative to the whole are no roots in the interval, only noise that would put
   // huge eigenvalues into the colleague matrix.
   const double size = q.cwiseAbs().sum();
-  if (size == 0.0) return 0;
+  if (size == 0.0) return count_;
   Eigen::Index m = degree - 1;  // degree of p'
   while (m > 0 && std::abs(q(m)) <= 1e-14 * size) --m;
   auto add = [&](double s) {
     if (s < -1.0 - 1e-9 || s > 1.0 + 1e-9) return;
-    critical_(count_++) = polish(q, q_tau, std::clamp(0.5 * (s + 1.0), 0.0, 1.0));
+    critical_(count_++) = lo + (hi - lo) * polish(q, q_tau, std::clamp(0.5 * (s + 1.0), 0.0, 1.0));
   };
-  if (m == 0) return 0;
+  if (m == 0) return count_;
   // A root of p' at an end of the interval (a boundary state at rest makes it one of a distance's
   // or a speed's) is divided out: the QR iteration costs the cube of the matrix's order, and the
   // ends are every caller's candidates anyway. Dropping the remainder moves the other roots by
@@ -161,7 +232,7 @@ Extremum IntervalMinimizer::minimize(const Eigen::Ref<const Eigen::VectorXd>& p)
   Extremum best{cheb::evaluate(p, 0.0), 0.0};
   const double at_one = cheb::evaluate(p, 1.0);
   if (at_one < best.value) best = {at_one, 1.0};
-  const int n = find_critical_points(p);
+  const int n = find_minimum_candidates(p);
   if (n < 0) return {std::numeric_limits<double>::quiet_NaN(), 0.0};
   for (int i = 0; i < n; ++i) {
     const double value = cheb::evaluate(p, critical_(i));

@@ -30,14 +30,29 @@ class IntervalMinimizer {
   int find_critical_points(const Eigen::Ref<const Eigen::VectorXd>& p);
   double critical_point(int i) const { return critical_(i); }
 
-  /// min over tau in [0, 1] of p(tau): the smaller of both end points and every critical point;
-  /// value NaN where find_critical_points fails.
+  /// The candidates for the lowest value of p over [0, 1] besides its ends, as find_critical_points
+  /// (returns their count or -1), from smaller eigenvalue problems: [0, 1] is cut into equal
+  /// pieces; a piece whose Chebyshev lower bound c_0 - sum_k |c_k| of p restricted to it exceeds
+  /// p's value at some piece's centre (a candidate too) holds no minimum, one where p' keeps its
+  /// sign holds no critical point, and each other piece's critical points are the roots of p
+  /// restricted to it, whose series decays fast: a colleague matrix of a much lower order. Exact:
+  /// every point left out is proven above a candidate. The minimum only: local minima above the
+  /// lowest may be left out.
+  int find_minimum_candidates(const Eigen::Ref<const Eigen::VectorXd>& p);
+
+  /// min over tau in [0, 1] of p(tau): the smaller of both end points and every candidate of
+  /// find_minimum_candidates; value NaN where it fails.
   Extremum minimize(const Eigen::Ref<const Eigen::VectorXd>& p);
 
   int max_degree() const { return max_degree_; }
 
  private:
+  // find_critical_points on [lo, hi], appended: p is the series of the restriction there.
+  int append_critical_points(const Eigen::Ref<const Eigen::VectorXd>& p, double lo, double hi);
+
   int max_degree_;
+  Eigen::MatrixXd pieces_;       // find_minimum_candidates: p restricted to each piece, a column each
+  Eigen::VectorXd clenshaw_[2];  // the restriction's recurrence terms
   Eigen::VectorXd derivative_;   // p'
   Eigen::VectorXd curvature_;    // p'', for Newton's method on p'
   Eigen::VectorXd deflated_, quotient_;  // p' with its roots at the ends divided out
