@@ -9,8 +9,12 @@
 namespace omnitraj::detail {
 namespace {
 
+// near_obstacles' verdicts besides 0 (farther than its reach).
+constexpr char close = 1, violated = 2;
+
 // Per obstacle, whether the path comes within `reach` [m] of it (its radius and the robot's
-// included): a static one that stays_farther places beyond needs no exact minimum.
+// included; a violated one always does): a static one that stays_farther places beyond needs no
+// exact minimum.
 std::vector<char> near_obstacles(const Problem& problem, const Trajectory& path, double reach) {
   const std::vector<ConstraintSpec> specs = constraint_specs(problem);
   std::vector<char> near(problem.obstacles.size(), 0);
@@ -22,44 +26,42 @@ std::vector<char> near_obstacles(const Problem& problem, const Trajectory& path,
       continue;
     const double tau = constraint_minimum(specs[i], path).tau;  // constraint_specs lists the obstacles first
     const Closest c = approach(problem, ConstraintKind::obstacle, static_cast<int>(i), tau, path.position(tau * problem.tf));
-    near[i] = c.distance - c.radius < reach;
+    near[i] = c.distance - c.radius < reach ? (c.distance < c.radius ? violated : close) : 0;
   }
   return near;
 }
 
 // In clutter only the obstacles near the path are in the NLP (the exchange of an active-set
-// method): those within exchange_reach of the start, then after each solve those the certificate
-// of the whole problem finds within exchange_reach / 2 of the new path (every violated one among
-// them), the solve resumed from where it ended, until none is added. The result is certified
-// against every obstacle, so solved keeps its meaning.
+// method): those within exchange_reach of the start, then after each solve that leaves one of the
+// others violated, those within exchange_reach / 2 of the new path, the solve resumed from where it
+// ended, until none is violated. Each round judges the obstacles left out by bounds and their exact
+// minima where the bounds do not clear them; the result is certified against every obstacle once,
+// so solved keeps its meaning.
 LocalSolve solve_exchanging(const Options& options, const ReducedNlp& nlp, const Eigen::VectorXd& z0, Deadline deadline) {
   const Problem& problem = nlp.problem();
   double largest = 0.0;
   for (const Obstacle& o : problem.obstacles) largest = std::max(largest, o.radius + o.growth * problem.tf);
   const double reach = exchange_reach * (largest + problem.robot_radius);
-  std::vector<char> kept(problem.obstacles.size(), 0);
   LocalSolve s;
   s.z = z0;
-  kept = near_obstacles(problem, nlp.trajectory(z0), reach);
+  std::vector<char> kept = near_obstacles(problem, nlp.trajectory(z0), reach);
   int iterations = 0;
-  for (int round = 0;; ++round) {
-    bool added = round == 0;
-    if (round > 0)  // the last round's certificate of the whole problem: every closest approach, exact
-      for (const Closest& c : closest_approaches(s.result.certificate, s.result.trajectory, problem))
-        if (c.kind == ConstraintKind::obstacle && !kept[c.index] && c.distance - c.radius < 0.5 * reach) {
-          kept[c.index] = 1;
-          added = true;
-        }
-    if (round > 0 && !added) break;
+  bool converged = false;
+  for (;;) {
     ReducedNlp sub(with_obstacles(problem, kept), options.minima_per_constraint);
     s = minimize(options, sub, s.z, Eigen::VectorXd(), deadline);
     iterations += s.result.iterations;
-    // Converged on its part of the field: judged against the whole, and resumed if it falls short.
-    const bool converged = s.result.status == Status::solved || s.result.status == Status::uncertified;
-    s.result.certificate = certify(problem, s.result.trajectory);
-    if (converged) s.result.status = s.result.certificate.feasible() ? Status::solved : Status::uncertified;
-    if (!converged || s.result.status == Status::solved || std::chrono::steady_clock::now() >= deadline) break;
+    converged = s.result.status == Status::solved || s.result.status == Status::uncertified;
+    if (!converged || std::chrono::steady_clock::now() >= deadline) break;
+    // Converged on its part of the field: resumed where an obstacle left out is violated.
+    const std::vector<char> near = near_obstacles(problem, s.result.trajectory, 0.5 * reach);
+    bool violated_left_out = false;
+    for (std::size_t i = 0; i < near.size(); ++i) violated_left_out |= !kept[i] && near[i] == violated;
+    if (!violated_left_out) break;
+    for (std::size_t i = 0; i < near.size(); ++i) kept[i] |= near[i] != 0;
   }
+  s.result.certificate = certify(problem, s.result.trajectory);
+  if (converged) s.result.status = s.result.certificate.feasible() ? Status::solved : Status::uncertified;
   s.result.iterations = iterations;
   s.multipliers.resize(0);  // of the last subproblem's slots, not of nlp's
   return s;
