@@ -517,7 +517,7 @@ VectorXd random_polynomial(std::mt19937& rng, int family) {
 void test_property_against_sampling(std::mt19937& rng) {
   IntervalMinimizer minimizer(max_degree);
   constexpr int cases = 1500;
-  int above = 0, below = 0, inconsistent = 0, incomplete = 0, pruned_too_much = 0;
+  int above = 0, below = 0, inconsistent = 0, incomplete = 0, pruned_too_much = 0, missed_below = 0;
   double worst_above = 0.0, worst_below = 0.0;
   int per_family[5] = {0, 0, 0, 0, 0};
   for (int trial = 0; trial < cases; ++trial) {
@@ -550,7 +550,21 @@ void test_property_against_sampling(std::mt19937& rng) {
     for (int i = 0, count = minimizer.find_critical_points(p); i < count; ++i)
       lowest = std::min(lowest, cheb::evaluate(p, minimizer.critical_point(i)));
     if ((e.value - lowest) / size > 1e-13) ++pruned_too_much;
+    // find_critical_points_below keeps every critical point below its bound, here the mean of p's
+    // lowest and highest critical value.
+    std::vector<double> all, kept;
+    for (int i = 0, count = minimizer.find_critical_points(p); i < count; ++i) all.push_back(minimizer.critical_point(i));
+    if (all.empty()) continue;
+    double low = std::numeric_limits<double>::infinity(), high = -low;
+    for (const double tau : all) low = std::min(low, cheb::evaluate(p, tau)), high = std::max(high, cheb::evaluate(p, tau));
+    const double bound = 0.5 * (low + high);
+    for (int i = 0, count = minimizer.find_critical_points_below(p, bound); i < count; ++i) kept.push_back(minimizer.critical_point(i));
+    for (const double tau : all)
+      if (cheb::evaluate(p, tau) < bound - 1e-12 * size &&
+          std::none_of(kept.begin(), kept.end(), [&](double k) { return std::abs(k - tau) < 1e-6; }))
+        ++missed_below;
   }
+  CHECK(missed_below == 0);
   CHECK(pruned_too_much == 0);
   CHECK(above == 0);
   CHECK(below == 0);

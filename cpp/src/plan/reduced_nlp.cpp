@@ -464,7 +464,7 @@ bool ReducedNlp::evaluate(const Eigen::Ref<const Eigen::VectorXd>& z, bool skip_
       auto g2 = poly_d2_.head(std::max(1, cache.degree - 1));
       cheb::derivative(g1, g2);
       IntervalMinimizer& m = minimizer(cache.degree);
-      const int count = m.find_critical_points(g);
+      const int count = skip_slack ? m.find_critical_points_below(g, slack_bound * spec.scale) : m.find_critical_points(g);
       if (count < 0) return false;
       const double span = part.hi - part.lo;
       if (part.lo == 0.0) at_ends = std::min(at_ends, cheb::evaluate(g, 0.0));

@@ -130,29 +130,19 @@ int IntervalMinimizer::find_critical_points(const Eigen::Ref<const Eigen::Vector
   return append_critical_points(p, 0.0, 1.0);
 }
 
-int IntervalMinimizer::find_minimum_candidates(const Eigen::Ref<const Eigen::VectorXd>& p) {
+bool IntervalMinimizer::restrict_to_pieces(const Eigen::Ref<const Eigen::VectorXd>& p) {
   const Eigen::Index size = p.size();
-  if (size - 1 < pieces_from_degree || size - 1 > max_degree_ || !p.allFinite()) return find_critical_points(p);
-  count_ = 0;
-  // The lowest value at a piece's centre (T_k(0) = cos(k pi / 2)) or an end: each piece whose lower
-  // bound lies above it is left out, with an allowance for the restriction's rounding.
-  double upper = std::min(cheb::evaluate(p, 0.0), cheb::evaluate(p, 1.0)), centre = -1.0;
-  const double allowance = 1e-12 * p.cwiseAbs().sum();
-  for (int j = 0; j < candidate_pieces; ++j) {
-    auto r = pieces_.col(j).head(size);
+  if (size - 1 < pieces_from_degree || size - 1 > max_degree_ || !p.allFinite()) return false;
+  for (int j = 0; j < candidate_pieces; ++j)
     restrict_series(p.data(), static_cast<int>(size - 1), double(j) / candidate_pieces, double(j + 1) / candidate_pieces,
-                    clenshaw_[0].data(), clenshaw_[1].data(), r.data());
-    double value = 0.0;
-    for (Eigen::Index k = 0; k < size; k += 2) value += (k % 4 == 0 ? 1.0 : -1.0) * r(k);
-    if (value < upper) {
-      upper = value;
-      centre = (j + 0.5) / candidate_pieces;
-    }
-  }
-  if (centre >= 0.0) critical_(count_++) = centre;
+                    clenshaw_[0].data(), clenshaw_[1].data(), pieces_.col(j).data());
+  return true;
+}
+
+int IntervalMinimizer::append_pieces_below(Eigen::Index size, double below, double allowance) {
   for (int j = 0; j < candidate_pieces; ++j) {
     const auto r = pieces_.col(j).head(size);
-    if (r(0) - r.tail(size - 1).cwiseAbs().sum() > upper + allowance) continue;
+    if (r(0) - r.tail(size - 1).cwiseAbs().sum() >= below + allowance) continue;
     // No critical point where p' keeps its sign: its constant term outweighs the rest.
     auto slope = derivative_.head(size - 1);
     cheb::derivative(r, slope);
@@ -160,6 +150,30 @@ int IntervalMinimizer::find_minimum_candidates(const Eigen::Ref<const Eigen::Vec
     if (append_critical_points(r, double(j) / candidate_pieces, double(j + 1) / candidate_pieces) < 0) return -1;
   }
   return count_;
+}
+
+// The pieces' bounds carry the restriction's rounding: an allowance of 1e-12 of p's size.
+int IntervalMinimizer::find_critical_points_below(const Eigen::Ref<const Eigen::VectorXd>& p, double below) {
+  if (!restrict_to_pieces(p)) return find_critical_points(p);
+  count_ = 0;
+  return append_pieces_below(p.size(), below, 1e-12 * p.cwiseAbs().sum());
+}
+
+int IntervalMinimizer::find_minimum_candidates(const Eigen::Ref<const Eigen::VectorXd>& p) {
+  if (!restrict_to_pieces(p)) return find_critical_points(p);
+  count_ = 0;
+  // The lowest value at a piece's centre (T_k(0) = cos(k pi / 2)) or an end.
+  double upper = std::min(cheb::evaluate(p, 0.0), cheb::evaluate(p, 1.0)), centre = -1.0;
+  for (int j = 0; j < candidate_pieces; ++j) {
+    double value = 0.0;
+    for (Eigen::Index k = 0; k < p.size(); k += 2) value += (k % 4 == 0 ? 1.0 : -1.0) * pieces_(k, j);
+    if (value < upper) {
+      upper = value;
+      centre = (j + 0.5) / candidate_pieces;
+    }
+  }
+  if (centre >= 0.0) critical_(count_++) = centre;
+  return append_pieces_below(p.size(), upper, 1e-12 * p.cwiseAbs().sum());
 }
 
 int IntervalMinimizer::append_critical_points(const Eigen::Ref<const Eigen::VectorXd>& p, double lo, double hi) {
@@ -218,10 +232,10 @@ int IntervalMinimizer::append_critical_points(const Eigen::Ref<const Eigen::Vect
   for (Eigen::Index j = 0; j < m; ++j) {
     if (imaginary_(j) == 0.0) {
       add(real_(j));
-    } else if (imaginary_(j) > 0.0 && imaginary_(j) <= 1e-4 * (1.0 + std::abs(real_(j)))) {
+    } else if (imaginary_(j) > 0.0 && (hi - lo) * imaginary_(j) <= 1e-4 * (1.0 + std::abs(real_(j)))) {
       // A double root of p' may come out as a pair with an imaginary part near sqrt(eps): keep
-      // the real part of near-real pairs too (once per pair); an extra candidate can only refine
-      // the minimum.
+      // the real part of near-real pairs too (once per pair; near in [0, 1]'s units, whatever the
+      // piece); an extra candidate can only refine the minimum.
       add(real_(j));
     }
   }

@@ -30,14 +30,15 @@ class IntervalMinimizer {
   int find_critical_points(const Eigen::Ref<const Eigen::VectorXd>& p);
   double critical_point(int i) const { return critical_(i); }
 
-  /// The candidates for the lowest value of p over [0, 1] besides its ends, as find_critical_points
-  /// (returns their count or -1), from smaller eigenvalue problems: [0, 1] is cut into equal
-  /// pieces; a piece whose Chebyshev lower bound c_0 - sum_k |c_k| of p restricted to it exceeds
-  /// p's value at some piece's centre (a candidate too) holds no minimum, one where p' keeps its
-  /// sign holds no critical point, and each other piece's critical points are the roots of p
-  /// restricted to it, whose series decays fast: a colleague matrix of a much lower order. Exact:
-  /// every point left out is proven above a candidate. The minimum only: local minima above the
-  /// lowest may be left out.
+  /// The critical points of p inside [0, 1] where p may lie below `below`, as find_critical_points
+  /// (returns their count or -1), from smaller eigenvalue problems where p is of degree >= 15:
+  /// [0, 1] is cut into equal pieces; a piece where the Chebyshev lower bound c_0 - sum_k |c_k| of
+  /// p restricted to it is at least `below`, or where p' keeps its sign, holds none of them, and
+  /// each other piece's are the roots of p restricted to it, whose series decays fast: a colleague
+  /// matrix of a much lower order. Exact: only points proven at or above `below` are left out.
+  int find_critical_points_below(const Eigen::Ref<const Eigen::VectorXd>& p, double below);
+  /// The candidates for the lowest value of p over [0, 1] besides its ends: the lowest of the
+  /// pieces' centres and find_critical_points_below its value there. Returns their count or -1.
   int find_minimum_candidates(const Eigen::Ref<const Eigen::VectorXd>& p);
 
   /// min over tau in [0, 1] of p(tau): the smaller of both end points and every candidate of
@@ -49,6 +50,10 @@ class IntervalMinimizer {
  private:
   // find_critical_points on [lo, hi], appended: p is the series of the restriction there.
   int append_critical_points(const Eigen::Ref<const Eigen::VectorXd>& p, double lo, double hi);
+  // Whether find_critical_points_below cuts p into pieces: p restricted to each, into pieces_.
+  bool restrict_to_pieces(const Eigen::Ref<const Eigen::VectorXd>& p);
+  // The pieces' critical points where p may lie below `below`, appended.
+  int append_pieces_below(Eigen::Index size, double below, double allowance);
 
   int max_degree_;
   Eigen::MatrixXd pieces_;       // find_minimum_candidates: p restricted to each piece, a column each
