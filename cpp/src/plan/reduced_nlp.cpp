@@ -424,7 +424,9 @@ void ReducedNlp::cost_gradient(const Eigen::Ref<const Eigen::VectorXd>& z, Eigen
   gradient += g_;
 }
 
-bool ReducedNlp::evaluate(const Eigen::Ref<const Eigen::VectorXd>& z, bool skip_slack) {
+bool ReducedNlp::evaluate(const Eigen::Ref<const Eigen::VectorXd>& z, Skip skip) {
+  const bool skipping = skip != Skip::none;
+  const double room = skip == Skip::met ? 0.0 : slack_bound;
   for (Piece& piece : pieces_)
     for (int k = 0; k < 4; ++k) {
       piece.x[k].noalias() = piece.x_offset[k] + piece.basis[k] * z.segment(piece.col, piece.cols);
@@ -443,7 +445,7 @@ bool ReducedNlp::evaluate(const Eigen::Ref<const Eigen::VectorXd>& z, bool skip_
     candidates_.clear();
     double at_ends = std::numeric_limits<double>::infinity();
     Candidate lowest{at_ends, 0.0, -1, 0.0};
-    const bool far = skip_slack && far_from_path(piece, spec);
+    const bool far = skipping && far_from_path(piece, spec, room);
     for (std::size_t q = 0; q < spec.parts.size() && !far; ++q) {
       const ConstraintPart& part = spec.parts[q];
       const PartCache& cache = piece.parts[j][q];
@@ -458,13 +460,13 @@ bool ReducedNlp::evaluate(const Eigen::Ref<const Eigen::VectorXd>& z, bool skip_
       auto g = poly_.head(cache.degree + 1);
       constraint_polynomial(spec, part, px, py, g);
       // |T_k| <= 1: g >= c_0 - sum_k |c_k| over the whole part.
-      if (skip_slack && g(0) - g.tail(cache.degree).cwiseAbs().sum() >= slack_bound * spec.scale) continue;
+      if (skipping && g(0) - g.tail(cache.degree).cwiseAbs().sum() >= room * spec.scale) continue;
       auto g1 = poly_d1_.head(std::max(1, cache.degree));
       cheb::derivative(g, g1);
       auto g2 = poly_d2_.head(std::max(1, cache.degree - 1));
       cheb::derivative(g1, g2);
       IntervalMinimizer& m = minimizer(cache.degree);
-      const int count = skip_slack ? m.find_critical_points_below(g, slack_bound * spec.scale) : m.find_critical_points(g);
+      const int count = skipping ? m.find_critical_points_below(g, room * spec.scale) : m.find_critical_points(g);
       if (count < 0) return false;
       const double span = part.hi - part.lo;
       if (part.lo == 0.0) at_ends = std::min(at_ends, cheb::evaluate(g, 0.0));
@@ -596,7 +598,7 @@ void ReducedNlp::fill_crossing(int s, double tau, int part_index) {
   values_(s) = -(std::min(w, length - w) + clearance) / clearance;
 }
 
-bool ReducedNlp::far_from_path(const Piece& piece, const ConstraintSpec& spec) const {
+bool ReducedNlp::far_from_path(const Piece& piece, const ConstraintSpec& spec, double room) const {
   if (spec.kind != ConstraintKind::obstacle && spec.kind != ConstraintKind::wall) return false;
   const ConstraintPart& part = spec.parts.front();
   if (spec.kind == ConstraintKind::obstacle)
@@ -606,7 +608,7 @@ bool ReducedNlp::far_from_path(const Piece& piece, const ConstraintSpec& spec) c
         return false;  // a moving centre
   const Eigen::Vector2d a = spec.kind == ConstraintKind::wall ? part.segment_start : Eigen::Vector2d(part.centre_x(0), part.centre_y(0));
   const Eigen::Vector2d b = spec.kind == ConstraintKind::wall ? Eigen::Vector2d(a + part.segment_direction) : a;
-  return stays_farther(piece.x[0], piece.y[0], piece.x[1], piece.y[1], a, b, std::sqrt((1.0 + slack_bound) * spec.scale));
+  return stays_farther(piece.x[0], piece.y[0], piece.x[1], piece.y[1], a, b, std::sqrt((1.0 + room) * spec.scale));
 }
 
 Extremum ReducedNlp::lowest(int constraint) const {

@@ -18,9 +18,12 @@ namespace omnitraj::detail {
 /// distance) for rounding.
 inline constexpr double slot_tolerance = 1e-10;
 
-/// ReducedNlp::evaluate's skip_slack: a constraint counts as slack where its Chebyshev lower bound
+/// ReducedNlp::evaluate's Skip::slack: a constraint counts as slack where its Chebyshev lower bound
 /// is at least this part of its scale (a clearance of at least 12% of the radius, 88% of a limit).
 inline constexpr double slack_bound = 0.25;
+/// What ReducedNlp::evaluate may leave out, proven by a bound: nothing, the constraints proven
+/// slack (slack_bound), or every constraint proven met (a point's violation alone).
+enum class Skip { none, slack, met };
 
 /// A point the path should pass through at a normalized time: (tau, point [m]).
 using Anchor = std::pair<double, Eigen::Vector2d>;
@@ -105,13 +108,14 @@ class ReducedNlp {
   double cost_scale() const { return 1.0 / (length_scale_ * length_scale_ * std::max(H_(0, 0), H_(columns_, columns_))); }
 
   /// Computes every slot's value, gradient and curvature at z; false where a constraint
-  /// polynomial's extrema cannot be computed (z too large for double precision). skip_slack: a
+  /// polynomial's extrema cannot be computed (z too large for double precision). Skip::slack: a
   /// constraint proven met with room (slack_bound of its scale) gets no root finding and its
   /// interior slots are padding: by its polynomial's Chebyshev bound c_0 - sum_k |c_k|, or, for a
   /// static circle or a wall, by distance_bound.hpp's stays_farther. Exact: the bound is a true
   /// lower bound, so its violation is 0; but its slots carry no model, which suits an engine that
-  /// judges steps by violation alone (the SQP), not one whose barrier follows the slots' values (Ipopt).
-  bool evaluate(const Eigen::Ref<const Eigen::VectorXd>& z, bool skip_slack = false);
+  /// judges steps by violation alone (the SQP), not one whose barrier follows the slots' values
+  /// (Ipopt). Skip::met: every constraint proven met is padding, for lowest() of the violated ones.
+  bool evaluate(const Eigen::Ref<const Eigen::VectorXd>& z, Skip skip = Skip::none);
   /// After evaluate(): constraint j's lowest slot in distance form and its tau (of the whole);
   /// value +infinity where none is active (no interior minimum: the minimum is at an end, which
   /// the boundary states fix, or the constraint was proven slack).
@@ -183,9 +187,9 @@ class ReducedNlp {
   // its distance from the first end, and its gradient moves the crossing (tau*(z) with the line's
   // signed distance h = 0 there). It meets the end circle's (d - c) / c = -1 as w reaches an end.
   void fill_crossing(int s, double tau, int part);
-  // Whether a static circle or a wall stays at least sqrt(1 + slack_bound) times its radius from
-  // the piece evaluated last, by a bound (exact) rather than its extrema.
-  bool far_from_path(const Piece& piece, const ConstraintSpec& spec) const;
+  // Whether a static circle or a wall stays at least sqrt(1 + room) times its radius from the
+  // piece evaluated last, by a bound (exact) rather than its extrema.
+  bool far_from_path(const Piece& piece, const ConstraintSpec& spec, double room) const;
   // The piece at tau of the whole and tau's value in it.
   const Piece& piece_at(double tau, double& local) const;
   // The part of a piece's spec that applies at the piece's tau (its first where none does).

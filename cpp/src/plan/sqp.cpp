@@ -164,7 +164,7 @@ SqpStatus Sqp::run(ReducedNlp& nlp, const Eigen::Ref<const Eigen::VectorXd>& z0,
   radius_ = warm ? warm_radius : cold_radius;
   rho_ = 1.0;
   iterations_ = 0;
-  if (!nlp.evaluate(z_, true)) return SqpStatus::failed;
+  if (!nlp.evaluate(z_, Skip::slack)) return SqpStatus::failed;
   build_model(nlp);
   for (;;) {
     if (iterations_ >= max_iterations) return SqpStatus::iteration_limit;
@@ -212,7 +212,7 @@ SqpStatus Sqp::run(ReducedNlp& nlp, const Eigen::Ref<const Eigen::VectorXd>& z0,
     const double here = cost_ + rho_ * violation(c_);
 
     trial_ = z_ + L_ * d_;
-    bool ok = nlp.evaluate(trial_, true);
+    bool ok = nlp.evaluate(trial_, Skip::slack);
     double actual = ok ? here - (sf_ * nlp.cost(trial_) + rho_ * violation(nlp.slot_values())) : 0.0;
     if (ok && !elastic_ && actual < accepted * predicted) {
       // The Maratos effect: the slots' curvature makes a good step look bad in the merit. A
@@ -223,7 +223,7 @@ SqpStatus Sqp::run(ReducedNlp& nlp, const Eigen::Ref<const Eigen::VectorXd>& z0,
         if (movable_(i)) b_(i) = -(trial_c_(i) - (predicted_c_(i) - c_(i)));
       if (qp_.solve(W_, g_, A_, b_) == QpStatus::solved) {
         trial_ = z_ + L_ * qp_.d();
-        ok = nlp.evaluate(trial_, true);
+        ok = nlp.evaluate(trial_, Skip::slack);
         actual = ok ? here - (sf_ * nlp.cost(trial_) + rho_ * violation(nlp.slot_values())) : 0.0;
       }
     }

@@ -52,7 +52,7 @@ std::vector<Closest> closest_approaches(const Certificate& certificate, const Tr
 
 Crossings crossings(ReducedNlp& nlp, const Eigen::VectorXd& z) {
   Crossings out;
-  if (!nlp.evaluate(z, true)) {
+  if (!nlp.evaluate(z, Skip::met)) {
     out.violation = std::numeric_limits<double>::infinity();
     return out;
   }
