@@ -31,11 +31,13 @@ def test_planted_problems_are_never_infeasible(k, search):
     assert ot.certify(problem, path).feasible()  # the generator's promise
     result = ot.solve(problem, options=ot.Options(max_time=1.0, search=search))
     assert result.status != ot.Status.infeasible, [h.message for h in result.hints]
-    # Every constraint of the whole problem is in the certificate, exactly as certify finds it.
+    # Every constraint of the whole problem is in the certificate, exactly as certify finds it: the
+    # exchange of obstacles reuses the exact minima it found on the same trajectory, so the numbers
+    # are the same to the last bit, not only close.
     again = ot.certify(problem, result.trajectory)
     assert len(result.certificate) == len(again) == len(problem.obstacles) + len(problem.walls) + 2 + 4 * (
         problem.bounds is not None)
-    assert [c.margin for c in result.certificate] == pytest.approx([c.margin for c in again], rel=1e-9, abs=1e-15)
+    assert [(c.margin, c.time) for c in result.certificate] == [(c.margin, c.time) for c in again]
     if result.success:
         assert again.feasible()
         # And against an independent dense evaluation of every shape (a coarser grid, zoomed in).

@@ -4,31 +4,38 @@
 #include "local_engine.hpp"
 #include "starting_points.hpp"
 
-#include <omnitraj/trajectory/certificate.hpp>
+#include "trajectory/certify_knowing.hpp"
+
+#include <limits>
 
 namespace omnitraj::detail {
 namespace {
 
-// near_obstacles' verdicts besides 0 (farther than its reach).
-constexpr char close = 1, violated = 2;
-
 // Per obstacle, whether the path comes within `reach` [m] of it (its radius and the robot's
-// included; a violated one always does): a static one that stays_farther places beyond needs no
-// exact minimum.
-std::vector<char> near_obstacles(const Problem& problem, const Trajectory& path, double reach) {
+// included): 0 farther, else close or violated; a static one that stays_farther places beyond needs
+// no exact minimum. The exact minima found, of constraint_specs' order (NaN where none was needed).
+struct Nearness {
+  static constexpr char close = 1, violated = 2;
+  std::vector<char> verdict;
+  std::vector<Extremum> minima;
+};
+
+Nearness near_obstacles(const Problem& problem, const Trajectory& path, double reach) {
   const std::vector<ConstraintSpec> specs = constraint_specs(problem);
-  std::vector<char> near(problem.obstacles.size(), 0);
-  for (std::size_t i = 0; i < near.size(); ++i) {
+  Nearness out{std::vector<char>(problem.obstacles.size(), 0),
+               std::vector<Extremum>(problem.obstacles.size(), Extremum{std::numeric_limits<double>::quiet_NaN(), 0.0})};
+  for (std::size_t i = 0; i < out.verdict.size(); ++i) {
     const Obstacle& o = problem.obstacles[i];
     const Eigen::Vector2d centre(o.x, o.y);
     if (!o.moves() && stays_farther(path.x_chebyshev(0), path.y_chebyshev(0), path.x_chebyshev(1), path.y_chebyshev(1),
                                     centre, centre, o.radius + problem.robot_radius + reach))
       continue;
-    const double tau = constraint_minimum(specs[i], path).tau;  // constraint_specs lists the obstacles first
+    out.minima[i] = constraint_minimum(specs[i], path);  // constraint_specs lists the obstacles first
+    const double tau = out.minima[i].tau;
     const Closest c = approach(problem, ConstraintKind::obstacle, static_cast<int>(i), tau, path.position(tau * problem.tf));
-    near[i] = c.distance - c.radius < reach ? (c.distance < c.radius ? violated : close) : 0;
+    if (c.distance - c.radius < reach) out.verdict[i] = c.distance < c.radius ? Nearness::violated : Nearness::close;
   }
-  return near;
+  return out;
 }
 
 // In clutter only the obstacles near the path are in the NLP (the exchange of an active-set
@@ -44,9 +51,10 @@ LocalSolve solve_exchanging(const Options& options, const ReducedNlp& nlp, const
   const double reach = exchange_reach * (largest + problem.robot_radius);
   LocalSolve s;
   s.z = z0;
-  std::vector<char> kept = near_obstacles(problem, nlp.trajectory(z0), reach);
+  std::vector<char> kept = near_obstacles(problem, nlp.trajectory(z0), reach).verdict;
   int iterations = 0;
   bool converged = false;
+  Nearness near;  // of the last path: its exact minima are the certificate's
   for (;;) {
     ReducedNlp sub(with_obstacles(problem, kept), options.minima_per_constraint);
     s = minimize(options, sub, s.z, Eigen::VectorXd(), deadline);
@@ -54,13 +62,14 @@ LocalSolve solve_exchanging(const Options& options, const ReducedNlp& nlp, const
     converged = s.result.status == Status::solved || s.result.status == Status::uncertified;
     if (!converged || std::chrono::steady_clock::now() >= deadline) break;
     // Converged on its part of the field: resumed where an obstacle left out is violated.
-    const std::vector<char> near = near_obstacles(problem, s.result.trajectory, 0.5 * reach);
+    near = near_obstacles(problem, s.result.trajectory, 0.5 * reach);
     bool violated_left_out = false;
-    for (std::size_t i = 0; i < near.size(); ++i) violated_left_out |= !kept[i] && near[i] == violated;
+    for (std::size_t i = 0; i < kept.size(); ++i) violated_left_out |= !kept[i] && near.verdict[i] == Nearness::violated;
     if (!violated_left_out) break;
-    for (std::size_t i = 0; i < near.size(); ++i) kept[i] |= near[i] != 0;
+    for (std::size_t i = 0; i < kept.size(); ++i) kept[i] |= near.verdict[i];
+    near.minima.clear();
   }
-  s.result.certificate = certify(problem, s.result.trajectory);
+  s.result.certificate = certify_knowing(problem, s.result.trajectory, near.minima);
   if (converged) s.result.status = s.result.certificate.feasible() ? Status::solved : Status::uncertified;
   s.result.iterations = iterations;
   s.multipliers.resize(0);  // of the last subproblem's slots, not of nlp's

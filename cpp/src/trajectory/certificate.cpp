@@ -3,6 +3,7 @@
 #include <omnitraj/trajectory/extrema.hpp>
 #include <omnitraj/trajectory/invalid_input.hpp>
 
+#include "certify_knowing.hpp"
 #include "integer_power.hpp"
 
 #include <algorithm>
@@ -104,7 +105,9 @@ Extremum constraint_minimum(const ConstraintSpec& spec, const Trajectory& trajec
   return worst;
 }
 
-Certificate certify(const Problem& problem, const Trajectory& trajectory) {
+namespace {
+
+Certificate certify_from(const Problem& problem, const Trajectory& trajectory, const std::vector<Extremum>& known) {
   Certificate certificate;
   certificate.boundary_error = boundary_error(problem, trajectory);
   // The limits are judged on the trajectory's own duration, which is what its speeds follow from.
@@ -123,7 +126,8 @@ Certificate certify(const Problem& problem, const Trajectory& trajectory) {
     const std::vector<ConstraintSpec> window =
         pieces.size() == 1 ? specs : constraint_specs(time_window(judged, knots(k), piece.duration()));
     for (std::size_t j = 0; j < window.size(); ++j) {
-      const Extremum worst = constraint_minimum(window[j], piece);
+      const bool is_known = pieces.size() == 1 && j < known.size() && !std::isnan(known[j].value);
+      const Extremum worst = is_known ? known[j] : constraint_minimum(window[j], piece);
       ConstraintMargin& c = certificate.constraints[j];
       if (worst.value < c.margin || std::isnan(worst.value)) {
         c.margin = worst.value;
@@ -133,6 +137,18 @@ Certificate certify(const Problem& problem, const Trajectory& trajectory) {
   }
   return certificate;
 }
+
+}  // namespace
+
+Certificate certify(const Problem& problem, const Trajectory& trajectory) { return certify_from(problem, trajectory, {}); }
+
+namespace detail {
+
+Certificate certify_knowing(const Problem& problem, const Trajectory& trajectory, const std::vector<Extremum>& known) {
+  return certify_from(problem, trajectory, known);
+}
+
+}  // namespace detail
 
 double peak_norm(const Trajectory& trajectory, int k) {
   if (k < 0) {
