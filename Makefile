@@ -45,10 +45,13 @@ light: setup
 # The C++ tests once more under AddressSanitizer (with LeakSanitizer) and UndefinedBehaviorSanitizer
 # (the examples, which call what the tests check, run in make test), built at -Og -g1: a sanitizer
 # needs line numbers, not an optimizer's best (-Og compiles in two thirds of -O1's time, which the
-# instrumentation of both sanitizers doubles).
+# instrumentation of both sanitizers doubles). The sanitizer builds compile the library's sources a
+# few to a unit (CMake's unity build): Eigen's templates are then instantiated once per unit rather
+# than per file, a third less compilation; that each file compiles alone, make test's build shows.
+UNITY := -DCMAKE_UNITY_BUILD=ON
 sanitize: setup
 	cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=None -DOMNITRAJ_BUILD_BENCHMARKS=OFF \
-	  -DOMNITRAJ_BUILD_EXAMPLES=OFF \
+	  -DOMNITRAJ_BUILD_EXAMPLES=OFF $(UNITY) \
 	  -DCMAKE_CXX_FLAGS="-Og -g1 -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 	cmake --build build/sanitize
 	OMNITRAJ_QUICK=1 ctest --test-dir build/sanitize --output-on-failure --parallel 2 -E package
@@ -56,7 +59,7 @@ sanitize: setup
 # The concurrency test under ThreadSanitizer (only it: the other tests are single-threaded).
 tsan: setup
 	cmake -S . -B build/tsan -G Ninja -DCMAKE_BUILD_TYPE=None -DOMNITRAJ_BUILD_BENCHMARKS=OFF \
-	  -DOMNITRAJ_BUILD_EXAMPLES=OFF -DCMAKE_CXX_FLAGS="-Og -g1 -fsanitize=thread"
+	  -DOMNITRAJ_BUILD_EXAMPLES=OFF $(UNITY) -DCMAKE_CXX_FLAGS="-Og -g1 -fsanitize=thread"
 	cmake --build build/tsan --target test_threads
 	OMNITRAJ_QUICK=1 build/tsan/tests/cpp/test_threads
 

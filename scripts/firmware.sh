@@ -91,7 +91,11 @@ run() {
   done
 }
 
-build host -DCMAKE_CXX_FLAGS=-DEIGEN_DONT_VECTORIZE -DOMNITRAJ_EXCEPTIONS=OFF
+# The host's reference compiles the layers a few files to a unit (CMake's unity build: Eigen's
+# templates instantiated once per unit, a third less compilation); no result depends on it, as
+# nothing is fused. The boards compile file by file, as a user's firmware build does: that each
+# file compiles alone with the toolchain and newlib shows, and the images measured are a user's.
+build host -DCMAKE_CXX_FLAGS=-DEIGEN_DONT_VECTORIZE -DOMNITRAJ_EXCEPTIONS=OFF -DCMAKE_UNITY_BUILD=ON
 run host
 
 boards=("cortex-m7 mps2-an500" "cortex-m4f mps2-an386")
