@@ -70,8 +70,9 @@ double at_end(cheb::ConstRef c, double e) {
   return value;
 }
 
-// find_minimum_candidates: the pieces [0, 1] is cut into, and the lowest degree worth it (below,
-// one colleague matrix of order < 8 costs less than restricting p to every piece).
+// The pieces [0, 1] is cut into, and the lowest degree worth it: below, one colleague matrix (of
+// order <= 13) costs less than restricting p to every piece and a smaller matrix on the pieces left,
+// as measured on obstacles' polynomials of degree 6 and 7 paths.
 constexpr int candidate_pieces = 8;
 constexpr int pieces_from_degree = 15;
 
@@ -107,7 +108,8 @@ void restrict_series(const double* c, int n, double lo, double hi, double* b1, d
 
 IntervalMinimizer::IntervalMinimizer(int max_degree)
     : max_degree_(max_degree),
-      pieces_(std::max(1, max_degree + 1), candidate_pieces),
+      // The pieces' work space only where they are used: no allocation for lower degrees.
+      pieces_(max_degree >= pieces_from_degree ? max_degree + 1 : 0, candidate_pieces),
       derivative_(std::max(1, max_degree)),
       curvature_(std::max(1, max_degree)),
       deflated_(std::max(1, max_degree)),
@@ -115,9 +117,9 @@ IntervalMinimizer::IntervalMinimizer(int max_degree)
       colleague_(std::max(1, max_degree - 1), std::max(1, max_degree - 1)),
       real_(colleague_.rows()),
       imaginary_(colleague_.rows()),
-      critical_(candidate_pieces * std::max(1, max_degree) + 1) {
+      critical_((max_degree >= pieces_from_degree ? candidate_pieces : 1) * std::max(1, max_degree) + 1) {
   if (max_degree < 0) detail::reject("max_degree", "must be >= 0");
-  for (Eigen::VectorXd& v : clenshaw_) v.resize(std::max(1, max_degree + 1));
+  for (Eigen::VectorXd& v : clenshaw_) v.resize(pieces_.rows());
 }
 
 int IntervalMinimizer::find_critical_points(const Eigen::Ref<const Eigen::VectorXd>& p) {
