@@ -105,9 +105,9 @@ Extremum constraint_minimum(const ConstraintSpec& spec, const Trajectory& trajec
   return worst;
 }
 
-namespace {
+namespace detail {
 
-Certificate certify_from(const Problem& problem, const Trajectory& trajectory, const std::vector<Extremum>& known) {
+Certificate certify_knowing(const Problem& problem, const Trajectory& trajectory, const std::vector<Extremum>& known) {
   Certificate certificate;
   certificate.boundary_error = boundary_error(problem, trajectory);
   // The limits are judged on the trajectory's own duration, which is what its speeds follow from.
@@ -138,17 +138,9 @@ Certificate certify_from(const Problem& problem, const Trajectory& trajectory, c
   return certificate;
 }
 
-}  // namespace
-
-Certificate certify(const Problem& problem, const Trajectory& trajectory) { return certify_from(problem, trajectory, {}); }
-
-namespace detail {
-
-Certificate certify_knowing(const Problem& problem, const Trajectory& trajectory, const std::vector<Extremum>& known) {
-  return certify_from(problem, trajectory, known);
-}
-
 }  // namespace detail
+
+Certificate certify(const Problem& problem, const Trajectory& trajectory) { return detail::certify_knowing(problem, trajectory, {}); }
 
 double peak_norm(const Trajectory& trajectory, int k) {
   if (k < 0) {

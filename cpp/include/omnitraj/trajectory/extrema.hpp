@@ -50,13 +50,13 @@ class IntervalMinimizer {
  private:
   // find_critical_points on [lo, hi], appended: p is the series of the restriction there.
   int append_critical_points(const Eigen::Ref<const Eigen::VectorXd>& p, double lo, double hi);
-  // Whether find_critical_points_below cuts p into pieces: p restricted to each, into pieces_.
+  // Whether p is cut into pieces (its degree at least 15): p restricted to each, into pieces_.
   bool restrict_to_pieces(const Eigen::Ref<const Eigen::VectorXd>& p);
   // The pieces' critical points where p may lie below `below`, appended.
   int append_pieces_below(Eigen::Index size, double below, double allowance);
 
   int max_degree_;
-  Eigen::MatrixXd pieces_;       // find_minimum_candidates: p restricted to each piece, a column each
+  Eigen::MatrixXd pieces_;       // p restricted to each piece, a column each
   Eigen::VectorXd clenshaw_[2];  // the restriction's recurrence terms
   Eigen::VectorXd derivative_;   // p'
   Eigen::VectorXd curvature_;    // p'', for Newton's method on p'
