@@ -89,7 +89,7 @@ double away_from_nearest(const Problem& p) {
   return away;
 }
 
-constexpr double two_pi = 6.283185307179586;
+constexpr double two_pi = 2.0 * detail::portable::pi;
 
 }  // namespace
 

@@ -17,6 +17,8 @@
 
 namespace omnitraj::detail::portable {
 
+inline constexpr double pi = 3.14159265358979323846;
+
 inline double hypot(double a, double b) {
   a = std::abs(a);
   b = std::abs(b);
@@ -41,7 +43,7 @@ inline double atan_unit(double t) {
 
 inline double atan2(double y, double x) {
   if (!std::isfinite(x) || !std::isfinite(y) || (x == 0.0 && y == 0.0)) return std::atan2(y, x);
-  constexpr double pi = 3.141592653589793, half_pi = 1.5707963267948966;
+  constexpr double half_pi = 0.5 * pi;
   const double ay = std::abs(y), ax = std::abs(x);
   double angle = ay <= ax ? atan_unit(ay / ax) : half_pi - atan_unit(ax / ay);
   if (std::signbit(x)) angle = pi - angle;

@@ -17,7 +17,7 @@ namespace omnitraj::detail {
 namespace {
 
 constexpr double infinity = std::numeric_limits<double>::infinity();
-constexpr double pi = 3.14159265358979323846;
+using portable::pi;
 
 std::string vector_text(const Eigen::Vector2d& v) { return "(" + format(v(0)) + ", " + format(v(1)) + ")"; }
 

@@ -19,7 +19,8 @@ namespace {
 
 using Eigen::Vector2d;
 
-constexpr double pi = 3.14159265358979323846, two_pi = 2.0 * pi;
+using portable::pi;
+constexpr double two_pi = 2.0 * pi;
 constexpr double infinity = std::numeric_limits<double>::infinity();
 // Rounding errors of tangent points, angles and distances are absolute, some 1e-16 of the scene's
 // size S (its largest coordinate), whatever a shape's radius. With tau = 1e-9 S, the search's
