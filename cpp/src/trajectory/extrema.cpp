@@ -141,7 +141,10 @@ bool IntervalMinimizer::restrict_to_pieces(const Eigen::Ref<const Eigen::VectorX
   return true;
 }
 
-int IntervalMinimizer::append_pieces_below(Eigen::Index size, double below, double allowance) {
+// The pieces' bounds carry the restriction's rounding: an allowance of 1e-12 of p's size.
+int IntervalMinimizer::append_pieces_below(const Eigen::Ref<const Eigen::VectorXd>& p, double below) {
+  const Eigen::Index size = p.size();
+  const double allowance = 1e-12 * p.cwiseAbs().sum();
   for (int j = 0; j < candidate_pieces; ++j) {
     const auto r = pieces_.col(j).head(size);
     if (r(0) - r.tail(size - 1).cwiseAbs().sum() >= below + allowance) continue;
@@ -154,11 +157,10 @@ int IntervalMinimizer::append_pieces_below(Eigen::Index size, double below, doub
   return count_;
 }
 
-// The pieces' bounds carry the restriction's rounding: an allowance of 1e-12 of p's size.
 int IntervalMinimizer::find_critical_points_below(const Eigen::Ref<const Eigen::VectorXd>& p, double below) {
   if (!restrict_to_pieces(p)) return find_critical_points(p);
   count_ = 0;
-  return append_pieces_below(p.size(), below, 1e-12 * p.cwiseAbs().sum());
+  return append_pieces_below(p, below);
 }
 
 int IntervalMinimizer::find_minimum_candidates(const Eigen::Ref<const Eigen::VectorXd>& p) {
@@ -175,7 +177,7 @@ int IntervalMinimizer::find_minimum_candidates(const Eigen::Ref<const Eigen::Vec
     }
   }
   if (centre >= 0.0) critical_(count_++) = centre;
-  return append_pieces_below(p.size(), upper, 1e-12 * p.cwiseAbs().sum());
+  return append_pieces_below(p, upper);
 }
 
 int IntervalMinimizer::append_critical_points(const Eigen::Ref<const Eigen::VectorXd>& p, double lo, double hi) {

@@ -52,8 +52,8 @@ class IntervalMinimizer {
   int append_critical_points(const Eigen::Ref<const Eigen::VectorXd>& p, double lo, double hi);
   // Whether p is cut into pieces (its degree at least 15): p restricted to each, into pieces_.
   bool restrict_to_pieces(const Eigen::Ref<const Eigen::VectorXd>& p);
-  // The pieces' critical points where p may lie below `below`, appended.
-  int append_pieces_below(Eigen::Index size, double below, double allowance);
+  // The pieces' critical points where p (restricted by restrict_to_pieces) may lie below `below`, appended.
+  int append_pieces_below(const Eigen::Ref<const Eigen::VectorXd>& p, double below);
 
   int max_degree_;
   Eigen::MatrixXd pieces_;       // p restricted to each piece, a column each
