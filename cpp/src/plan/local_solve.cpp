@@ -6,6 +6,7 @@
 
 #include "trajectory/certify_knowing.hpp"
 
+#include <cmath>
 #include <limits>
 
 namespace omnitraj::detail {
@@ -13,28 +14,48 @@ namespace {
 
 // Per obstacle, whether the path comes within `reach` [m] of it (its radius and the robot's
 // included): 0 farther, else close or violated; a static one that stays_farther places beyond needs
-// no exact minimum. The exact minima found, of constraint_specs' order (NaN where none was needed).
+// no exact minimum. The exact minima known of the path, of constraint_specs' order: those given
+// and those found here (NaN where none was needed).
 struct Nearness {
   static constexpr char close = 1, violated = 2;
   std::vector<char> verdict;
-  std::vector<Extremum> minima;
+  std::vector<KnownMinimum> minima;
 };
 
-Nearness near_obstacles(const Problem& problem, const Trajectory& path, double reach) {
+Nearness near_obstacles(const Problem& problem, const Trajectory& path, double reach, std::vector<KnownMinimum> known = {}) {
   const std::vector<ConstraintSpec> specs = constraint_specs(problem);
-  Nearness out{std::vector<char>(problem.obstacles.size(), 0),
-               std::vector<Extremum>(problem.obstacles.size(), Extremum{std::numeric_limits<double>::quiet_NaN(), 0.0})};
+  known.resize(specs.size());
+  Nearness out{std::vector<char>(problem.obstacles.size(), 0), std::move(known)};
   for (std::size_t i = 0; i < out.verdict.size(); ++i) {
     const Obstacle& o = problem.obstacles[i];
     const Eigen::Vector2d centre(o.x, o.y);
     if (!o.moves() && stays_farther(path.x_chebyshev(0), path.y_chebyshev(0), path.x_chebyshev(1), path.y_chebyshev(1),
-                                    centre, centre, o.radius + problem.robot_radius + reach))
+                                    centre, centre, o.radius + problem.robot_radius + reach, 16, max_halvings))
       continue;
-    out.minima[i] = constraint_minimum(specs[i], path);  // constraint_specs lists the obstacles first
-    const double tau = out.minima[i].tau;
-    const Closest c = approach(problem, ConstraintKind::obstacle, static_cast<int>(i), tau, path.position(tau * problem.tf));
+    KnownMinimum& m = out.minima[i];  // constraint_specs lists the obstacles first
+    if (std::isnan(m.margin)) {
+      const Extremum e = constraint_minimum(specs[i], path);
+      m = {e.value, e.tau * path.duration()};
+    }
+    const Closest c = approach(problem, ConstraintKind::obstacle, static_cast<int>(i), m.time / path.duration(), path.position(m.time));
     if (c.distance - c.radius < reach) out.verdict[i] = c.distance < c.radius ? Nearness::violated : Nearness::close;
   }
+  return out;
+}
+
+// The exact minima a subproblem's certificate holds (with_obstacles(problem, kept), of the same
+// path), in the problem's constraint_specs order: the kept obstacles' and every other item's, which
+// the subproblem lists after its obstacles as the problem does. Empty where it certified nothing.
+std::vector<KnownMinimum> minima_of(const Certificate& sub, const std::vector<char>& kept, std::size_t specs) {
+  std::vector<KnownMinimum> out;
+  std::vector<std::size_t> index;  // the problem's constraint of each of the subproblem's
+  for (std::size_t i = 0; i < kept.size(); ++i)
+    if (kept[i]) index.push_back(i);
+  if (sub.constraints.size() + kept.size() != specs + index.size()) return out;
+  const std::size_t obstacles = index.size();
+  for (std::size_t j = obstacles; j < sub.constraints.size(); ++j) index.push_back(j - obstacles + kept.size());
+  out.resize(specs);
+  for (std::size_t j = 0; j < sub.constraints.size(); ++j) out[index[j]] = {sub.constraints[j].margin, sub.constraints[j].time};
   return out;
 }
 
@@ -43,15 +64,17 @@ Nearness near_obstacles(const Problem& problem, const Trajectory& path, double r
 // others violated, those within exchange_reach / 2 of the new path, the solve resumed from where it
 // ended, until none is violated. Each round judges the obstacles left out by bounds and their exact
 // minima where the bounds do not clear them; the result is certified against every obstacle once,
-// so solved keeps its meaning.
+// reusing the exact minima the last round found, so solved keeps its meaning.
 LocalSolve solve_exchanging(const Options& options, const ReducedNlp& nlp, const Eigen::VectorXd& z0, Deadline deadline) {
   const Problem& problem = nlp.problem();
   double largest = 0.0;
   for (const Obstacle& o : problem.obstacles) largest = std::max(largest, o.radius + o.growth * problem.tf);
   const double reach = exchange_reach * (largest + problem.robot_radius);
+  const std::size_t specs = constraint_specs(problem).size();
   LocalSolve s;
   s.z = z0;
-  std::vector<char> kept = near_obstacles(problem, nlp.trajectory(z0), reach).verdict;
+  Nearness start = near_obstacles(problem, nlp.trajectory(z0), reach);
+  std::vector<char> kept = start.verdict;
   int iterations = 0;
   bool converged = false;
   Nearness near;  // of the last path: its exact minima are the certificate's
@@ -60,14 +83,17 @@ LocalSolve solve_exchanging(const Options& options, const ReducedNlp& nlp, const
     s = minimize(options, sub, s.z, Eigen::VectorXd(), deadline);
     iterations += s.result.iterations;
     converged = s.result.status == Status::solved || s.result.status == Status::uncertified;
+    near.minima = minima_of(s.result.certificate, kept, specs);
+    if (s.z == z0 && near.minima.size() == specs)  // a start that was optimal already: its minima hold
+      for (std::size_t i = 0; i < start.minima.size(); ++i)
+        if (std::isnan(near.minima[i].margin)) near.minima[i] = start.minima[i];
     if (!converged || std::chrono::steady_clock::now() >= deadline) break;
     // Converged on its part of the field: resumed where an obstacle left out is violated.
-    near = near_obstacles(problem, s.result.trajectory, 0.5 * reach);
+    near = near_obstacles(problem, s.result.trajectory, 0.5 * reach, std::move(near.minima));
     bool violated_left_out = false;
     for (std::size_t i = 0; i < kept.size(); ++i) violated_left_out |= !kept[i] && near.verdict[i] == Nearness::violated;
     if (!violated_left_out) break;
     for (std::size_t i = 0; i < kept.size(); ++i) kept[i] |= near.verdict[i];
-    near.minima.clear();
   }
   s.result.certificate = certify_knowing(problem, s.result.trajectory, near.minima);
   if (converged) s.result.status = s.result.certificate.feasible() ? Status::solved : Status::uncertified;

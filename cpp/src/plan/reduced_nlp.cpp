@@ -608,7 +608,10 @@ bool ReducedNlp::far_from_path(const Piece& piece, const ConstraintSpec& spec, d
         return false;  // a moving centre
   const Eigen::Vector2d a = spec.kind == ConstraintKind::wall ? part.segment_start : Eigen::Vector2d(part.centre_x(0), part.centre_y(0));
   const Eigen::Vector2d b = spec.kind == ConstraintKind::wall ? Eigen::Vector2d(a + part.segment_direction) : a;
-  return stays_farther(piece.x[0], piece.y[0], piece.x[1], piece.y[1], a, b, std::sqrt((1.0 + room) * spec.scale));
+  // The SQP's model keeps the constraints of the one-pass bound: dropping nearer ones lets a step
+  // leap past a circle to its other side (the paper's field at degree 7 and up then ends at J 2.5).
+  return stays_farther(piece.x[0], piece.y[0], piece.x[1], piece.y[1], a, b, std::sqrt((1.0 + room) * spec.scale), 16,
+                       room == 0.0 ? max_halvings : 0);
 }
 
 Extremum ReducedNlp::lowest(int constraint) const {

@@ -107,7 +107,7 @@ Extremum constraint_minimum(const ConstraintSpec& spec, const Trajectory& trajec
 
 namespace detail {
 
-Certificate certify_knowing(const Problem& problem, const Trajectory& trajectory, const std::vector<Extremum>& known) {
+Certificate certify_knowing(const Problem& problem, const Trajectory& trajectory, const std::vector<KnownMinimum>& known) {
   Certificate certificate;
   certificate.boundary_error = boundary_error(problem, trajectory);
   // The limits are judged on the trajectory's own duration, which is what its speeds follow from.
@@ -126,9 +126,13 @@ Certificate certify_knowing(const Problem& problem, const Trajectory& trajectory
     const std::vector<ConstraintSpec> window =
         pieces.size() == 1 ? specs : constraint_specs(time_window(judged, knots(k), piece.duration()));
     for (std::size_t j = 0; j < window.size(); ++j) {
-      const bool is_known = pieces.size() == 1 && j < known.size() && !std::isnan(known[j].value);
-      const Extremum worst = is_known ? known[j] : constraint_minimum(window[j], piece);
       ConstraintMargin& c = certificate.constraints[j];
+      if (pieces.size() == 1 && j < known.size() && !std::isnan(known[j].margin)) {
+        c.margin = known[j].margin;
+        c.time = known[j].time;
+        continue;
+      }
+      const Extremum worst = constraint_minimum(window[j], piece);
       if (worst.value < c.margin || std::isnan(worst.value)) {
         c.margin = worst.value;
         c.time = knots(k) + worst.tau * piece.duration();
