@@ -22,8 +22,8 @@ struct Nearness {
   std::vector<KnownMinimum> minima;
 };
 
-Nearness near_obstacles(const Problem& problem, const Trajectory& path, double reach, std::vector<KnownMinimum> known = {}) {
-  const std::vector<ConstraintSpec> specs = constraint_specs(problem);
+Nearness near_obstacles(const Problem& problem, const std::vector<ConstraintSpec>& specs, const Trajectory& path, double reach,
+                        std::vector<KnownMinimum> known = {}) {
   known.resize(specs.size());
   Nearness out{std::vector<char>(problem.obstacles.size(), 0), std::move(known)};
   for (std::size_t i = 0; i < out.verdict.size(); ++i) {
@@ -70,10 +70,10 @@ LocalSolve solve_exchanging(const Options& options, const ReducedNlp& nlp, const
   double largest = 0.0;
   for (const Obstacle& o : problem.obstacles) largest = std::max(largest, o.radius + o.growth * problem.tf);
   const double reach = exchange_reach * (largest + problem.robot_radius);
-  const std::size_t specs = constraint_specs(problem).size();
+  const std::vector<ConstraintSpec> specs = constraint_specs(problem);
   LocalSolve s;
   s.z = z0;
-  Nearness start = near_obstacles(problem, nlp.trajectory(z0), reach);
+  Nearness start = near_obstacles(problem, specs, nlp.trajectory(z0), reach);
   std::vector<char> kept = start.verdict;
   int iterations = 0;
   bool converged = false;
@@ -83,13 +83,13 @@ LocalSolve solve_exchanging(const Options& options, const ReducedNlp& nlp, const
     s = minimize(options, sub, s.z, Eigen::VectorXd(), deadline);
     iterations += s.result.iterations;
     converged = s.result.status == Status::solved || s.result.status == Status::uncertified;
-    near.minima = minima_of(s.result.certificate, kept, specs);
-    if (s.z == z0 && near.minima.size() == specs)  // a start that was optimal already: its minima hold
+    near.minima = minima_of(s.result.certificate, kept, specs.size());
+    if (s.z == z0 && near.minima.size() == specs.size())  // a start that was optimal already: its minima hold
       for (std::size_t i = 0; i < start.minima.size(); ++i)
         if (std::isnan(near.minima[i].margin)) near.minima[i] = start.minima[i];
     if (!converged || std::chrono::steady_clock::now() >= deadline) break;
     // Converged on its part of the field: resumed where an obstacle left out is violated.
-    near = near_obstacles(problem, s.result.trajectory, 0.5 * reach, std::move(near.minima));
+    near = near_obstacles(problem, specs, s.result.trajectory, 0.5 * reach, std::move(near.minima));
     bool violated_left_out = false;
     for (std::size_t i = 0; i < kept.size(); ++i) violated_left_out |= !kept[i] && near.verdict[i] == Nearness::violated;
     if (!violated_left_out) break;

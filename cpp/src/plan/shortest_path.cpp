@@ -44,8 +44,9 @@ double point_segment_squared(const Vector2d& p, const Vector2d& a, const Vector2
 }
 
 // The squared distance between segments pq and ab: 0 where they cross, else the least of each
-// end's distance to the other segment.
+// end's distance to the other segment (a's to pq alone where ab is a point: the same number).
 double segment_segment_squared(const Vector2d& p, const Vector2d& q, const Vector2d& a, const Vector2d& b) {
+  if (a == b) return point_segment_squared(a, p, q);
   const double o1 = cross(q - p, a - p), o2 = cross(q - p, b - p), o3 = cross(b - a, p - a), o4 = cross(b - a, q - a);
   if (((o1 > 0.0 && o2 < 0.0) || (o1 < 0.0 && o2 > 0.0)) && ((o3 > 0.0 && o4 < 0.0) || (o3 < 0.0 && o4 > 0.0))) return 0.0;
   return std::min({point_segment_squared(a, p, q), point_segment_squared(b, p, q), point_segment_squared(p, a, b),
