@@ -12,10 +12,18 @@
 namespace omnitraj::detail {
 namespace {
 
-// Per obstacle, whether the path comes within `reach` [m] of it (its radius and the robot's
-// included): 0 farther, else close or violated; a static one that stays_farther places beyond needs
-// no exact minimum. The exact minima known of the path, of constraint_specs' order: those given
-// and those found here (NaN where none was needed).
+// Whether a bound places the path beyond `reach` [m] of obstacle i (its radius and the robot's
+// included): stays_farther, for a static one.
+bool cleared(const Problem& problem, const Trajectory& path, std::size_t i, double reach) {
+  const Obstacle& o = problem.obstacles[i];
+  const Eigen::Vector2d centre(o.x, o.y);
+  return !o.moves() && stays_farther(path.x_chebyshev(0), path.y_chebyshev(0), path.x_chebyshev(1), path.y_chebyshev(1), centre,
+                                     centre, o.radius + problem.robot_radius + reach, 16, max_halvings);
+}
+
+// Per obstacle, whether the path comes within `reach` [m] of it: 0 farther, else close or
+// violated, by its exact minimum where cleared() does not decide. The exact minima known of the
+// path, of constraint_specs' order: those given and those found here (NaN where none was needed).
 struct Nearness {
   static constexpr char close = 1, violated = 2;
   std::vector<char> verdict;
@@ -23,15 +31,11 @@ struct Nearness {
 };
 
 Nearness near_obstacles(const Problem& problem, const std::vector<ConstraintSpec>& specs, const Trajectory& path, double reach,
-                        std::vector<KnownMinimum> known = {}) {
+                        std::vector<KnownMinimum> known) {
   known.resize(specs.size());
   Nearness out{std::vector<char>(problem.obstacles.size(), 0), std::move(known)};
   for (std::size_t i = 0; i < out.verdict.size(); ++i) {
-    const Obstacle& o = problem.obstacles[i];
-    const Eigen::Vector2d centre(o.x, o.y);
-    if (!o.moves() && stays_farther(path.x_chebyshev(0), path.y_chebyshev(0), path.x_chebyshev(1), path.y_chebyshev(1),
-                                    centre, centre, o.radius + problem.robot_radius + reach, 16, max_halvings))
-      continue;
+    if (cleared(problem, path, i, reach)) continue;
     KnownMinimum& m = out.minima[i];  // constraint_specs lists the obstacles first
     if (std::isnan(m.margin)) {
       const Extremum e = constraint_minimum(specs[i], path);
@@ -60,7 +64,7 @@ std::vector<KnownMinimum> minima_of(const Certificate& sub, const std::vector<ch
 }
 
 // In clutter only the obstacles near the path are in the NLP (the exchange of an active-set
-// method): those within exchange_reach of the start, then after each solve that leaves one of the
+// method): those the bound does not place beyond exchange_reach of the start, then after each solve that leaves one of the
 // others violated, those within exchange_reach / 2 of the new path, the solve resumed from where it
 // ended, until none is violated. Each round judges the obstacles left out by bounds and their exact
 // minima where the bounds do not clear them; the result is certified against every obstacle once,
@@ -73,8 +77,11 @@ LocalSolve solve_exchanging(const Options& options, const ReducedNlp& nlp, const
   const std::vector<ConstraintSpec> specs = constraint_specs(problem);
   LocalSolve s;
   s.z = z0;
-  Nearness start = near_obstacles(problem, specs, nlp.trajectory(z0), reach);
-  std::vector<char> kept = start.verdict;
+  // The first part of the field: what the bound does not clear (within reach, or within a
+  // little beyond it), which needs no exact minimum.
+  const Trajectory first = nlp.trajectory(z0);
+  std::vector<char> kept(problem.obstacles.size());
+  for (std::size_t i = 0; i < kept.size(); ++i) kept[i] = !cleared(problem, first, i, reach);
   int iterations = 0;
   bool converged = false;
   Nearness near;  // of the last path: its exact minima are the certificate's
@@ -84,9 +91,6 @@ LocalSolve solve_exchanging(const Options& options, const ReducedNlp& nlp, const
     iterations += s.result.iterations;
     converged = s.result.status == Status::solved || s.result.status == Status::uncertified;
     near.minima = minima_of(s.result.certificate, kept, specs.size());
-    if (s.z == z0 && near.minima.size() == specs.size())  // a start that was optimal already: its minima hold
-      for (std::size_t i = 0; i < start.minima.size(); ++i)
-        if (std::isnan(near.minima[i].margin)) near.minima[i] = start.minima[i];
     if (!converged || std::chrono::steady_clock::now() >= deadline) break;
     // Converged on its part of the field: resumed where an obstacle left out is violated.
     near = near_obstacles(problem, specs, s.result.trajectory, 0.5 * reach, std::move(near.minima));
