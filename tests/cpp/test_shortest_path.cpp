@@ -616,6 +616,35 @@ void test_proofs() {
   }
 }
 
+// (g) The proof decides as the search does, where a cheap bound on the way (round clusters of
+// overlapping circles, no walls, no bounds) may spare the search: over fields of many overlapping
+// circles and tf each side of the search's least, a proof exactly where the search's way is longer
+// than vmax tf.
+void test_proofs_in_clutter() {
+  int proven = 0, spared = 0;
+  for (int seed = 0; seed < cases(200); ++seed) {
+    floors::Random random(1000 + seed);
+    Problem p;
+    p.robot_radius = random.below(2) == 0 ? 0.0 : random.uniform(0.0, 0.05);
+    const int circles = 8 + static_cast<int>(random.below(57));
+    for (int k = 0; k < circles; ++k) p.obstacles.push_back({random.uniform(0.0, 1.0), random.uniform(0.0, 1.0), random.uniform(0.02, 0.09)});
+    p.start.head<2>() = free_point(random, p, 1e-3);
+    p.goal.head<2>() = free_point(random, p, 1e-3);
+    const ShortestPath path = detail::shortest_path(p);
+    if (!path.found) continue;
+    const double factor[] = {0.99, 1.0 + 1e-6, 1.01, 1.1, 1.5, 3.0, 10.0};
+    p.vmax = 1.0;
+    p.tf = path.length * factor[seed % 7];
+    const bool longer = path.length > p.vmax * p.tf * (1.0 + 1e-9) + path.slack;
+    const std::optional<Hint> proof = detail::shortest_path_proof(p);
+    CHECK_MESSAGE(proof.has_value() == longer, "clutter " + std::to_string(seed) + ": the proof as the search decides");
+    proven += longer;
+    spared += !longer;
+  }
+  std::printf("proofs in clutter: %d proven, %d not\n", proven, spared);
+  CHECK(proven > 0 && spared > proven);
+}
+
 // The polyline: from start to goal through the path's points, every chord within the error of its arc.
 void test_polyline() {
   Problem p;
@@ -657,6 +686,7 @@ int main() {
   test_closed_forms();
   test_invariance();
   test_proofs();
+  test_proofs_in_clutter();
   test_polyline();
   return check::report();
 }

@@ -523,24 +523,70 @@ ShortestPath shortest_path(const Problem& problem) { return Search(problem).run(
 namespace {
 
 // Whether vmax * tf is at least an upper bound on the shortest way's length, so that no way can
-// prove the problem infeasible: among static circles that are pairwise apart (no walls, no
-// bounds), the chord with a detour along the shorter half of each circle it enters is such a way,
-// no longer than the chord plus pi times the radii (the robot's included) of them all.
+// prove the problem infeasible (no walls, no bounds). The static circles (the robot's radius
+// included; a growing one at its radius at t = 0) fall into clusters, the connected parts of their
+// union. Where the chord meets a cluster, a way leaves the chord at the cluster's first point on it
+// and follows the cluster's outer boundary, the shorter way round, to its last: no longer than half
+// that boundary, so than pi times the cluster's radii, and clear of every other cluster, which lies
+// apart. Such a way exists where the start and the goal lie outside the cluster's box (so outside
+// its union and its holes; any point outside a lone circle) and the chord's stretches of the
+// clusters do not interleave.
 bool ample_time(const Problem& p) {
   if (!p.walls.empty() || p.bounds || p.vmax == no_limit) return false;
-  double longest = (p.goal.head<2>() - p.start.head<2>()).norm();  // the ends lie outside (proofs.cpp checks first)
-  // The way's circles: those that do not move (a growing one at its radius at t = 0).
-  const auto kept = [](const Obstacle& o) { return !o.path && o.vx == 0.0 && o.vy == 0.0; };
-  for (std::size_t i = 0; i < p.obstacles.size(); ++i) {
-    const Obstacle& a = p.obstacles[i];
-    if (!kept(a)) continue;
-    for (std::size_t j = i + 1; j < p.obstacles.size(); ++j) {
-      const Obstacle& b = p.obstacles[j];
-      const double apart = a.radius + b.radius + 2.0 * p.robot_radius;
-      if (kept(b) && (a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) <= apart * apart) return false;
+  struct Disc {
+    Vector2d centre;
+    double radius;
+  };
+  std::vector<Disc> discs;
+  for (const Obstacle& o : p.obstacles)
+    if (!o.path && o.vx == 0.0 && o.vy == 0.0) discs.push_back({Vector2d(o.x, o.y), o.radius + p.robot_radius});
+  std::vector<int> parent(discs.size());
+  for (std::size_t i = 0; i < discs.size(); ++i) parent[i] = static_cast<int>(i);
+  const auto root = [&](int i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (std::size_t i = 0; i < discs.size(); ++i)
+    for (std::size_t j = i + 1; j < discs.size(); ++j) {
+      const double apart = discs[i].radius + discs[j].radius;
+      if ((discs[i].centre - discs[j].centre).squaredNorm() <= apart * apart) parent[root(static_cast<int>(i))] = root(static_cast<int>(j));
     }
-    longest += pi * (a.radius + p.robot_radius);
+  // Per cluster (at its root): its box, its radii, its discs, and its stretch [first, last] of the chord.
+  struct Cluster {
+    Box box{Eigen::Array2d::Constant(infinity), Eigen::Array2d::Constant(-infinity)};
+    double radii = 0.0, first = infinity, last = -infinity;
+    int discs = 0;
+  };
+  std::vector<Cluster> clusters(discs.size());
+  const Vector2d start = p.start.head<2>(), chord = p.goal.head<2>() - start;
+  const double length = chord.norm();  // the ends lie outside every circle (proofs.cpp checks first)
+  for (std::size_t i = 0; i < discs.size(); ++i) {
+    const Disc& d = discs[i];
+    Cluster& c = clusters[root(static_cast<int>(i))];
+    c.box = {c.box.lo.min(d.centre.array() - d.radius), c.box.hi.max(d.centre.array() + d.radius)};
+    c.radii += d.radius;
+    ++c.discs;
+    if (length == 0.0) continue;
+    const double along = (d.centre - start).dot(chord) / length;
+    const double off2 = (d.centre - start - along * chord / length).squaredNorm();
+    if (off2 >= d.radius * d.radius) continue;
+    const double half = std::sqrt(d.radius * d.radius - off2);
+    const double first = std::max(0.0, along - half), last = std::min(length, along + half);
+    if (first > last) continue;
+    c.first = std::min(c.first, first);
+    c.last = std::max(c.last, last);
   }
+  double longest = length;
+  std::vector<std::pair<double, double>> stretches;
+  for (const Cluster& c : clusters) {
+    if (c.first > c.last) continue;  // the chord passes it by
+    if (c.discs > 1 && (c.box.contains(start) || c.box.contains(p.goal.head<2>()))) return false;
+    longest += pi * c.radii;
+    stretches.emplace_back(c.first, c.last);
+  }
+  std::sort(stretches.begin(), stretches.end());
+  for (std::size_t k = 1; k < stretches.size(); ++k)
+    if (stretches[k].first <= stretches[k - 1].second) return false;
   return p.vmax * p.tf >= longest * (1.0 + 1e-9);  // the margin: the sums' rounding
 }
 
