@@ -527,12 +527,13 @@ def hostile_loop(seed, degree, args):
     scene = HostileScene(seed, args.robots, args.chasers, args.radius, degree)
     planner = omnitraj.Planner(omnitraj.Options(max_time=LONG_BUDGET))
     state, acceleration = np.array([*START, 0.0, 0.0]), np.zeros(2)
-    t, elapsed, arrival = 0.0, None, HOSTILE_TF
+    t, elapsed, arrival, aiming = 0.0, None, HOSTILE_TF, True
     replans, pieces = [], []
     while True:
         # The arrival a replan aims at: the plan followed's (moved by a slipped arrival), and after a
         # stop or an evasive move no sooner than the straight way at half vmax allows.
-        p = hostile_problem(state, acceleration, max(arrival - t, least_tf(state)), scene.obstacles(), degree)
+        tf = arrival - t if aiming else max(arrival - t, least_tf(state))
+        p = hostile_problem(state, acceleration, tf, scene.obstacles(), degree)
         begin = time.perf_counter()
         result = planner.plan(p, elapsed)
         latency = time.perf_counter() - begin
@@ -558,7 +559,7 @@ def hostile_loop(seed, degree, args):
             replans.append(record)
         following = planner.following
         plan, age = following.trajectory, planner.age
-        to_goal = following.rung in ("goal", "slipped")
+        to_goal = aiming = following.rung in ("goal", "slipped")
         if to_goal:
             arrival = t - age + plan.duration
         last = to_goal and plan.duration - age - args.period < LAST_REPLAN

@@ -282,3 +282,45 @@ def test_a_replan_is_never_proven_infeasible_by_the_start_acceleration_it_filled
     replan = planner.plan(given, elapsed=0.1)
     assert replan.status == ot.Status.solved, [h.message for h in replan.hints]
     assert ot.certify(given, replan.trajectory).feasible()
+
+
+def test_a_robot_out_of_the_bounds_plans_back():
+    # An evasive move can leave the field: from there solve() proves every plan infeasible (the start
+    # out of bounds), while the Planner widens the bounds to hold the start and its braking room and
+    # plans back to the goal (the widened field's, which the cost may use a while: back within the
+    # given field in the last quarter).
+    field = (0.0, 0.0, 9.0, 6.0)
+    out = ot.Problem(start=[-0.3, 3.0, -1.0, 0.5], goal=[8.0, 3.0, 0.0, 0.0], tf=8.0, degree=6, vmax=3.0, amax=3.0,
+                     bounds=field, robot_radius=0.18)
+    assert ot.solve(out).status == ot.Status.infeasible
+    result = ot.Planner(UNHURRIED).plan(out)
+    assert result.success and result.rung == "goal"
+    traj = result.trajectory
+    np.testing.assert_allclose(traj.state(traj.duration), out.goal, atol=1e-9)
+    failing = {c.kind for c in ot.certify(out, traj) if c.relative_margin < -1e-9}
+    assert failing == {ot.ConstraintKind.bound}  # the given field's, near the start alone
+    t = np.linspace(0.75 * traj.duration, traj.duration, 201)
+    x, y = np.array([traj.position(s) for s in t]).T
+    assert x.min() >= 0.18 - 1e-9 and y.min() >= 0.18 - 1e-9
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_an_evasive_move_stays_within_the_robots_limits(seed):
+    # A robot that cannot escape a robot driving into it, its replan's budget too short for most of
+    # the ladder: whatever it returns, the move it follows keeps |v| <= vmax and |a| <= amax (checked
+    # densely), so the next plan is not proven infeasible by a start over a limit.
+    rng = np.random.default_rng(seed)
+    planner = ot.Planner(UNHURRIED)
+    calm = ot.Problem(start=[1.0, 1.0, 0.0, 0.0], goal=[6.0, 1.0, 0.0, 0.0], tf=5.0, degree=6, vmax=2.0, amax=2.0,
+                      robot_radius=0.15)
+    assert planner.plan(calm).success
+    planner.options = ot.Options(diagnose=False, max_time=0.002)  # too short for most of the ladder's solves
+    state = planner.following.trajectory.state(0.1)
+    speed = rng.uniform(2.0, 4.0)
+    ahead = state[:2] + np.array([0.55 + rng.uniform(0.0, 0.1), rng.uniform(-0.1, 0.1)])
+    chaser = ot.Obstacle(ahead[0], ahead[1], 0.3, -speed, 0.0)
+    result = planner.plan(problem_like(calm, start=state, obstacles=[chaser]), 0.1)
+    traj = planner.following.trajectory
+    t = np.linspace(0.0, min(traj.duration, 1.0), 2001)
+    assert max(np.hypot(*traj.velocity(s)) for s in t) <= calm.vmax * (1 + 1e-9)
+    assert max(np.hypot(*traj.acceleration(s)) for s in t) <= calm.amax * (1 + 1e-9), result.rung

@@ -76,6 +76,20 @@ Problem emergency_step(const Problem& stop, double horizon) {
   return step;
 }
 
+// The step from the start over `horizon` [s] at the constant acceleration toward `heading` [rad]
+// (the command steps to it) of amax, or less where vmax would be passed by the step's end: within
+// both limits by construction, |v| being convex along the step.
+Trajectory constant_step(const Problem& p, double heading, double horizon) {
+  const Eigen::Vector2d v0 = p.start.tail<2>(), e(detail::portable::cos(heading), detail::portable::sin(heading));
+  double a = p.amax;
+  if (p.vmax != no_limit && (v0 + a * horizon * e).norm() > p.vmax) {
+    // |v0 + s e| = vmax at its positive root s = a horizon (|v0| <= vmax: the proofs hold the start).
+    const double b = v0.dot(e), c = v0.squaredNorm() - p.vmax * p.vmax;
+    a = std::max(0.0, (-b + std::sqrt(std::max(0.0, b * b - c))) / horizon);
+  }
+  return Trajectory(Eigen::Vector3d(p.start(0), v0(0), 0.5 * a * e(0)), Eigen::Vector3d(p.start(1), v0(1), 0.5 * a * e(1)), horizon);
+}
+
 // The heading [rad] from the obstacle nearest the start (its edge, at t = 0) to the start.
 double away_from_nearest(const Problem& p) {
   double away = 0.0, nearest = std::numeric_limits<double>::infinity();
@@ -90,6 +104,24 @@ double away_from_nearest(const Problem& p) {
 }
 
 constexpr double two_pi = 2.0 * detail::portable::pi;
+
+// The problem with its bounds widened, where the robot has left them (an evasive move took it
+// there), to hold the start and the braking distance of its outward speed at half amax (a
+// polynomial brakes more gently than the bang-bang least): the plans back are then not proven
+// infeasible from where it is. Elsewhere the problem as given.
+Problem around_start(const Problem& p) {
+  if (!p.bounds) return p;
+  const Eigen::Vector2d x = p.start.head<2>(), v = p.start.tail<2>();
+  const auto braking = [&](double outward) { return outward > 0.0 && p.amax != no_limit ? outward * outward / p.amax : 0.0; };
+  Eigen::Vector4d b = *p.bounds;
+  for (int k = 0; k < 2; ++k) {
+    if (x(k) - p.robot_radius < b(k)) b(k) = x(k) - p.robot_radius - braking(-v(k));
+    if (x(k) + p.robot_radius > b(k + 2)) b(k + 2) = x(k) + p.robot_radius + braking(v(k));
+  }
+  Problem q = p;
+  q.bounds = b;
+  return q;
+}
 
 }  // namespace
 
@@ -130,18 +162,20 @@ void Planner::adopt(Result result, Eigen::VectorXd multipliers) {
   age_ = 0.0;
 }
 
-Result Planner::plan(const Problem& given, double elapsed) {
+Result Planner::plan(const Problem& asked, double elapsed) {
   const auto started = Clock::now();
   if (!(std::isfinite(elapsed) && elapsed >= 0.0)) {
     detail::reject("elapsed", "must be finite and >= 0 [s] (got " + detail::format(elapsed) + ")");
     return detail::misuse_result();
   }
+  validate(asked);
+  if (detail::rejected()) return detail::misuse_result();
+  const Problem given = around_start(asked);
   Problem problem = given;
   const bool warm = following_ && started_ && age_ + elapsed < following_->trajectory.duration();
   // The command's continuity: start with the acceleration the robot has, where the degree allows.
   if (warm && !problem.start_acceleration && problem.degree > problem.min_degree())
     problem.start_acceleration = following_->trajectory.acceleration(age_ + elapsed);
-  validate(given);
   validate(problem);
   validate(options_, problem);
   if (detail::rejected()) return detail::misuse_result();  // the firmware profile's misuse: nothing changes
@@ -232,17 +266,41 @@ Result Planner::fall_back(const Problem& given, Result goal, Clock::time_point s
     }
   }
 
+  // Steps at constant acceleration toward the same headings, within vmax and amax by construction
+  // and each certified against the step's problem: whatever the solves' budget left, the robot has
+  // a move it can make (a least violating point a little over a limit, once followed, would leave
+  // every later plan proven infeasible).
+  if (elapsed > 0.0 && elapsed < stop.tf && given.amax != no_limit && given.start.tail<2>().norm() <= given.vmax) {
+    Problem step = emergency_step(stop, elapsed);
+    const double away = away_from_nearest(given);
+    for (int k = 0; k < step_directions; ++k) {
+      Result r;
+      r.trajectory = constant_step(given, away + two_pi * k / step_directions, elapsed);
+      step.goal.tail<2>() = r.trajectory.velocity(elapsed);
+      r.certificate = certify(step, r.trajectory);
+      r.status = r.certificate.feasible() ? Status::solved : Status::uncertified;
+      r.message = "a step at constant acceleration";
+      tried.push_back(std::move(r));
+    }
+  }
+
   // Nothing certified: of the moves tried and the plan followed so far, the one whose exact
-  // certificate against the stop's world, over the stop's horizon, keeps the largest worst margin.
+  // certificate against the stop's world, over the stop's horizon, keeps the largest worst margin,
+  // first among those within the robot's own limits (velocity and acceleration).
   const auto clearance = [&](const Trajectory& t) {
     const Certificate c = certify(stop, window(t, stop.tf));
-    return c.worst() ? c.worst()->relative_margin() : std::numeric_limits<double>::infinity();
+    const bool within = std::all_of(c.constraints.begin(), c.constraints.end(), [](const ConstraintMargin& m) {
+      return (m.kind != ConstraintKind::velocity && m.kind != ConstraintKind::acceleration) ||
+             m.relative_margin() >= -feasibility_tolerance;
+    });
+    return std::pair(within, c.worst() ? c.worst()->relative_margin() : std::numeric_limits<double>::infinity());
   };
-  const double followed = tail ? clearance(*tail) : -std::numeric_limits<double>::infinity();
+  constexpr std::pair<bool, double> none{false, -std::numeric_limits<double>::infinity()};
+  const std::pair<bool, double> followed = tail ? clearance(*tail) : none;
   std::size_t best = 0;
-  double most = -std::numeric_limits<double>::infinity();
+  std::pair<bool, double> most = none;
   for (std::size_t i = 0; i < tried.size(); ++i)
-    if (const double c = clearance(tried[i].trajectory); c > most) {
+    if (const std::pair<bool, double> c = clearance(tried[i].trajectory); c > most) {
       most = c;
       best = i;
     }
