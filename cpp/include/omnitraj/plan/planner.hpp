@@ -30,10 +30,12 @@ namespace omnitraj {
 /// budget); a stop at rest anywhere clear of every shape (Rung::stop: Problem::free_goal_position,
 /// the end velocity and, where the degree leaves room, acceleration zero, within stop_horizon,
 /// within stop_share); and where none certifies, the move among those tried (with the steps of
-/// step_directions) and the plan followed so far that keeps the largest exact clearance of the
-/// predicted shapes over that horizon (Rung::evasive: a step's certificate covers the step alone,
-/// a failed solve's none; or Rung::last_success where it is the plan followed so far, which goes
-/// on). Every certified result passes the same certificate as solve()'s. A start acceleration
+/// step_directions, solved and at constant acceleration) and the plan followed so far that keeps
+/// the largest exact clearance of the predicted shapes over that horizon, first among those within
+/// vmax and amax (Rung::evasive: a step's certificate covers the step alone, a failed solve's
+/// none; or Rung::last_success where it is the plan followed so far, which goes on). A start
+/// outside the problem's bounds (where an evasive move took the robot) widens them to hold it and
+/// its braking room, so that the plans back are not proven infeasible. Every certified result passes the same certificate as solve()'s. A start acceleration
 /// left unset is filled in from the plan followed (when the degree leaves room for it,
 /// Problem::min_degree), so the command does not step at each replan. Either horizon is the
 /// caller's tf: a fixed arrival time (tf shrinking by elapsed) or a receding one. Keeps the plan
