@@ -48,6 +48,7 @@ configure_file(cmake/version_config.hpp.in ${PROJECT_BINARY_DIR}/include/omnitra
 # The light layer (cpp/*/trajectory): polynomials, exact extrema, trajectories, certificates. Eigen only.
 add_library(omnitraj_trajectory STATIC
   cpp/src/trajectory/certificate.cpp
+  cpp/src/trajectory/certifier.cpp
   cpp/src/trajectory/chebyshev.cpp
   cpp/src/trajectory/constraint.cpp
   cpp/src/trajectory/cost.cpp

@@ -5,7 +5,7 @@
 // published ones (eqs. 28-29 and 38-39) and, for scenario 1, two of degree 8 and 12: the published
 // path bent by tau^2 (1 - tau)^2 q(tau), which keeps its boundary states, at a planner's usual
 // degrees. Each problem is validated; each trajectory is built from its coefficients, certified,
-// costed (J, eq. 2) and followed.
+// costed (J, eq. 2) and followed; a Certifier set up for it certifies it again without a heap call.
 //
 // Lines that start with "result" hold what was computed, at full precision (%.17g): every board
 // must print them alike, to the last digit (make firmware compares them with the host's). Lines
@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <optional>
 
 namespace {
 
@@ -87,6 +88,18 @@ bool run(const char* label, const omnitraj::Problem& problem, const Eigen::Vecto
   });
   omnitraj::Certificate certificate;
   const Cost certify = measure([&] { certificate = omnitraj::certify(problem, trajectory); });
+  // A loop that checks the plan it follows again and again sets a Certifier up once: its
+  // certificates are certify()'s and call no allocator.
+  omnitraj::Problem of_degree = problem;
+  of_degree.degree = trajectory.degree();
+  std::optional<omnitraj::Certifier> certifier;
+  const Cost set_up = measure([&] { certifier.emplace(of_degree); });
+  const omnitraj::Certificate* again = nullptr;
+  const Cost recertify = measure([&] { again = &certifier->certify(trajectory); });
+  bool same = again->boundary_error == certificate.boundary_error;
+  for (std::size_t j = 0; j < certificate.constraints.size(); ++j)
+    same = same && again->constraints[j].margin == certificate.constraints[j].margin &&
+           again->constraints[j].time == certificate.constraints[j].time;
   double cost = 0.0;
   const Cost cost_cost = measure([&] { cost = omnitraj::trajectory_cost(problem, trajectory); });
 
@@ -111,14 +124,17 @@ bool run(const char* label, const omnitraj::Problem& problem, const Eigen::Vecto
                 c.relative_margin(), c.time);
     computed = computed && std::isfinite(c.margin);
   }
+  std::printf("result %s Certifier: the same certificate %s\n", label, same ? "yes" : "no");
   std::printf("result %s followed at 1 kHz: %ld ticks, peak |v| %.17g m/s, peak |a| %.17g m/s^2, end (%.17g, %.17g) m\n",
               label, ticks, speed, acceleration, end.x(), end.y());
   print_cost("validate", label, validate);
   print_cost("construct", label, construct);
   print_cost("certify", label, certify);
+  print_cost("certifier_setup", label, set_up);
+  print_cost("certifier", label, recertify);
   print_cost("cost", label, cost_cost);
   print_cost("follow", label, follow, ticks);
-  return computed;
+  return computed && same;
 }
 
 }  // namespace

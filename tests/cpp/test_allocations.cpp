@@ -8,8 +8,10 @@
 
 #include <omnitraj/trajectory/chebyshev.hpp>
 #include <omnitraj/trajectory/certificate.hpp>
+#include <omnitraj/trajectory/certifier.hpp>
 #include <omnitraj/trajectory/constraint.hpp>
 #include <omnitraj/trajectory/extrema.hpp>
+#include <omnitraj/trajectory/invalid_input.hpp>
 #include <omnitraj/trajectory/paper.hpp>
 #include <omnitraj/trajectory/trajectory.hpp>
 
@@ -18,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
 using Eigen::VectorXd;
@@ -144,6 +147,76 @@ void test_interval_minimizer() {
   }
 }
 
+// ---- (c) Certifier::certify after construction ----
+
+// Its certificate is certify()'s to the last bit, names included.
+bool same(const omnitraj::Certificate& a, const omnitraj::Certificate& b) {
+  if (a.boundary_error != b.boundary_error || a.constraints.size() != b.constraints.size()) return false;
+  for (std::size_t j = 0; j < a.constraints.size(); ++j) {
+    const omnitraj::ConstraintMargin &p = a.constraints[j], &q = b.constraints[j];
+    if (p.name != q.name || p.kind != q.kind || p.index != q.index || p.margin != q.margin || p.time != q.time ||
+        p.scale != q.scale)
+      return false;
+  }
+  return true;
+}
+
+void test_certifier() {
+  std::printf("(c) Certifier::certify after construction:\n");
+  std::mt19937 rng(7);
+  for (const int number : {1, 2}) {
+    const omnitraj::PaperScenario s = omnitraj::paper_scenario(number);
+    const omnitraj::Trajectory published(s.published_x, s.published_y, s.problem.tf);
+    omnitraj::Certifier certifier(s.problem);
+    Count count;
+    const omnitraj::Certificate& c = certifier.certify(published);
+    count.stop();
+    char what[80];
+    std::snprintf(what, sizeof what, "scenario %d, the published trajectory", number);
+    CHECK(report_region(what, count, 1));
+    CHECK(same(c, omnitraj::certify(s.problem, published)));
+  }
+  // Every kind of constraint (moving, growing and path-following circles, walls, bounds, both
+  // limits, boundary accelerations) over degrees whose extrema take one matrix and pieces.
+  for (const int degree : {4, 7, 12, 20}) {
+    omnitraj::Problem p = omnitraj::paper_scenario(1).problem;
+    p.degree = degree;
+    p.obstacles.push_back({0.5, 0.2, 0.1, 0.05, -0.02, 0.01});
+    p.obstacles.push_back(omnitraj::Obstacle::following(random_trajectory(5, rng), 0.08));
+    p.walls.push_back({-0.5, 1.2, 0.8, 1.5, 0.03});
+    p.bounds = Eigen::Vector4d(-2.0, -2.0, 2.0, 2.0);
+    p.start_acceleration = Eigen::Vector2d(0.1, -0.2);
+    p.goal_acceleration = Eigen::Vector2d(0.0, 0.1);
+    p.robot_radius = 0.02;
+    omnitraj::Certifier certifier(p);
+    std::vector<omnitraj::Trajectory> trajectories;
+    for (int k = 0; k < 20; ++k) trajectories.push_back(random_trajectory(degree, rng));
+    bool equal = true;
+    long heap_calls = 0;
+    for (const omnitraj::Trajectory& t : trajectories) {
+      Count count;
+      const omnitraj::Certificate& c = certifier.certify(t);
+      count.stop();
+      heap_calls += count.allocations_made() + count.frees_made();
+      equal &= same(c, omnitraj::certify(p, t));  // outside the region: certify() allocates
+    }
+    std::printf("  %-58s %8d calls: %ld heap calls\n", ("degree " + std::to_string(degree) + ", every kind of constraint").c_str(),
+                20, heap_calls);
+    CHECK(heap_calls == 0);
+    CHECK(equal);
+  }
+  // Misuse named: a trajectory of another duration than the set-up's.
+  omnitraj::Certifier certifier(omnitraj::paper_scenario(1).problem);
+  const omnitraj::Trajectory longer = omnitraj::Trajectory::from_chebyshev(VectorXd::Ones(5), VectorXd::Ones(5), 4.0);
+  std::string field;
+  try {
+    certifier.certify(longer);
+  } catch (const omnitraj::InvalidInput& e) {
+    field = e.field();
+  }
+  CHECK(field == "trajectory");
+}
+
 }  // namespace
 
 int main() {
@@ -154,5 +227,6 @@ int main() {
   test_counter_sees_allocations();
   test_trajectory_loop();
   test_interval_minimizer();
+  test_certifier();
   return check::report();
 }

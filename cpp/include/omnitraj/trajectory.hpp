@@ -4,6 +4,7 @@
 /// Eigen only (target omnitraj::trajectory): what firmware links to follow and check a plan.
 
 #include <omnitraj/trajectory/certificate.hpp>
+#include <omnitraj/trajectory/certifier.hpp>
 #include <omnitraj/trajectory/chebyshev.hpp>
 #include <omnitraj/trajectory/constraint.hpp>
 #include <omnitraj/trajectory/cost.hpp>

@@ -4,6 +4,7 @@
 #include <omnitraj/trajectory/invalid_input.hpp>
 
 #include "certify_knowing.hpp"
+#include "minimum_work.hpp"
 #include "integer_power.hpp"
 
 #include <algorithm>
@@ -37,7 +38,16 @@ double problem_size(const Problem& p) {
   return std::max(size, 1e-300);
 }
 
-namespace {
+Extremum constraint_minimum(const ConstraintSpec& spec, const Trajectory& trajectory) {
+  if (trajectory.piece_count() > 1) {
+    detail::reject("trajectory", "must be a single polynomial: a constraint of pieces is of each piece's time window");
+    return {std::numeric_limits<double>::quiet_NaN(), 0.0};
+  }
+  detail::MinimumWork work(spec, trajectory.degree());
+  return detail::constraint_minimum(spec, trajectory, work);
+}
+
+namespace detail {
 
 // The boundary conditions' residuals in the length units of normalized time: positions, tf times
 // velocities and, where given, tf^2 times accelerations; for pieces, those of their joins too
@@ -45,8 +55,9 @@ namespace {
 // the two pieces that meet there, in which the join is made.
 double boundary_error(const Problem& p, const Trajectory& t) {
   const double tf = t.duration();
-  const std::vector<Trajectory> pieces = t.pieces();
-  const Trajectory &first = pieces.front(), &last = pieces.back();
+  // A single polynomial is its own first and last piece: no copies (Certifier allocates nothing).
+  const std::vector<Trajectory> pieces = t.piece_count() > 1 ? t.pieces() : std::vector<Trajectory>();
+  const Trajectory &first = pieces.empty() ? t : pieces.front(), &last = pieces.empty() ? t : pieces.back();
   const double end = last.duration();
   double error = std::max({(first.position(0.0) - p.start.head<2>()).cwiseAbs().maxCoeff(),
                            tf * (first.velocity(0.0) - p.start.tail<2>()).cwiseAbs().maxCoeff(),
@@ -64,17 +75,29 @@ double boundary_error(const Problem& p, const Trajectory& t) {
   return error / problem_size(p);
 }
 
-}  // namespace
-
-Extremum constraint_minimum(const ConstraintSpec& spec, const Trajectory& trajectory) {
-  if (trajectory.piece_count() > 1) {
-    detail::reject("trajectory", "must be a single polynomial: a constraint of pieces is of each piece's time window");
-    return {std::numeric_limits<double>::quiet_NaN(), 0.0};
+MinimumWork::MinimumWork(const ConstraintSpec& spec, int degree) {
+  const Eigen::Index length = std::max(0, degree + 1 - spec.order);
+  Eigen::Index longest = 1;
+  for (const ConstraintPart& part : spec.parts) {
+    const bool whole = part.lo == 0.0 && part.hi == 1.0;
+    restrict.push_back(whole || length == 0 ? Eigen::MatrixXd() : cheb::restriction(length, part.lo, part.hi));
+    longest = std::max(longest, constraint_length(spec, part, length));
   }
+  px.resize(length);
+  py.resize(length);
+  g.resize(longest);
+  minimizers.resize(longest);
+  for (const ConstraintPart& part : spec.parts)
+    if (length > 0)
+      if (auto& m = minimizers[constraint_length(spec, part, length) - 1]; !m)
+        m = std::make_unique<IntervalMinimizer>(static_cast<int>(constraint_length(spec, part, length)) - 1);
+}
+
+Extremum constraint_minimum(const ConstraintSpec& spec, const Trajectory& trajectory, MinimumWork& work) {
   const int n = trajectory.degree(), k = spec.order;
   const double tf = trajectory.duration();
   if (k > n) return {spec.value(0.0, Eigen::Vector2d::Zero(), trajectory.position(0.0)), 0.0};  // the derivative vanishes
-  const Eigen::VectorXd dx = trajectory.x_chebyshev(k), dy = trajectory.y_chebyshev(k);
+  const auto dx = trajectory.x_chebyshev(k), dy = trajectory.y_chebyshev(k);
   // Each part's expanded g only locates the candidates: its coefficients carry rounding of the size
   // of |p|^2 (a long path past a small obstacle), so each candidate's margin is evaluated from
   // p(tau) itself, whose rounding is relative to the margin.
@@ -86,13 +109,19 @@ Extremum constraint_minimum(const ConstraintSpec& spec, const Trajectory& trajec
   const auto consider = [&](double tau) {
     if (const double value = direct(tau); value < worst.value) worst = {value, tau};
   };
-  for (const ConstraintPart& part : spec.parts) {
-    const bool whole = part.lo == 0.0 && part.hi == 1.0;
-    const Eigen::MatrixXd restrict = whole ? Eigen::MatrixXd() : cheb::restriction(dx.size(), part.lo, part.hi);
-    const Eigen::VectorXd px = whole ? dx : Eigen::VectorXd(restrict * dx), py = whole ? dy : Eigen::VectorXd(restrict * dy);
-    Eigen::VectorXd g(constraint_length(spec, part, px.size()));
-    constraint_polynomial(spec, part, px, py, g);
-    IntervalMinimizer minimizer(static_cast<int>(g.size()) - 1);
+  for (std::size_t q = 0; q < spec.parts.size(); ++q) {
+    const ConstraintPart& part = spec.parts[q];
+    const Eigen::MatrixXd& restrict = work.restrict[q];
+    if (restrict.size() > 0) {
+      work.px.noalias() = restrict * dx;
+      work.py.noalias() = restrict * dy;
+    } else {
+      work.px = dx;
+      work.py = dy;
+    }
+    auto g = work.g.head(constraint_length(spec, part, work.px.size()));
+    constraint_polynomial(spec, part, work.px, work.py, g);
+    IntervalMinimizer& minimizer = *work.minimizers[g.size() - 1];
     const int count = minimizer.find_minimum_candidates(g);
     if (count < 0) return {std::numeric_limits<double>::quiet_NaN(), 0.0};  // no extremum known: no proof
     consider(part.lo);
@@ -104,8 +133,6 @@ Extremum constraint_minimum(const ConstraintSpec& spec, const Trajectory& trajec
   }
   return worst;
 }
-
-namespace detail {
 
 Certificate certify_knowing(const Problem& problem, const Trajectory& trajectory, const std::vector<KnownMinimum>& known) {
   Certificate certificate;
