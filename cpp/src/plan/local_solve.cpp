@@ -64,11 +64,12 @@ std::vector<KnownMinimum> minima_of(const Certificate& sub, const std::vector<ch
 }
 
 // In clutter only the obstacles near the path are in the NLP (the exchange of an active-set
-// method): those the bound does not place beyond exchange_reach of the start, then after each solve that leaves one of the
-// others violated, those within exchange_reach / 2 of the new path, the solve resumed from where it
-// ended, until none is violated. Each round judges the obstacles left out by bounds and their exact
-// minima where the bounds do not clear them; the result is certified against every obstacle once,
-// reusing the exact minima the last round found, so solved keeps its meaning.
+// method): those the bound does not place beyond exchange_reach of the start, then after each
+// solve that leaves one of the others violated, those within exchange_reach / 2 of the new path,
+// the solve resumed from where it ended, until none is violated. Each round judges the obstacles
+// left out by bounds and their exact minima where the bounds do not clear them; the result is
+// certified against every obstacle once, reusing the exact minima the last round found, so solved
+// keeps its meaning.
 LocalSolve solve_exchanging(const Options& options, const ReducedNlp& nlp, const Eigen::VectorXd& z0, Deadline deadline) {
   const Problem& problem = nlp.problem();
   double largest = 0.0;
