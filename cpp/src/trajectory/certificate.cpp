@@ -87,10 +87,11 @@ MinimumWork::MinimumWork(const ConstraintSpec& spec, int degree) {
   py.resize(length);
   g.resize(longest);
   minimizers.resize(longest);
-  for (const ConstraintPart& part : spec.parts)
-    if (length > 0)
-      if (auto& m = minimizers[constraint_length(spec, part, length) - 1]; !m)
-        m = std::make_unique<IntervalMinimizer>(static_cast<int>(constraint_length(spec, part, length)) - 1);
+  if (length == 0) return;  // the derivative vanishes: nothing to minimize
+  for (const ConstraintPart& part : spec.parts) {
+    const Eigen::Index size = constraint_length(spec, part, length);
+    if (!minimizers[size - 1]) minimizers[size - 1] = std::make_unique<IntervalMinimizer>(static_cast<int>(size) - 1);
+  }
 }
 
 Extremum constraint_minimum(const ConstraintSpec& spec, const Trajectory& trajectory, MinimumWork& work) {
