@@ -4,7 +4,6 @@
 #include <omnitraj/trajectory/problem.hpp>
 #include <omnitraj/trajectory/trajectory.hpp>
 
-#include <memory>
 #include <vector>
 
 namespace omnitraj {
