@@ -7,7 +7,6 @@
 #include "trajectory/certify_knowing.hpp"
 
 #include <cmath>
-#include <limits>
 
 namespace omnitraj::detail {
 namespace {

@@ -264,24 +264,20 @@ Result Planner::fall_back(const Problem& given, Result goal, Clock::time_point s
       tried.push_back(std::move(r));
       if (clear) break;
     }
-  }
-
-  // Steps at constant acceleration toward the same headings, within vmax and amax by construction
-  // and each certified against the step's problem: whatever the solves' budget left, the robot has
-  // a move it can make (a least violating point a little over a limit, once followed, would leave
-  // every later plan proven infeasible).
-  if (elapsed > 0.0 && elapsed < stop.tf && given.amax != no_limit && given.start.tail<2>().norm() <= given.vmax) {
-    Problem step = emergency_step(stop, elapsed);
-    const double away = away_from_nearest(given);
-    for (int k = 0; k < step_directions; ++k) {
-      Result r;
-      r.trajectory = constant_step(given, away + two_pi * k / step_directions, elapsed);
-      step.goal.tail<2>() = r.trajectory.velocity(elapsed);
-      r.certificate = certify(step, r.trajectory);
-      r.status = r.certificate.feasible() ? Status::solved : Status::uncertified;
-      r.message = "a step at constant acceleration";
-      tried.push_back(std::move(r));
-    }
+    // Steps at constant acceleration toward the headings, within vmax and amax by construction and
+    // each certified against the step's problem: whatever the solves' budget left, the robot has a
+    // move it can make (a least violating point a little over a limit, once followed, would leave
+    // every later plan proven infeasible).
+    if (given.start.tail<2>().norm() <= given.vmax)
+      for (int k = 0; k < step_directions; ++k) {
+        Result r;
+        r.trajectory = constant_step(given, away + two_pi * k / step_directions, elapsed);
+        step.goal.tail<2>() = r.trajectory.velocity(elapsed);
+        r.certificate = certify(step, r.trajectory);
+        r.status = r.certificate.feasible() ? Status::solved : Status::uncertified;
+        r.message = "a step at constant acceleration";
+        tried.push_back(std::move(r));
+      }
   }
 
   // Nothing certified: of the moves tried and the plan followed so far, the one whose exact
