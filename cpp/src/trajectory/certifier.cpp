@@ -1,5 +1,6 @@
 #include <omnitraj/trajectory/certifier.hpp>
 
+#include "certify_knowing.hpp"
 #include "minimum_work.hpp"
 
 #include <omnitraj/trajectory/invalid_input.hpp>

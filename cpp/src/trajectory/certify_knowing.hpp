@@ -18,4 +18,7 @@ struct KnownMinimum {
 /// of the same trajectory: known[j] for constraint_specs' j (known may be shorter than the specs).
 Certificate certify_knowing(const Problem& problem, const Trajectory& trajectory, const std::vector<KnownMinimum>& known);
 
+/// The boundary conditions' residual of Certificate::boundary_error, for the problem's trajectory.
+double boundary_error(const Problem& problem, const Trajectory& trajectory);
+
 }  // namespace omnitraj::detail

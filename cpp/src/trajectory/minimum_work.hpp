@@ -25,7 +25,4 @@ struct MinimumWork {
 /// constraint_minimum in the work space made for the spec and the trajectory's degree.
 Extremum constraint_minimum(const ConstraintSpec& spec, const Trajectory& trajectory, MinimumWork& work);
 
-/// The boundary conditions' residual of Certificate::boundary_error, for the problem's trajectory.
-double boundary_error(const Problem& problem, const Trajectory& trajectory);
-
 }  // namespace omnitraj::detail
