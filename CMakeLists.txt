@@ -93,6 +93,7 @@ add_library(omnitraj_plan STATIC
   cpp/src/plan/distance_bound.cpp
   cpp/src/plan/global_search.cpp
   cpp/src/plan/grid.cpp
+  cpp/src/plan/heading_plan.cpp
   cpp/src/plan/hint.cpp
   cpp/src/plan/local_engine.cpp
   cpp/src/plan/local_solve.cpp

@@ -319,4 +319,9 @@ inline std::shared_ptr<const Trajectory> to_path(nb::handle value, const std::st
   return std::make_shared<const Trajectory>(to_instance<Trajectory>(value, field));
 }
 
+inline std::optional<Heading> to_heading(nb::handle value, const std::string& field) {
+  if (value.is_none()) return std::nullopt;
+  return to_instance<Heading>(value, field);
+}
+
 }  // namespace omnitraj::python

@@ -27,7 +27,7 @@ namespace nb = nanobind;
 
 /// How a field's value looks to Python and in a scenario file: it gives the field's Python type
 /// (type_of_kind) and omnitraj.scenario has a reader and a writer per kind.
-enum class Kind { number, integer, boolean, limit, state, vector2_or_none, matrix, obstacles, walls, bounds, path, enumeration, segments };
+enum class Kind { number, integer, boolean, limit, state, vector2_or_none, matrix, obstacles, walls, bounds, path, enumeration, segments, heading };
 
 /// One field of class C: its name, kind and one-line doc; get returns a copy as Python sees it
 /// (arrays read-only, lists as tuples), set converts a Python value and names the field in its errors.
@@ -122,6 +122,7 @@ inline std::string type_of_kind(Kind kind, nb::handle default_value) {
     case Kind::walls: return "collections.abc.Sequence[Wall | numpy.typing.ArrayLike | dict[str, float]] | numpy.typing.ArrayLike";
     case Kind::bounds: return "numpy.typing.ArrayLike | None";
     case Kind::path: return "Trajectory | None";
+    case Kind::heading: return "Heading | None";
     case Kind::segments: return "int | typing.Literal['auto']";
     case Kind::enumeration: {
       const nb::handle type = default_value.type();
@@ -149,6 +150,7 @@ inline std::string returned_type_of_kind(Kind kind, nb::handle default_value) {
     case Kind::walls: return "tuple[Wall, ...]";
     case Kind::bounds: return "numpy.typing.NDArray[numpy.float64] | None";
     case Kind::path: return "Trajectory | None";
+    case Kind::heading: return "Heading | None";
     case Kind::segments: return "int | typing.Literal['auto']";
     case Kind::enumeration: return nb::cast<std::string>(default_value.type().attr("__name__"));
   }
@@ -168,6 +170,7 @@ inline const char* kind_name(Kind kind) {
     case Kind::walls: return "walls";
     case Kind::bounds: return "bounds";
     case Kind::path: return "path";
+    case Kind::heading: return "heading";
     case Kind::enumeration: return "enum";
     case Kind::segments: return "segments";
   }

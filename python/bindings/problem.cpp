@@ -25,6 +25,22 @@ inline constexpr std::array wall_fields{
     field<&Wall::clearance, to_float>("clearance", Kind::number, "Distance the robot's centre keeps [m] (plus its radius).", true),
 };
 
+inline constexpr std::array heading_fields{
+    field<&Heading::start, to_float>("start", Kind::number, "theta at t = 0 [rad]."),
+    field<&Heading::goal, to_float>("goal", Kind::number, "theta to face at t = tf [rad], by the shorter turn (plus winding turns)."),
+    field<&Heading::start_rate, to_float>("start_rate", Kind::number, "omega = theta' at t = 0 [rad/s]."),
+    field<&Heading::goal_rate, to_float>("goal_rate", Kind::number, "omega at t = tf [rad/s]."),
+    field<&Heading::winding, to_int>("winding", Kind::integer, "Full turns added to the shorter one (their sign: the direction)."),
+    field<&Heading::omega_max, to_limit>("omega_max", Kind::limit, "Turn rate limit |omega| <= omega_max [rad/s]; None: no limit."),
+    field<&Heading::alpha_max, to_limit>("alpha_max", Kind::limit, "Turn acceleration limit |alpha| <= alpha_max [rad/s^2]; None: no limit."),
+    field<&Heading::rate_weight, to_float>("rate_weight", Kind::number, "Weight of omega^2 in J_theta = 1/2 int (w_rate omega^2 + w_alpha alpha^2) dt, >= 0."),
+    field<&Heading::acceleration_weight, to_float>("acceleration_weight", Kind::number, "Weight of alpha^2 in J_theta, > 0."),
+    field<&Heading::wheel_speed_max, to_limit>("wheel_speed_max", Kind::limit,
+                                               "Rim speed limit of every wheel: |v| + base_radius |omega| <= it [m/s]; None: no limit."),
+    field<&Heading::base_radius, to_float>("base_radius", Kind::number, "Radius of the circle the wheels sit on [m], >= 0."),
+    field<&Heading::plan, to_path>("plan", Kind::path, "A given theta(t) (a Trajectory whose x(t) is theta) the path is planned for; None: solve plans it."),
+};
+
 inline constexpr std::array problem_fields{
     field<&Problem::start, to_state>("start", Kind::state, "State (x, y, vx, vy) at t = 0 [m, m/s] (eq. 3); (x, y): at rest."),
     field<&Problem::goal, to_state>("goal", Kind::state, "State (x, y, vx, vy) at t = tf [m, m/s] (eq. 4); (x, y): at rest.",
@@ -46,6 +62,8 @@ inline constexpr std::array problem_fields{
     field<&Problem::free_goal_position, to_bool>("free_goal_position", Kind::boolean,
                                                  "The end position is the plan's to choose: goal's (x, y) is not imposed, "
                                                  "only its velocity (a stop anywhere clear of the shapes)."),
+    field<&Problem::heading, to_heading>("heading", Kind::heading,
+                                         "The robot's heading theta(t), planned and certified with its limits and the wheels' (Heading); None: none."),
     Field<Problem>{"segments", Kind::segments,
                    "Pieces of the trajectory: 1 (one polynomial), K (a route of K, degree >= 5) or 'auto' (as the way needs).",
                    [](const Problem& p) {
@@ -71,6 +89,11 @@ void bind_problem(nb::module_& m) {
 
   nb::class_<Wall> wall(m, "Wall", "A segment the robot's centre keeps clearance (plus its radius) away from; a frozen value.");
   def_fields<Wall, wall_fields>(wall, /*frozen=*/true, /*positional=*/5);
+
+  nb::class_<Heading> heading(m, "Heading",
+                              "The robot's heading theta(t) [rad]: its boundary angles and rates, limits, cost weights and the wheels' rim "
+                              "speed limit; a frozen value.");
+  def_fields<Heading, heading_fields>(heading, /*frozen=*/true, /*positional=*/2);
 
   nb::class_<Problem> problem(m, "Problem", "The optimal control problem of the paper (eqs. 2-7) at a polynomial degree.");
   def_fields<Problem, problem_fields>(problem, /*frozen=*/false, 0, [](const Problem& p) { validate(p); });

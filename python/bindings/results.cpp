@@ -39,6 +39,18 @@ nb::tuple piece_state(const Trajectory& t) {
   return nb::make_tuple(Eigen::VectorXd(t.x_chebyshev()), Eigen::VectorXd(t.y_chebyshev()), t.duration());
 }
 
+// theta^(k) at a time t [s] (a float) or at each of an array of times (a 1-D array).
+nb::object heading_at(const Trajectory& trajectory, nb::handle t, int k) {
+  if (!trajectory.heading_trajectory()) throw InvalidInput("heading", "this trajectory has none (Problem.heading plans one)");
+  const nb::object times = real_array(t, "t", "a float or a 1-D array of floats");
+  if (ndim(times) == 0) return nb::float_(trajectory.heading(to_float(t, "t"), k));
+  if (ndim(times) != 1) throw InvalidInput("t", "expected a float or a 1-D array, got shape " + shape_of(times));
+  const Eigen::VectorXd at = nb::cast<Eigen::VectorXd>(times);
+  Eigen::VectorXd out(at.size());
+  for (Eigen::Index i = 0; i < at.size(); ++i) out(i) = trajectory.heading(at(i), k);
+  return nb::cast(out);
+}
+
 Trajectory from_state(const nb::tuple& state) {
   return Trajectory::from_chebyshev(nb::cast<Eigen::VectorXd>(state[0]), nb::cast<Eigen::VectorXd>(state[1]),
                                     nb::cast<double>(state[2]));
@@ -69,7 +81,8 @@ void bind_results(nb::module_& m) {
   nb::enum_<ConstraintKind> kind(m, "ConstraintKind", "Which family of the paper a constraint belongs to.");
   kind.value("obstacle", ConstraintKind::obstacle).value("velocity", ConstraintKind::velocity)
       .value("acceleration", ConstraintKind::acceleration).value("wall", ConstraintKind::wall)
-      .value("bound", ConstraintKind::bound);
+      .value("bound", ConstraintKind::bound).value("heading_rate", ConstraintKind::heading_rate)
+      .value("heading_acceleration", ConstraintKind::heading_acceleration).value("wheel_speed", ConstraintKind::wheel_speed);
   named(kind);
 
   nb::enum_<HintCode> code(m, "HintCode", "What a hint is about: a stable identifier; the proofs of infeasibility among them.");
@@ -157,6 +170,23 @@ void bind_results(nb::module_& m) {
       nb::arg("t").none(), nb::arg("k").none(),
       nb::sig("def derivative(self, t: numpy.typing.ArrayLike, k: int) -> numpy.typing.NDArray[numpy.float64]"),
       "The k-th time derivative of (x, y) [m/s^k] at t [s] (a float or a 1-D array); zero for k > degree.");
+  const char* headings[][2] = {{"heading", "theta [rad]"}, {"heading_rate", "omega = theta' [rad/s]"},
+                               {"heading_acceleration", "alpha = theta'' [rad/s^2]"}};
+  for (int k = 0; k < 3; ++k) {
+    static std::deque<std::string> texts;  // nanobind keeps the pointers
+    texts.push_back("def " + std::string(headings[k][0]) + "(self, t: numpy.typing.ArrayLike) -> typing.Any");
+    const char* signature = texts.back().c_str();
+    texts.push_back(std::string(headings[k][1]) + " at t [s] (a float, or a 1-D array: one per time); InvalidInput without a heading.");
+    trajectory.def(headings[k][0], [k](const Trajectory& t, nb::handle times) { return heading_at(t, times, k); }, nb::arg("t").none(),
+                   nb::sig(signature), texts.back().c_str());
+  }
+  trajectory.def_prop_ro("heading_trajectory", [](const Trajectory& t) { return to_python(t.heading_trajectory()); },
+                         nb::sig("def heading_trajectory(self, /) -> Trajectory | None"),
+                         "The planned heading as a trajectory whose x(t) is theta(t) [rad]; None without one.");
+  trajectory.def(
+      "with_heading", [](const Trajectory& t, nb::handle theta) { return t.with_heading(to_path(theta, "theta")); },
+      nb::arg("theta").none(), nb::sig("def with_heading(self, theta: Trajectory | None) -> Trajectory"),
+      "This trajectory with the heading theta(t) = theta's x(t) (one polynomial of the same duration); None: without one.");
   trajectory.def("state", [](const Trajectory& t, nb::handle time) { return t.state(to_float(time, "t")); }, nb::arg("t").none(),
                  nb::sig("def state(self, t: float) -> numpy.typing.NDArray[numpy.float64]"),
                  "(x, y, vx, vy) [m, m/s] at t [s]: the state a replan starts from.");
@@ -170,12 +200,18 @@ void bind_results(nb::module_& m) {
   // The state is the Chebyshev series the trajectory computes in (a round trip through the
   // monomial coefficients would round them): (x, y, tf) of one polynomial, a tuple of those of pieces.
   trajectory.def("__getstate__", [](const Trajectory& t) {
+    if (t.heading_trajectory()) return nb::make_tuple(piece_state(t), piece_state(*t.heading_trajectory()), "heading");
     if (t.piece_count() == 1) return piece_state(t);
     nb::list pieces;
     for (const Trajectory& piece : t.pieces()) pieces.append(piece_state(piece));
     return nb::tuple(pieces);
   });
   trajectory.def("__setstate__", [](Trajectory& t, const nb::tuple& state) {
+    if (state.size() == 3 && nb::isinstance<nb::str>(state[2])) {  // a polynomial with its heading
+      const Trajectory path = from_state(nb::borrow<nb::tuple>(state[0]));
+      new (&t) Trajectory(path.with_heading(std::make_shared<const Trajectory>(from_state(nb::borrow<nb::tuple>(state[1])))));
+      return;
+    }
     if (!nb::isinstance<nb::tuple>(state[0])) {
       new (&t) Trajectory(from_state(state));
       return;
@@ -193,7 +229,8 @@ void bind_results(nb::module_& m) {
       if (pa[k].duration() != pb[k].duration() || pa[k].x_chebyshev() != pb[k].x_chebyshev() ||
           pa[k].y_chebyshev() != pb[k].y_chebyshev())
         return false;
-    return true;
+    const auto &ha = a.heading_trajectory(), &hb = b.heading_trajectory();
+    return !ha == !hb && (!ha || ha->x_chebyshev() == hb->x_chebyshev());
   }, nb::arg("other").none());
   // Immutable from Python, so it hashes (an Obstacle that follows it does too).
   trajectory.def("__hash__", [](const Trajectory& t) {

@@ -51,7 +51,7 @@ import os
 
 import numpy as np
 
-from ._core import InvalidInput, Obstacle, Options, Problem, Trajectory, Wall
+from ._core import Heading, InvalidInput, Obstacle, Options, Problem, Trajectory, Wall
 
 _EXTRA_KEYS = ("name", "description", "published")
 
@@ -282,6 +282,7 @@ _READERS = {
     "path": _read_path,
     "enum": _read_enum,
     "segments": lambda value, path, default: value if value == "auto" else _integer(value, path),
+    "heading": lambda value, path, default: None if value is None else _read_fields(Heading, value, path),
 }
 
 _WRITERS = {
@@ -298,6 +299,7 @@ _WRITERS = {
     "path": _write_path,
     "enum": str,
     "segments": lambda value: value if value == "auto" else int(value),
+    "heading": lambda value: None if value is None else _write_fields(value),
 }
 
 

@@ -326,3 +326,45 @@ def planted_moving_world(rng, degree=6, gap=0.01, headroom=1.2, rooms=0.5, wiggl
                          amax=headroom * ot.peak_norm(path, 2))
     assert ot.certify(problem, path).feasible()
     return problem, path
+
+
+def planted_heading(rng, tf, degree, turn=np.pi, rate=1.0, wiggle=0.3):
+    """A random heading theta(t) [rad] as a trajectory whose x(t) is theta (y = 0), of the degree on
+    [0, tf]: from an angle in (-pi, pi] at a rate in [-rate, rate] to one `turn` at most away (the
+    shorter turn) at another such rate, the cubic that meets those four conditions plus a bubble
+    t^2 (tf - t)^2 times a random polynomial of `wiggle` rad."""
+    start, change = rng.uniform(-np.pi, np.pi), rng.uniform(-turn, turn) * 0.999
+    w0, w1 = rng.uniform(-rate, rate, 2)
+    # The cubic a + b t + c t^2 + d t^3 with theta(0) = start, theta'(0) = w0, theta(tf) = start + change, theta'(tf) = w1.
+    a, b = start, w0
+    c = (3 * change - (2 * w0 + w1) * tf) / tf**2
+    d = (-2 * change + (w0 + w1) * tf) / tf**3
+    theta = np.polynomial.Polynomial([a, b, c, d])
+    t = np.polynomial.Polynomial([0.0, 1.0])
+    bubble = (t * (tf - t)) ** 2 / (tf / 2) ** 4
+    theta = theta + bubble * np.polynomial.Polynomial(rng.normal(scale=wiggle, size=degree - 3))
+    coefficients = np.zeros(degree + 1)
+    coefficients[: theta.coef.size] = theta.coef
+    return ot.Trajectory(coefficients, np.zeros(degree + 1), tf)
+
+
+def planted_heading_problem(seed, degree=6, headroom=1.2, wheel_headroom=1.05):
+    """A problem with a heading built to be feasible: planted_problem's path and shapes, a heading
+    of planted_heading, omega_max and alpha_max `headroom` times its peaks, a base radius in
+    [0.05, 0.3] m and a rim speed limit `wheel_headroom` times the largest |v| + rho |omega| of the
+    plan (so the wheels bound it). Returns (problem, planted trajectory with its heading); certify
+    of the two is feasible."""
+    rng = np.random.default_rng([seed, 29])
+    problem, path = planted_problem(seed, int(rng.integers(0, 4)), degree)
+    theta = planted_heading(rng, path.duration, degree)
+    rho = rng.uniform(0.05, 0.3)
+    times = np.linspace(0.0, path.duration, 20_001)
+    rim = (np.hypot(*path.velocity(times).T) + rho * np.abs(theta.velocity(times)[:, 0])).max()
+    goal = np.angle(np.exp(1j * theta.position(path.duration)[0]))
+    problem.heading = ot.Heading(theta.position(0.0)[0], goal, start_rate=theta.velocity(0.0)[0],
+                                 goal_rate=theta.velocity(path.duration)[0],
+                                 omega_max=headroom * ot.peak_norm(theta, 1), alpha_max=headroom * ot.peak_norm(theta, 2),
+                                 wheel_speed_max=wheel_headroom * rim, base_radius=rho)
+    planted = path.with_heading(theta)
+    assert ot.certify(problem, planted).feasible()
+    return problem, planted

@@ -39,20 +39,22 @@ def other_value(cls, name, kind, default):
         return [(-5.0, -5.0, 5.0, -5.0, 0.1), {"x1": 6.0, "y1": 6.0, "x2": 6.0, "y2": 6.0, "clearance": 0.25}]
     if kind == "bounds":
         return (-20.0, -20.0, 20.0, 20.0)
+    if kind == "heading":
+        return ot.Heading(0.5, -2.0, start_rate=0.25, winding=1, omega_max=3.0, wheel_speed_max=2.0, base_radius=0.2)
     raise AssertionError(f"{cls.__name__}.{name}: no test value for kind {kind!r}")
 
 
-# Fields that exclude each other's values unlike their defaults (a free goal position needs one
-# segment): each is tested unlike its default with the other at its own.
-EXCLUSIVE = {"free_goal_position": "segments", "segments": "free_goal_position"}
+# Fields that exclude each other's values unlike their defaults (a free goal position and a heading
+# need one segment): each is tested unlike its default with the others at their own.
+EXCLUSIVE = {"free_goal_position": {"segments"}, "heading": {"segments"}, "segments": {"free_goal_position", "heading"}}
 
 
-def fields_unlike_defaults(cls, base=None, keep=None):
+def fields_unlike_defaults(cls, base=None, keep=()):
     """Every field unlike its default, but `keep` (left out: its default) and where a field excludes
     another's, the first of the two."""
     out = {}
     for name, kind, _, default, _ in cls._fields:
-        if name != keep and EXCLUSIVE.get(name) not in out:
+        if name not in keep and not EXCLUSIVE.get(name, set()) & out.keys():
             out[name] = other_value(cls, name, kind, default)
     return out | (base or {})
 
@@ -63,7 +65,7 @@ def assert_same(a, b):
         np.testing.assert_array_equal(getattr(a, name), getattr(b, name), err_msg=name)
 
 
-@pytest.mark.parametrize("cls, keep", [(ot.Problem, None), (ot.Problem, "free_goal_position"), (ot.Options, None)],
+@pytest.mark.parametrize("cls, keep", [(ot.Problem, ()), (ot.Problem, ("free_goal_position", "heading")), (ot.Options, ())],
                          ids=["Problem", "Problem-segments", "Options"])
 def test_every_field_round_trips(cls, keep):
     values = fields_unlike_defaults(cls, keep=keep)
@@ -85,7 +87,7 @@ def test_every_field_round_trips(cls, keep):
     assert_same(copy.deepcopy(made), made)
 
 
-@pytest.mark.parametrize("keep", [None, "free_goal_position"])
+@pytest.mark.parametrize("keep", [(), ("free_goal_position", "heading")])
 def test_every_problem_and_option_field_round_trips_through_json(keep):
     problem = ot.Problem(**fields_unlike_defaults(ot.Problem, keep=keep))
     options = ot.Options(**fields_unlike_defaults(ot.Options))

@@ -9,6 +9,7 @@
 #include <omnitraj/trajectory/constraint.hpp>
 #include <omnitraj/trajectory/cost.hpp>
 #include <omnitraj/trajectory/extrema.hpp>
+#include <omnitraj/trajectory/heading.hpp>
 #include <omnitraj/trajectory/invalid_input.hpp>
 #include <omnitraj/trajectory/paper.hpp>
 #include <omnitraj/trajectory/polynomial.hpp>

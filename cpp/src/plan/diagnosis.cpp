@@ -49,6 +49,16 @@ std::vector<Hint> violation_hints(const Certificate& certificate) {
       case ConstraintKind::bound:
         what = "the path leaves the bounds by " + format(-c.margin) + " m (" + c.name + ")";
         break;
+      case ConstraintKind::heading_rate:
+        what = "turn rate " + format(std::sqrt(c.scale - c.margin)) + " rad/s exceeds the heading's limit " + format(limit) + " rad/s";
+        break;
+      case ConstraintKind::heading_acceleration:
+        what = "turn acceleration " + format(std::sqrt(c.scale - c.margin)) + " rad/s^2 exceeds alpha_max " + format(limit) +
+               " rad/s^2";
+        break;
+      case ConstraintKind::wheel_speed:
+        what = "a wheel's rim speed exceeds wheel_speed_max " + format(limit) + " m/s (|v| + base_radius |omega|)";
+        break;
     }
     hints.push_back({HintCode::violated_constraint, what + " at t = " + format(c.time) + " s", c.relative_margin()});
   }

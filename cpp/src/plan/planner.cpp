@@ -169,6 +169,7 @@ Result Planner::plan(const Problem& asked, double elapsed) {
     return detail::misuse_result();
   }
   validate(asked);
+  if (asked.heading) detail::reject("heading", "the Planner does not plan a heading yet; solve() does");
   if (detail::rejected()) return detail::misuse_result();
   const Problem given = around_start(asked);
   Problem problem = given;

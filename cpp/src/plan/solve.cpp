@@ -3,6 +3,7 @@
 
 #include "diagnosis.hpp"
 #include "global_search.hpp"
+#include "heading_plan.hpp"
 #include "local_engine.hpp"
 #include "local_solve.hpp"
 #include "solve_validated.hpp"
@@ -142,6 +143,7 @@ Result solve_from(const Problem& problem, const Options& options, const Trajecto
   validate(options, problem);
   if (guess) validate_guess(guess->x_coeffs(), guess->y_coeffs(), problem);
   if (detail::rejected()) return detail::misuse_result();
+  if (problem.heading && !problem.heading->plan) return detail::solve_with_heading(problem, options, guess, started);
   return detail::solve_validated(problem, options, guess, started).result;
 }
 

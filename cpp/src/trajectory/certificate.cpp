@@ -72,7 +72,16 @@ double boundary_error(const Problem& p, const Trajectory& t) {
     for (int d = 0; d <= 2; ++d, scale *= span)
       error = std::max(error, scale * (before.derivative(before.duration(), d) - after.derivative(0.0, d)).cwiseAbs().maxCoeff());
   }
-  return error / problem_size(p);
+  error /= problem_size(p);
+  if (!p.heading) return error;
+  // The heading's, in radians (and tf times rad/s) relative to the turn, at least one radian.
+  const Trajectory* theta = t.heading_trajectory() ? t.heading_trajectory().get() : p.heading->plan.get();
+  if (!theta) return std::numeric_limits<double>::infinity();  // the problem's heading is not met at all
+  const Heading& h = *p.heading;
+  const double turn = h.goal_unwrapped();
+  const double heading_error = std::max({std::abs(theta->position(0.0)(0) - h.start), tf * std::abs(theta->velocity(0.0)(0) - h.start_rate),
+                                         std::abs(theta->position(tf)(0) - turn), tf * std::abs(theta->velocity(tf)(0) - h.goal_rate)});
+  return std::max(error, heading_error / std::max(1.0, std::abs(turn - h.start)));
 }
 
 MinimumWork::MinimumWork(const ConstraintSpec& spec, int degree) {
@@ -141,6 +150,7 @@ Certificate certify_knowing(const Problem& problem, const Trajectory& trajectory
   // The limits are judged on the trajectory's own duration, which is what its speeds follow from.
   Problem judged = problem;
   judged.tf = trajectory.duration();
+  if (judged.heading && trajectory.heading_trajectory()) judged.heading->plan = trajectory.heading_trajectory();
   const std::vector<ConstraintSpec> specs = constraint_specs(judged);
   for (const ConstraintSpec& spec : specs)
     certificate.constraints.push_back({spec.name(), spec.kind, spec.index, std::numeric_limits<double>::infinity(),

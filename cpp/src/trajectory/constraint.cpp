@@ -72,6 +72,44 @@ void add_product(Eigen::Index length, const U& u, const V& v, double scale, Eige
 
 double at(const Eigen::Ref<const Eigen::VectorXd>& c, Eigen::Index i) { return i < c.size() ? c(i) : 0.0; }
 
+// The Chebyshev series of (a + b u)^2 for a series u.
+Eigen::VectorXd square_of(double a, double b, const Eigen::VectorXd& u) {
+  Eigen::VectorXd w = b * u;
+  w(0) += a;
+  Eigen::VectorXd out = Eigen::VectorXd::Zero(2 * w.size() - 1);
+  add_product(w.size(), w, w, 1.0, out);
+  return out;
+}
+
+// The heading's constraints for its plan (Heading): limit^2 - omega^2, alpha_max^2 - alpha^2 and
+// the rim speed's pair, each a polynomial in sigma = tau = t / tf of the plan's degree.
+void add_heading(const Problem& p, std::vector<ConstraintSpec>& specs) {
+  const Heading& h = *p.heading;
+  const Trajectory& theta = *h.plan;
+  const Eigen::VectorXd omega = theta.x_chebyshev(1) / p.tf, alpha = theta.x_chebyshev(2) / (p.tf * p.tf);
+  const auto add = [&](ConstraintKind kind, int index, int order, double weight, double scale, Eigen::VectorXd offset) {
+    ConstraintSpec spec{kind, index, order, weight, Eigen::Vector2d::Zero(), scale, {ConstraintPart{}}};
+    spec.parts[0].offset = std::move(offset);
+    specs.push_back(std::move(spec));
+  };
+  const double rate = h.rate_limit();
+  if (rate != no_limit) {
+    Eigen::VectorXd g = -square_of(0.0, 1.0, omega);
+    g(0) += rate * rate;
+    add(ConstraintKind::heading_rate, -1, 0, 0.0, rate * rate, std::move(g));
+  }
+  if (h.alpha_max != no_limit) {
+    Eigen::VectorXd g = -square_of(0.0, 1.0, alpha);
+    g(0) += h.alpha_max * h.alpha_max;
+    add(ConstraintKind::heading_acceleration, -1, 0, 0.0, h.alpha_max * h.alpha_max, std::move(g));
+  }
+  if (h.wheel_speed_max != no_limit) {
+    const double s = h.wheel_speed_max, weight = -detail::integer_power(p.tf, -2);
+    add(ConstraintKind::wheel_speed, 0, 1, weight, s * s, square_of(s, -h.base_radius, omega));
+    add(ConstraintKind::wheel_speed, 1, 1, weight, s * s, square_of(s, h.base_radius, omega));
+  }
+}
+
 }  // namespace
 
 bool ConstraintPart::applies(double tau, const Eigen::Vector2d& position) const {
@@ -90,6 +128,9 @@ std::string ConstraintSpec::name() const {
     case ConstraintKind::acceleration: return "acceleration";
     case ConstraintKind::wall: return "wall " + std::to_string(index);
     case ConstraintKind::bound: return std::string("bound ") + sides[index];
+    case ConstraintKind::heading_rate: return "heading rate";
+    case ConstraintKind::heading_acceleration: return "heading acceleration";
+    case ConstraintKind::wheel_speed: return "wheel speed";
   }
   return "?";
 }
@@ -176,6 +217,7 @@ std::vector<ConstraintSpec> constraint_specs(const Problem& p) {
     spec.parts[0].offset(0) = a2;
     specs.push_back(std::move(spec));
   }
+  if (p.heading && p.heading->plan) add_heading(p, specs);
   return specs;
 }
 

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <tuple>
 
 namespace omnitraj {
 namespace {
@@ -83,7 +84,47 @@ void require_symmetric(const Eigen::Matrix<double, N, N>& m, const std::string& 
     detail::reject(field, "must be positive semi-definite (smallest eigenvalue " + detail::format(lowest) + ")");
 }
 
+void validate_heading(const Problem& p) {
+  const Heading& h = *p.heading;
+  for (const auto& [value, name, unit] : {std::tuple{h.start, "heading.start", "rad"}, std::tuple{h.goal, "heading.goal", "rad"},
+                                          std::tuple{h.start_rate, "heading.start_rate", "rad/s"},
+                                          std::tuple{h.goal_rate, "heading.goal_rate", "rad/s"}})
+    if (!(std::abs(value) <= Problem::max_magnitude))
+      detail::reject(name, "must be finite and at most " + max_text + " " + unit + " in magnitude (got " + detail::format(value) + ")");
+  if (std::abs(h.winding) > 1000000) detail::reject("heading.winding", "must be at most 1e6 turns in magnitude");
+  if (h.omega_max != no_limit) require_limit(h.omega_max, "heading.omega_max");
+  if (h.alpha_max != no_limit) require_limit(h.alpha_max, "heading.alpha_max");
+  if (h.wheel_speed_max != no_limit) require_limit(h.wheel_speed_max, "heading.wheel_speed_max");
+  if (!(h.base_radius >= 0.0 && h.base_radius <= Problem::max_magnitude))
+    detail::reject("heading.base_radius", range_reason(0.0, Problem::max_magnitude, "m", h.base_radius));
+  if (!(h.rate_weight >= 0.0 && h.rate_weight <= Problem::max_magnitude))
+    detail::reject("heading.rate_weight", range_reason(0.0, Problem::max_magnitude, "", h.rate_weight));
+  if (!(h.acceleration_weight >= Problem::min_magnitude && h.acceleration_weight <= Problem::max_magnitude))
+    detail::reject("heading.acceleration_weight",
+                   range_reason(Problem::min_magnitude, Problem::max_magnitude, "", h.acceleration_weight) +
+                       ": theta's cost must be positive definite in alpha, as R is in the acceleration");
+  if (p.segments != 1)
+    detail::reject("heading", "needs segments = 1: a route of pieces does not plan a heading (got segments " +
+                                  std::to_string(p.segments) + ")");
+  if (h.plan && h.plan->degree() < 2)
+    detail::reject("heading.plan", "must be of degree >= 2: its acceleration is constrained (got " + std::to_string(h.plan->degree()) + ")");
+  if (h.plan && (h.plan->piece_count() > 1 || std::abs(h.plan->duration() - p.tf) > 1e-12 * p.tf))
+    detail::reject("heading.plan", "must be a single polynomial over tf = " + detail::format(p.tf) + " s (got " +
+                                       detail::format(h.plan->duration()) + " s)");
+}
+
 }  // namespace
+
+double Heading::goal_unwrapped() const {
+  constexpr double turn = 6.283185307179586;
+  double d = std::remainder(goal - start, turn);  // in [-pi, pi]
+  if (d == -0.5 * turn) d = 0.5 * turn;           // (-pi, pi]
+  return start + d + turn * winding;
+}
+
+double Heading::rate_limit() const {
+  return base_radius > 0.0 ? std::min(omega_max, wheel_speed_max / base_radius) : omega_max;
+}
 
 Obstacle Obstacle::following(const Trajectory& path, double radius) {
   Obstacle o;
@@ -197,6 +238,7 @@ void validate(const Problem& p) {
       detail::reject(field + ".clearance", "must be > 0 where robot_radius is 0: with none, nothing keeps a path "
                                            "from crossing the wall");
   }
+  if (p.heading) validate_heading(p);
   if (p.bounds) {
     const Eigen::Vector4d& b = *p.bounds;
     if (!(b.cwiseAbs().maxCoeff() <= Problem::max_magnitude))

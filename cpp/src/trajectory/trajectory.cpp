@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <memory>
 #include <string>
 #include <utility>
 
@@ -174,7 +176,27 @@ Trajectory Trajectory::tail(double t0) const {
     out.x_derivatives_.col(k) = power * (restrict * x_derivatives_.col(k));
     out.y_derivatives_.col(k) = power * (restrict * y_derivatives_.col(k));
   }
+  if (heading_) out.heading_ = std::make_shared<const Trajectory>(heading_->tail(t0));
   return out;
+}
+
+Trajectory Trajectory::with_heading(std::shared_ptr<const Trajectory> theta) const {
+  Trajectory out = *this;
+  if (theta && (theta->piece_count() > 1 || std::abs(theta->duration() - tf_) > 1e-12 * tf_)) {
+    detail::reject("heading", "must be a single polynomial of the trajectory's duration " + std::to_string(tf_) + " s (got " +
+                                  std::to_string(theta->piece_count()) + " piece(s) of " + std::to_string(theta->duration()) + " s)");
+    return out;
+  }
+  out.heading_ = std::move(theta);
+  return out;
+}
+
+double Trajectory::heading(double t, int k) const {
+  if (!heading_) {
+    detail::reject("heading", "this trajectory has none (Problem.heading plans one)");
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  return heading_->derivative(t, k)(0);
 }
 
 Eigen::MatrixX2d Trajectory::derivative(const Eigen::Ref<const Eigen::VectorXd>& t, int k) const {

@@ -10,8 +10,9 @@
 
 namespace omnitraj {
 
-/// Which family a constraint belongs to.
-enum class ConstraintKind { obstacle, velocity, acceleration, wall, bound };
+/// Which family a constraint belongs to; the last three are the heading's (Heading): |omega| within
+/// the rate limit, |alpha| within alpha_max, and the rim speed |v| + rho |omega| within the wheels'.
+enum class ConstraintKind { obstacle, velocity, acceleration, wall, bound, heading_rate, heading_acceleration, wheel_speed };
 
 /// One part of a constraint: where it applies and its time-varying terms, as Chebyshev series in
 /// sigma = (tau - lo) / (hi - lo) on [0, 1] (chebyshev.hpp).
@@ -40,7 +41,10 @@ struct ConstraintPart {
 /// the centre moving, eq. 5); the speed limit (k = 1, weight -tf^-2, offset vmax^2; eq. 6) and
 /// the acceleration limit (k = 2, weight -tf^-4, offset amax^2; eq. 7); a wall (k = 0, its line
 /// with S = n n' and its two end circles, offset -(clearance + robot radius)^2); a side of the
-/// bounds (k = 0, weight 0, linear +-e, offset -+ the bound shrunk by the robot's radius).
+/// bounds (k = 0, weight 0, linear +-e, offset -+ the bound shrunk by the robot's radius); the
+/// heading's rate and acceleration limits (weight 0, offset limit^2 - omega(t)^2 or - alpha(t)^2:
+/// the planned heading's alone) and the wheels' (k = 1, weight -tf^-2, offset (s -+ rho omega(t))^2).
+/// The heading's appear where Problem::heading has its plan.
 struct ConstraintSpec {
   ConstraintKind kind = ConstraintKind::obstacle;
   int index = -1;          ///< the obstacle's or wall's index, the bound side's (0..3: xmin, ymin, xmax, ymax); -1 for a limit
@@ -52,7 +56,8 @@ struct ConstraintSpec {
   double scale = 1.0;
   std::vector<ConstraintPart> parts;
 
-  /// "obstacle 2", "velocity", "acceleration", "wall 1" or "bound xmin".
+  /// "obstacle 2", "velocity", "acceleration", "wall 1", "bound xmin", "heading rate", "heading
+  /// acceleration" or "wheel speed" (index 0: s - rho omega, 1: s + rho omega).
   std::string name() const;
   /// g(tau) from q = d^k p / dtau^k at tau, by the part that applies there (position: p(tau) [m]).
   double value(double tau, const Eigen::Vector2d& q, const Eigen::Vector2d& position) const;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <omnitraj/trajectory/heading.hpp>
 #include <omnitraj/trajectory/trajectory.hpp>
 
 #include <Eigen/Core>
@@ -91,6 +92,9 @@ struct Problem {
   /// acceleration continuous (jerk too from degree 7); automatic_segments: as many as the way
   /// round the static shapes needs. More than one needs degree >= 5 (three conditions at each join).
   int segments = 1;
+  /// The robot's heading theta(t), planned with the path and certified with its limits and the
+  /// wheels' (Heading); none: x(t) and y(t) alone, as in the paper. One polynomial only.
+  std::optional<Heading> heading;
 
   /// The lowest degree the boundary conditions leave a free coefficient at: 4, plus one for each
   /// boundary acceleration given.

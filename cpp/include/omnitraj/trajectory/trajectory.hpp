@@ -71,6 +71,16 @@ class Trajectory {
   /// piece at t0 so re-expanded, then the rest). t0 in [0, tf) (InvalidInput otherwise); allocates.
   Trajectory tail(double t0) const;
 
+  /// The robot's heading planned with the path (Heading): a trajectory of the same duration whose
+  /// x(t) is theta(t) [rad]; null without one.
+  const std::shared_ptr<const Trajectory>& heading_trajectory() const { return heading_; }
+  /// This trajectory with the heading theta(t) = x(t) of `theta`, a single polynomial of the same
+  /// duration (InvalidInput otherwise); null: without a heading.
+  Trajectory with_heading(std::shared_ptr<const Trajectory> theta) const;
+  /// theta [rad], omega = theta' [rad/s] (k = 1) or alpha = theta'' [rad/s^2] (k = 2) at time t [s],
+  /// continued outside [0, tf] as position() is; InvalidInput (NaN) without a heading.
+  double heading(double t, int k = 0) const;
+
   /// Rows (x, y) at each of the times t [s]; allocates the returned matrix.
   Eigen::MatrixX2d position(const Eigen::Ref<const Eigen::VectorXd>& t) const { return derivative(t, 0); }
   Eigen::MatrixX2d velocity(const Eigen::Ref<const Eigen::VectorXd>& t) const { return derivative(t, 1); }
@@ -92,6 +102,7 @@ class Trajectory {
   // knots; null for a single polynomial.
   std::shared_ptr<const std::vector<Trajectory>> pieces_;
   Eigen::VectorXd knots_;
+  std::shared_ptr<const Trajectory> heading_;
 };
 
 }  // namespace omnitraj

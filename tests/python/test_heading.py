@@ -1,0 +1,150 @@
+"""The heading theta(t) (Problem.heading): planned with the path, its rate and acceleration limits and
+the wheels' rim speed |v| + rho |omega| <= s certified exactly, every success checked again on a dense
+grid independently of the certificate; problems without a heading unchanged.
+
+Environment: OMNITRAJ_CASES (default 20) cases per family."""
+
+import math
+import os
+import pickle
+
+import numpy as np
+import omnitraj as ot
+import pytest
+from generators import planted_heading_problem
+
+CASES = int(os.environ.get("OMNITRAJ_CASES", "20"))
+DENSE = 20_001
+TOLERANCE = 1e-9  # relative, as the certificate's feasibility_tolerance
+
+
+def assert_heading_dense_feasible(problem, trajectory):
+    """theta's boundary conditions and every limit of the heading, on a dense grid of [0, tf]."""
+    h, tf = problem.heading, trajectory.duration
+    t = np.linspace(0.0, tf, DENSE)
+    theta, omega, alpha = trajectory.heading(t), trajectory.heading_rate(t), trajectory.heading_acceleration(t)
+    assert theta[0] == pytest.approx(h.start, abs=1e-7)
+    turned = theta[-1] - h.start
+    assert abs(turned - 2 * math.pi * h.winding) <= math.pi + 1e-7  # the shorter turn
+    assert math.remainder(theta[-1] - h.goal, 2 * math.pi) == pytest.approx(0.0, abs=1e-7)
+    assert omega[0] == pytest.approx(h.start_rate, abs=1e-7) and omega[-1] == pytest.approx(h.goal_rate, abs=1e-7)
+    if math.isfinite(h.omega_max):
+        assert np.abs(omega).max() <= h.omega_max * (1 + TOLERANCE)
+    if math.isfinite(h.alpha_max):
+        assert np.abs(alpha).max() <= h.alpha_max * (1 + TOLERANCE)
+    if math.isfinite(h.wheel_speed_max):
+        rim = np.hypot(*trajectory.velocity(t).T) + h.base_radius * np.abs(omega)
+        assert rim.max() <= h.wheel_speed_max * (1 + TOLERANCE)
+
+
+@pytest.mark.parametrize("degree", [6, 8])
+def test_planted_headings_certify_and_hold_on_a_dense_grid(degree):
+    solved = 0
+    for seed in range(CASES):
+        problem, planted = planted_heading_problem(seed, degree=degree)
+        assert_heading_dense_feasible(problem, planted)  # the generator's promise, checked apart
+        result = ot.solve(problem, options=ot.Options(max_time=1.0))
+        assert result.status != ot.Status.infeasible, [hint.message for hint in result.hints]
+        if result.success:
+            solved += 1
+            assert_heading_dense_feasible(problem, result.trajectory)
+            assert ot.certify(problem, result.trajectory).feasible()
+    assert solved >= 0.95 * CASES
+
+
+def tight(seed):
+    """A planted problem whose heading and wheel limits are cut to 0.7-0.98 of the peaks of its own
+    unlimited plan, so they bind (or make it infeasible: no promise either way)."""
+    problem, _ = planted_heading_problem(seed)
+    rng = np.random.default_rng([seed, 31])
+    h = problem.heading
+    free = ot.Problem(**{name: getattr(problem, name) for name, *_ in ot.Problem._fields if name != "heading"})
+    free.heading = ot.Heading(h.start, h.goal, start_rate=h.start_rate, goal_rate=h.goal_rate, base_radius=h.base_radius)
+    plan = ot.solve(free).trajectory
+    t = np.linspace(0.0, plan.duration, DENSE)
+    omega = np.abs(plan.heading_rate(t))
+    rim = np.hypot(*plan.velocity(t).T) + h.base_radius * omega
+    cut = rng.uniform(0.7, 0.98, 3)
+    problem.heading = ot.Heading(h.start, h.goal, start_rate=h.start_rate, goal_rate=h.goal_rate,
+                                 omega_max=max(cut[0] * omega.max(), 1.01 * max(abs(h.start_rate), abs(h.goal_rate))),
+                                 alpha_max=cut[1] * np.abs(plan.heading_acceleration(t)).max(),
+                                 wheel_speed_max=cut[2] * rim.max(), base_radius=h.base_radius)
+    return problem
+
+
+@pytest.mark.parametrize("seed", range(CASES))
+def test_with_binding_limits_every_success_holds_and_infeasible_carries_a_proof(seed):
+    problem = tight(seed)
+    result = ot.solve(problem, options=ot.Options(max_time=1.0))
+    if result.success:
+        assert_heading_dense_feasible(problem, result.trajectory)
+    else:
+        assert not result.certificate.feasible()
+        if result.status == ot.Status.infeasible:
+            assert any(hint.code in {ot.HintCode.distance_exceeds_vmax_tf, ot.HintCode.rest_to_rest_exceeds_amax,
+                                     ot.HintCode.motion_exceeds_limits, ot.HintCode.endpoint_speed_exceeds_vmax}
+                       for hint in result.hints), [hint.message for hint in result.hints]
+
+
+def test_a_heading_without_wheels_leaves_the_paper_path_as_it_was():
+    # Without a wheel limit the heading does not touch the path: the same coefficients to the last bit.
+    plain = ot.paper_scenario(1).problem
+    turning = ot.paper_scenario(1).problem
+    turning.heading = ot.Heading(0.0, 3.0, omega_max=2.0, alpha_max=4.0)
+    a, b = ot.solve(plain), ot.solve(turning)
+    assert a.cost == 2.06631951888365 and b.success
+    assert np.array_equal(a.trajectory.x_coeffs, b.trajectory.x_coeffs)
+    assert np.array_equal(a.trajectory.y_coeffs, b.trajectory.y_coeffs)
+    assert a.trajectory.heading_trajectory is None and b.trajectory.heading(3.0) == pytest.approx(3.0)
+
+
+def test_the_goal_angle_is_reached_by_the_shorter_turn_or_the_winding_asked():
+    problem = ot.paper_scenario(1).problem
+    for goal, winding, turned in [(3.0, 0, 3.0), (-3.0, 0, -3.0), (3.0 - 2 * math.pi, 0, 3.0), (0.5, 1, 0.5 + 2 * math.pi)]:
+        problem.heading = ot.Heading(0.0, goal, winding=winding)
+        trajectory = ot.solve(problem).trajectory
+        assert trajectory.heading(problem.tf) == pytest.approx(turned)
+
+
+def test_a_heading_pickles_and_goes_through_a_scenario_file():
+    problem, planted = planted_heading_problem(3)
+    assert pickle.loads(pickle.dumps(planted)) == planted
+    assert pickle.loads(pickle.dumps(planted)).heading(1.0) == planted.heading(1.0)
+    again = ot.Problem.from_json(problem.to_json())
+    assert again.heading == problem.heading
+
+
+def test_a_start_rate_the_wheels_cannot_turn_is_proven_infeasible():
+    problem = ot.paper_scenario(1).problem
+    problem.heading = ot.Heading(0.0, 1.0, start_rate=3.0, wheel_speed_max=1.0, base_radius=0.5)  # rho omega = 1.5 > s
+    result = ot.solve(problem)
+    assert result.status == ot.Status.infeasible
+    assert result.message.startswith("heading: ")
+    assert any(hint.code == ot.HintCode.endpoint_speed_exceeds_vmax for hint in result.hints)
+
+
+@pytest.mark.parametrize(
+    "fields, field",
+    [({"base_radius": -0.1}, "heading.base_radius"), ({"omega_max": 0.0}, "heading.omega_max"),
+     ({"alpha_max": -1.0}, "heading.alpha_max"), ({"wheel_speed_max": 0.0}, "heading.wheel_speed_max"),
+     ({"acceleration_weight": 0.0}, "heading.acceleration_weight"), ({"start": math.nan}, "heading.start")])
+def test_misuse_of_a_heading_is_named(fields, field):
+    problem = ot.paper_scenario(1).problem
+    with pytest.raises(ot.InvalidInput, match=field.replace(".", r"\.")):
+        problem.heading = ot.Heading(**fields)
+        ot.solve(problem)
+
+
+def test_what_does_not_plan_a_heading_says_so():
+    problem = ot.paper_scenario(1).problem
+    problem.heading = ot.Heading(0.0, 1.0)
+    with pytest.raises(ot.InvalidInput, match="heading"):
+        ot.Planner().plan(problem)
+    problem.degree, problem.segments = 6, 2
+    with pytest.raises(ot.InvalidInput, match="heading.*segments"):
+        ot.solve(problem)
+    problem.segments, problem.degree = 1, 3
+    with pytest.raises(ot.InvalidInput, match="degree"):
+        ot.solve(problem)
+    with pytest.raises(ot.InvalidInput, match="heading"):
+        ot.paper_scenario(1).problem and ot.solve(ot.paper_scenario(1).problem).trajectory.heading(0.0)
