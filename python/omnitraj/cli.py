@@ -26,6 +26,9 @@ MARGIN_UNITS = {
     "bound": "m",
     "velocity": "m^2/s^2",
     "acceleration": "m^2/s^4",
+    "heading_rate": "rad^2/s^2",
+    "heading_acceleration": "rad^2/s^4",
+    "wheel_speed": "m^2/s^2",
 }
 # --animate: frames per second, and the longest playback [s]; a longer plan plays faster, so that
 # the GIF stays small.
@@ -154,12 +157,12 @@ def format_summary(name, problem, result):
         f"  solve time      {1e3 * result.solve_time:.2f} ms",
         f"  boundary error  {certificate.boundary_error:.1e}",
         "  certificate: exact worst margin of each constraint over [0, tf]",
-        f"    {'constraint':<14}{'margin':>12}  {'unit':<9}{'relative':>11}{'time [s]':>10}",
+        f"    {'constraint':<20}{'margin':>12}  {'unit':<10}{'relative':>11}{'time [s]':>10}",
     ]
     for c in certificate.constraints:
         ok = "ok" if c.relative_margin >= -feasibility_tolerance else "VIOLATED"
         lines.append(
-            f"    {c.name:<14}{c.margin:>12.4e}  {MARGIN_UNITS[c.kind.name]:<9}{c.relative_margin:>11.3e}"
+            f"    {c.name:<20}{c.margin:>12.4e}  {MARGIN_UNITS[c.kind.name]:<10}{c.relative_margin:>11.3e}"
             f"{c.time:>10.4f}  {ok}"
         )
     optima = result.optima

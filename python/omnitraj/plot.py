@@ -12,6 +12,7 @@ import numpy as np
 
 SAMPLES = 600
 SNAPSHOTS = 4  # times a moving obstacle is drawn at in plot_path: 0, tf/3, 2 tf/3, tf
+HEADING_ARROWS = 9  # arrows of a planned heading along the path in plot_path: at 0, tf/8, ..., tf
 GIF_DPI = 80
 _OURS = {"linewidth": 2.0}
 _PUBLISHED = {"linewidth": 1.5, "linestyle": "--"}
@@ -151,7 +152,8 @@ def plot_path(problem, trajectory, published=None, ax=None, label="omnitraj", pu
     time written on it, the robot marked on its path at the same times in the same colours, with
     the track of its centre. Walls are thick segments in their clearance band, the bounds a
     rectangle; a robot_radius > 0 adds dashed outlines of where the robot's centre may not go. A
-    route's knots are marked where its pieces meet. The published trajectory, if given, is dashed.
+    route's knots are marked where its pieces meet; a planned heading, arrows along the path. The
+    published trajectory, if given, is dashed.
     Draws into ax (a new figure if None) with equal aspect, and returns ax.
     """
     plt = _pyplot()
@@ -211,6 +213,11 @@ def plot_path(problem, trajectory, published=None, ax=None, label="omnitraj", pu
         joins = trajectory.position(trajectory.knots[1:-1])
         ax.plot(joins[:, 0], joins[:, 1], "|", color="C0", markersize=9, markeredgewidth=2, zorder=3.5,
                 label=f"where its {trajectory.piece_count} pieces meet")
+    if trajectory.heading_trajectory is not None:
+        t = np.linspace(0.0, trajectory.duration, HEADING_ARROWS)
+        at, theta = trajectory.position(t), trajectory.heading(t)
+        ax.quiver(at[:, 0], at[:, 1], np.cos(theta), np.sin(theta), color="C2", angles="xy", pivot="tail", width=0.006,
+                  zorder=3.6, label="heading")
     if published is not None:
         xy = published.position(_times(published))
         ax.plot(xy[:, 0], xy[:, 1], color="C3", label=published_label, zorder=2, **_PUBLISHED)
@@ -313,8 +320,8 @@ def plot_summary(
 def animate(problem, trajectory, path, fps=20, seconds=None, others=()):
     """Writes the plan as an animated GIF to path and returns path.
 
-    Each frame shows, at its time t, the robot (a disc of robot_radius [m], a dot if 0) with its path
-    so far, every obstacle where it is and as large as it is, the walls and the bounds; others are
+    Each frame shows, at its time t, the robot (a disc of robot_radius [m], a dot if 0; a planned
+    heading as a line from its centre) with its path so far, every obstacle where it is and as large as it is, the walls and the bounds; others are
     (Trajectory, radius [m], label) triples of other robots, drawn moving likewise. The GIF plays
     the trajectory's duration in seconds [s] of playback (None: real time) at fps frames per second.
     """
@@ -358,7 +365,9 @@ def animate(problem, trajectory, path, fps=20, seconds=None, others=()):
             ax.add_patch(body)
         else:
             body = ax.plot(*xy[0], "o", color=color, markersize=8, zorder=5, label=name)[0]
-        movers.append((traj, t, xy, so_far, body))
+        # A planned heading: a line from the centre to the rim (or 5 % of the view's width, for a dot).
+        facing = ax.plot([], [], color="k", linewidth=1.5, zorder=6)[0] if traj.heading_trajectory is not None else None
+        movers.append((traj, t, xy, so_far, body, facing, radius))
         extent += [xy - radius, xy + radius]
     obstacles = []
     for i, o in moving:
@@ -381,8 +390,12 @@ def animate(problem, trajectory, path, fps=20, seconds=None, others=()):
 
     def frame(k):
         t = times[k]
-        for traj, samples, xy, so_far, body in movers:
+        for traj, samples, xy, so_far, body, facing, radius in movers:
             here = traj.position(t)
+            if facing is not None:
+                reach = radius if radius > 0 else 0.05 * np.ptp(ax.get_xlim())
+                tip = here + reach * np.array([np.cos(traj.heading(t)), np.sin(traj.heading(t))])
+                facing.set_data([here[0], tip[0]], [here[1], tip[1]])
             shown = np.vstack((xy[samples < t], here))
             so_far.set_data(shown[:, 0], shown[:, 1])
             if isinstance(body, Circle):

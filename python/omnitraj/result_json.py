@@ -8,7 +8,8 @@ from ._core import feasibility_tolerance
 
 def result_to_dict(result):
     """A Result as plain data: status, cost J (eq. 2), coefficients in ascending powers of t
-    (eqs. 12-13; of a route, "pieces": each piece's duration and coefficients, and "knots"), the
+    (eqs. 12-13; of a route, "pieces": each piece's duration and coefficients, and "knots"; with a
+    heading, "heading_coeffs": theta's), the
     certificate's worst margin and time per constraint, and the hints."""
     certificate = result.certificate
     trajectory = result.trajectory
@@ -22,6 +23,8 @@ def result_to_dict(result):
                 for p in trajectory.pieces
             ],
         }
+    if trajectory.heading_trajectory is not None:  # theta(t) in ascending powers of t [rad / s^m]
+        coefficients["heading_coeffs"] = _coefficients(trajectory.heading_trajectory.x_coeffs)
     return {
         "status": str(result.status),
         "success": bool(result.success),

@@ -123,6 +123,18 @@ def test_a_start_rate_the_wheels_cannot_turn_is_proven_infeasible():
     assert any(hint.code == ot.HintCode.endpoint_speed_exceeds_vmax for hint in result.hints)
 
 
+def test_a_start_whose_rim_speed_is_over_the_limit_is_proven_infeasible():
+    problem = ot.paper_scenario(1).problem
+    problem.start = (0.0, 0.0, 0.5, 0.0)
+    problem.heading = ot.Heading(0.0, 1.0, start_rate=1.6, wheel_speed_max=0.8, base_radius=0.25)  # 0.5 + 0.4 > 0.8
+    result = ot.solve(problem)
+    assert result.status == ot.Status.infeasible
+    proof = next(hint for hint in result.hints if hint.code == ot.HintCode.endpoint_rim_speed_exceeds_limit)
+    assert proof.value == pytest.approx(0.9) and "start" in proof.message
+    problem.heading = ot.Heading(0.0, 1.0, start_rate=1.2, wheel_speed_max=0.8, base_radius=0.25)  # 0.5 + 0.3 = 0.8: at it
+    assert ot.solve(problem).status != ot.Status.infeasible
+
+
 @pytest.mark.parametrize(
     "fields, field",
     [({"base_radius": -0.1}, "heading.base_radius"), ({"omega_max": 0.0}, "heading.omega_max"),
@@ -135,11 +147,49 @@ def test_misuse_of_a_heading_is_named(fields, field):
         ot.solve(problem)
 
 
+def turning(start, tf, theta, omega, goal=2.5):
+    """Scenario 1's world at degree 6 from `start` (x, y, vx, vy) with tf left, the heading from
+    (theta, omega) to `goal` [rad] within its limits and the wheels'."""
+    paper = ot.paper_scenario(1).problem
+    return ot.Problem(start=start, goal=paper.goal, tf=tf, degree=6, obstacles=paper.obstacles, vmax=paper.vmax,
+                      amax=paper.amax, heading=ot.Heading(theta, goal, start_rate=omega, omega_max=2.0, alpha_max=3.0,
+                                                          wheel_speed_max=1.0, base_radius=0.25))
+
+
+def test_a_replanning_loop_turns_on_from_the_heading_it_follows_and_arrives_facing_the_goal():
+    planner = ot.Planner()
+    result = planner.plan(turning((0, 0, 0, 0), 3.0, 0.0, 0.0))
+    period = 0.1
+    for k in range(1, 26):  # a fixed arrival: tf shrinks by the period
+        plan, age = planner.following.trajectory, planner.age
+        theta, omega = plan.heading(age + period), plan.heading_rate(age + period)
+        problem = turning(plan.state(age + period), 3.0 - k * period, theta, omega)
+        result = planner.plan(problem, period)
+        assert result.success and result.rung == ot.Rung.goal, result.message
+        assert result.trajectory.heading(0.0) == pytest.approx(theta, abs=1e-12)
+        assert result.trajectory.heading_rate(0.0) == pytest.approx(omega, abs=1e-9)
+        assert_heading_dense_feasible(problem, result.trajectory)
+        kinds = {c.kind for c in result.certificate}
+        assert {ot.ConstraintKind.heading_rate, ot.ConstraintKind.wheel_speed} <= kinds
+    assert result.trajectory.heading(result.trajectory.duration) == pytest.approx(2.5)
+
+
+def test_where_the_goal_fails_the_fallback_carries_a_heading_and_its_certificate():
+    # 0.3 s are far too short for the way (proven): a slipped arrival or a stop, each with its heading.
+    planner = ot.Planner()
+    planner.plan(turning((0, 0, 0, 0), 3.0, 0.0, 0.0))
+    plan = planner.following.trajectory
+    problem = turning(plan.state(0.5), 0.3, plan.heading(0.5), plan.heading_rate(0.5))
+    result = planner.plan(problem, 0.5)
+    assert result.rung in (ot.Rung.slipped, ot.Rung.stop) and result.success, (result.rung, result.message)
+    assert result.trajectory.heading(0.0) == pytest.approx(plan.heading(0.5), abs=1e-12)
+    assert {ot.ConstraintKind.heading_rate, ot.ConstraintKind.wheel_speed} <= {c.kind for c in result.certificate}
+    assert result.certificate.feasible()
+
+
 def test_what_does_not_plan_a_heading_says_so():
     problem = ot.paper_scenario(1).problem
     problem.heading = ot.Heading(0.0, 1.0)
-    with pytest.raises(ot.InvalidInput, match="heading"):
-        ot.Planner().plan(problem)
     problem.degree, problem.segments = 6, 2
     with pytest.raises(ot.InvalidInput, match="heading.*segments"):
         ot.solve(problem)

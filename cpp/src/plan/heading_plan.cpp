@@ -3,18 +3,15 @@
 #include "solve_validated.hpp"
 
 #include <omnitraj/trajectory/certificate.hpp>
+#include <omnitraj/trajectory/cost.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <memory>
 #include <utility>
 
 namespace omnitraj::detail {
-namespace {
 
-// The heading as a problem of its own: theta as x(t), y(t) = 0, its rate limit as vmax and
-// alpha_max as amax, its cost J_theta as J with Q = diag(0, 0, rate_weight, 0) and R =
-// acceleration_weight I2 (y's terms vanish), so that its plan and certificate are the paper's
-// own, exact, for |omega| and |alpha|; `rate` [rad/s] caps omega.
 Problem heading_problem(const Problem& p, double rate) {
   const Heading& h = *p.heading;
   Problem q;
@@ -28,6 +25,21 @@ Problem heading_problem(const Problem& p, double rate) {
   q.R = h.acceleration_weight * Eigen::Matrix2d::Identity();
   return q;
 }
+
+double heading_cost(const Problem& p, const Trajectory& theta) { return trajectory_cost(heading_problem(p, no_limit), theta); }
+
+Problem with_simple_heading(Problem p, double alpha) {
+  Heading& h = *p.heading;
+  const double tf = p.tf, turn = h.start_rate * tf + 0.5 * alpha * tf * tf;
+  constexpr double full = 6.283185307179586;
+  h.goal = h.start + turn;
+  h.winding = static_cast<int>(std::lround((turn - std::remainder(turn, full)) / full));
+  h.goal_rate = h.start_rate + alpha * tf;
+  h.plan = std::make_shared<const Trajectory>(Eigen::Vector3d(h.start, h.start_rate, 0.5 * alpha), Eigen::Vector3d::Zero(), tf);
+  return p;
+}
+
+namespace {
 
 // Each message says it is about the heading.
 void about_heading(Result& r) {

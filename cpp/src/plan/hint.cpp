@@ -18,6 +18,7 @@ std::string to_string(HintCode code) {
     case HintCode::goal_out_of_bounds: return "goal_out_of_bounds";
     case HintCode::shortest_path_exceeds_vmax_tf: return "shortest_path_exceeds_vmax_tf";
     case HintCode::no_path: return "no_path";
+    case HintCode::endpoint_rim_speed_exceeds_limit: return "endpoint_rim_speed_exceeds_limit";
     case HintCode::higher_degree_solves: return "higher_degree_solves";
     case HintCode::higher_degree_fails: return "higher_degree_fails";
     case HintCode::longer_tf_solves: return "longer_tf_solves";
@@ -44,7 +45,8 @@ bool is_proof(HintCode code) {
     case HintCode::start_out_of_bounds:
     case HintCode::goal_out_of_bounds:
     case HintCode::shortest_path_exceeds_vmax_tf:
-    case HintCode::no_path: return true;
+    case HintCode::no_path:
+    case HintCode::endpoint_rim_speed_exceeds_limit: return true;
     default: return false;
   }
 }

@@ -2,6 +2,7 @@
 #include <omnitraj/plan/solve.hpp>
 #include <omnitraj/trajectory/invalid_input.hpp>
 
+#include "heading_plan.hpp"
 #include "local_engine.hpp"
 #include "portable_math.hpp"
 #include "proofs.hpp"
@@ -73,7 +74,29 @@ Problem emergency_step(const Problem& stop, double horizon) {
   const std::vector<Hint> proofs = detail::infeasibility_proofs(step);
   if (std::any_of(proofs.begin(), proofs.end(), [](const Hint& h) { return h.code == HintCode::start_out_of_bounds; }))
     step.bounds.reset();
-  return step;
+  return step.heading ? detail::with_simple_heading(std::move(step), 0.0) : step;  // the heading coasts
+}
+
+// A result of the problem with the heading its problem planned (Heading::plan), and its cost.
+void attach_heading(Result& r, const Problem& p) {
+  if (!p.heading || !p.heading->plan || r.trajectory.heading_trajectory()) return;
+  r.trajectory = r.trajectory.with_heading(p.heading->plan);
+  r.cost += detail::heading_cost(p, *p.heading->plan);
+}
+
+// Plans the problem's heading for its tf (Heading::plan), from `guess` where given (the heading
+// followed, advanced), with the rate the wheels leave; on failure, its result, the path's at rest.
+std::optional<Result> plan_heading(Problem& p, const Options& options, const Trajectory* guess) {
+  const Problem theta = detail::heading_problem(p, p.heading->rate_limit());
+  Result r = guess ? solve(theta, options, *guess) : solve(theta, options);
+  if (!r.success()) {
+    r.message = "heading: " + r.message;
+    r.trajectory = Trajectory(Eigen::Vector2d(p.start(0), 0.0), Eigen::Vector2d(p.start(1), 0.0), p.tf).with_heading(
+        std::make_shared<const Trajectory>(r.trajectory));
+    return r;
+  }
+  p.heading->plan = std::make_shared<const Trajectory>(r.trajectory);
+  return std::nullopt;
 }
 
 // The step from the start over `horizon` [s] at the constant acceleration toward `heading` [rad]
@@ -152,7 +175,8 @@ Problem Planner::stop_problem(const Problem& problem) {
   const double speed = problem.start.tail<2>().norm();
   const double braking = problem.amax != no_limit ? 2.0 * speed / problem.amax : 0.0;
   stop.tf = std::min(problem.tf, std::max(stop_least, braking));
-  return stop;
+  // The heading comes to rest too, its rate braked evenly over the stop.
+  return stop.heading ? detail::with_simple_heading(std::move(stop), -stop.heading->start_rate / stop.tf) : stop;
 }
 
 void Planner::adopt(Result result, Eigen::VectorXd multipliers) {
@@ -169,11 +193,20 @@ Result Planner::plan(const Problem& asked, double elapsed) {
     return detail::misuse_result();
   }
   validate(asked);
-  if (asked.heading) detail::reject("heading", "the Planner does not plan a heading yet; solve() does");
   if (detail::rejected()) return detail::misuse_result();
-  const Problem given = around_start(asked);
-  Problem problem = given;
+  Problem given = around_start(asked);
   const bool warm = following_ && started_ && age_ + elapsed < following_->trajectory.duration();
+  const Clock::time_point goal_end = share_of(options_, started, goal_share);
+  Options goal_options = until(options_, started, goal_end);
+  // The heading first, for the goal's tf, warm from the heading followed; the path then for it.
+  std::optional<Result> heading_failed;
+  if (given.heading && !given.heading->plan) {
+    const std::shared_ptr<const Trajectory>& followed = following_ ? following_->trajectory.heading_trajectory() : nullptr;
+    const std::optional<Trajectory> tail =
+        warm && followed ? std::optional<Trajectory>(followed->tail(age_ + elapsed)) : std::nullopt;
+    heading_failed = plan_heading(given, fallback_options(options_, started, goal_end), tail ? &*tail : nullptr);
+  }
+  Problem problem = given;
   // The command's continuity: start with the acceleration the robot has, where the degree allows.
   if (warm && !problem.start_acceleration && problem.degree > problem.min_degree())
     problem.start_acceleration = following_->trajectory.acceleration(age_ + elapsed);
@@ -183,10 +216,11 @@ Result Planner::plan(const Problem& asked, double elapsed) {
   if (started_) age_ += elapsed;
   started_ = true;
 
-  const Clock::time_point goal_end = share_of(options_, started, goal_share);
-  const Options goal_options = until(options_, started, goal_end);
+  goal_options = until(options_, started, goal_end);
   detail::LocalSolve s;
-  if (warm && detail::infeasibility_proofs(problem).empty()) {
+  if (heading_failed) {
+    s.result = std::move(*heading_failed);
+  } else if (warm && detail::infeasibility_proofs(problem).empty()) {
     detail::ReducedNlp nlp(problem, options_.minima_per_constraint);
     const Eigen::VectorXd z0 = nlp.from_trajectory(following_->trajectory.tail(age_));
     const detail::Deadline deadline = detail::deadline_after(goal_options.max_time, started);
@@ -209,6 +243,7 @@ Result Planner::plan(const Problem& asked, double elapsed) {
   } else {
     s = detail::solve_validated(given, goal_options, nullptr, started);
   }
+  attach_heading(s.result, problem);
   Result result;
   if (s.result.success()) {
     result = s.result;
@@ -234,6 +269,7 @@ Result Planner::fall_back(const Problem& given, Result goal, Clock::time_point s
     if (now >= end) return std::nullopt;
     validate(problem);
     detail::LocalSolve s = detail::solve_validated(problem, fallback_options(options_, now, end), guess, now);
+    attach_heading(s.result, problem);
     s.result.rung = rung;
     tried.push_back(s.result);
     if (!s.result.success()) return std::nullopt;
@@ -242,7 +278,14 @@ Result Planner::fall_back(const Problem& given, Result goal, Clock::time_point s
   };
   Problem slipped = given;
   slipped.tf = std::min(Problem::max_tf, std::max(slip_factor * given.tf, given.tf + slip_least));
-  if (std::optional<Result> r = attempt(slipped, slip_share, Rung::slipped)) return std::move(*r);
+  if (slipped.heading) {  // the heading planned again for the later arrival
+    slipped.heading->plan.reset();
+    if (Clock::now() < share_of(options_, started, slip_share) &&
+        plan_heading(slipped, fallback_options(options_, started, share_of(options_, started, slip_share)), nullptr))
+      slipped.heading.reset();  // no heading fits: the rung is left out
+  }
+  if (std::optional<Result> r = slipped.heading || !given.heading ? attempt(slipped, slip_share, Rung::slipped) : std::nullopt)
+    return std::move(*r);
   if (std::optional<Result> r = attempt(stop, stop_share, Rung::stop)) return std::move(*r);
   // No stop: moves clear of every shape until the next replan (in `elapsed`, the time since the
   // last), each ending its step at full acceleration in one of step_directions headings, the end
@@ -261,6 +304,7 @@ Result Planner::fall_back(const Problem& given, Result goal, Clock::time_point s
       if (given.vmax != no_limit && v.norm() > given.vmax) v *= given.vmax / v.norm();
       step.goal.tail<2>() = v;
       Result r = detail::solve_validated(step, fallback_options(options_, now, end), nullptr, now).result;
+      attach_heading(r, step);
       const bool clear = r.success();
       tried.push_back(std::move(r));
       if (clear) break;
@@ -277,6 +321,7 @@ Result Planner::fall_back(const Problem& given, Result goal, Clock::time_point s
         r.certificate = certify(step, r.trajectory);
         r.status = r.certificate.feasible() ? Status::solved : Status::uncertified;
         r.message = "a step at constant acceleration";
+        attach_heading(r, step);
         tried.push_back(std::move(r));
       }
   }
@@ -284,8 +329,10 @@ Result Planner::fall_back(const Problem& given, Result goal, Clock::time_point s
   // Nothing certified: of the moves tried and the plan followed so far, the one whose exact
   // certificate against the stop's world, over the stop's horizon, keeps the largest worst margin,
   // first among those within the robot's own limits (velocity and acceleration).
+  Problem shapes = stop;  // the moves are judged by the path's constraints: the headings are theirs
+  shapes.heading.reset();
   const auto clearance = [&](const Trajectory& t) {
-    const Certificate c = certify(stop, window(t, stop.tf));
+    const Certificate c = certify(shapes, window(t, stop.tf));
     const bool within = std::all_of(c.constraints.begin(), c.constraints.end(), [](const ConstraintMargin& m) {
       return (m.kind != ConstraintKind::velocity && m.kind != ConstraintKind::acceleration) ||
              m.relative_margin() >= -feasibility_tolerance;

@@ -48,6 +48,17 @@ std::vector<Hint> infeasibility_proofs(const Problem& p) {
                         std::string("the ") + name + " speed " + format(speed) + " m/s exceeds vmax = " + format(vmax) + " m/s",
                         speed});
   }
+  if (p.heading && p.heading->wheel_speed_max != no_limit) {
+    const Heading& h = *p.heading;
+    for (const auto& [state, rate, name] : {std::tuple{&p.start, h.start_rate, "start"}, std::tuple{&p.goal, h.goal_rate, "goal"}}) {
+      const double rim = state->tail<2>().norm() + h.base_radius * std::abs(rate);
+      if (rim > h.wheel_speed_max * over)
+        proofs.push_back({HintCode::endpoint_rim_speed_exceeds_limit,
+                          std::string("at the ") + name + ", |v| + base_radius |omega| = " + format(rim) +
+                              " m/s exceeds wheel_speed_max = " + format(h.wheel_speed_max) + " m/s",
+                          rim});
+    }
+  }
   for (const auto& [acceleration, name] :
        {std::pair{&p.start_acceleration, "start"}, std::pair{&p.goal_acceleration, "goal"}}) {
     if (*acceleration && (*acceleration)->squaredNorm() > amax * amax * over)

@@ -22,6 +22,7 @@ enum class HintCode {
   goal_out_of_bounds,                  ///< proof: the goal lies outside the bounds (value: how far [m])
   shortest_path_exceeds_vmax_tf,       ///< proof: the shortest path around the static shapes exceeds vmax * tf (value: the least tf [s])
   no_path,                             ///< proof: no path around the static shapes joins the start to the goal (the start enclosed)
+  endpoint_rim_speed_exceeds_limit,    ///< proof: at the start or goal, |v| + base_radius |omega| exceeds wheel_speed_max (value: it [m/s])
   higher_degree_solves,                ///< a probe at a higher degree solves (value: the degree)
   higher_degree_fails,                 ///< a probe at a higher degree concluded without solving either (value: the degree)
   longer_tf_solves,                    ///< a probe with a longer tf solves (value: the smallest tf found [s])

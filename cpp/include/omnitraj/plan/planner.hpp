@@ -37,7 +37,11 @@ namespace omnitraj {
 /// outside the problem's bounds (where an evasive move took the robot) widens them to hold it and
 /// its braking room, so that the plans back are not proven infeasible. Every certified result passes the same certificate as solve()'s. A start acceleration
 /// left unset is filled in from the plan followed (when the degree leaves room for it,
-/// Problem::min_degree), so the command does not step at each replan. Either horizon is the
+/// Problem::min_degree), so the command does not step at each replan. A problem with a heading
+/// (Heading; its start the robot's angle and rate now) has it planned first, warm from the heading
+/// followed, and the path for it (solve()'s order); a slipped arrival plans it again for its tf, a
+/// stop brakes its rate evenly to rest and an evasive step lets it coast, each certified with the
+/// heading's limits and the wheels'. Either horizon is the
 /// caller's tf: a fixed arrival time (tf shrinking by elapsed) or a receding one. Keeps the plan
 /// followed and its multipliers; one Planner per thread.
 class Planner {
@@ -83,7 +87,8 @@ class Planner {
   void reset();
 
   /// The stop a plan's ladder tries for a problem: the same start and world, the end position
-  /// free, at rest (and at zero acceleration where the degree leaves room), over the stop's horizon.
+  /// free, at rest (and at zero acceleration where the degree leaves room), over the stop's horizon;
+  /// a heading's rate braked evenly to rest over it.
   static Problem stop_problem(const Problem& problem);
 
  private:
