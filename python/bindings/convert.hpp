@@ -319,6 +319,12 @@ inline std::shared_ptr<const Trajectory> to_path(nb::handle value, const std::st
   return std::make_shared<const Trajectory>(to_instance<Trajectory>(value, field));
 }
 
+/// Floats of any number (a 1-D array, a sequence; empty too).
+inline std::vector<double> to_numbers(nb::handle value, const std::string& field) {
+  const Eigen::VectorXd v = to_vector(value, field, "a sequence of floats");
+  return std::vector<double>(v.data(), v.data() + v.size());
+}
+
 inline std::optional<Heading> to_heading(nb::handle value, const std::string& field) {
   if (value.is_none()) return std::nullopt;
   return to_instance<Heading>(value, field);

@@ -27,7 +27,7 @@ namespace nb = nanobind;
 
 /// How a field's value looks to Python and in a scenario file: it gives the field's Python type
 /// (type_of_kind) and omnitraj.scenario has a reader and a writer per kind.
-enum class Kind { number, integer, boolean, limit, state, vector2_or_none, matrix, obstacles, walls, bounds, path, enumeration, segments, heading };
+enum class Kind { number, integer, boolean, limit, state, vector2_or_none, matrix, obstacles, walls, bounds, path, enumeration, segments, heading, numbers };
 
 /// One field of class C: its name, kind and one-line doc; get returns a copy as Python sees it
 /// (arrays read-only, lists as tuples), set converts a Python value and names the field in its errors.
@@ -123,6 +123,7 @@ inline std::string type_of_kind(Kind kind, nb::handle default_value) {
     case Kind::bounds: return "numpy.typing.ArrayLike | None";
     case Kind::path: return "Trajectory | None";
     case Kind::heading: return "Heading | None";
+    case Kind::numbers: return "collections.abc.Sequence[float] | numpy.typing.ArrayLike";
     case Kind::segments: return "int | typing.Literal['auto']";
     case Kind::enumeration: {
       const nb::handle type = default_value.type();
@@ -151,6 +152,7 @@ inline std::string returned_type_of_kind(Kind kind, nb::handle default_value) {
     case Kind::bounds: return "numpy.typing.NDArray[numpy.float64] | None";
     case Kind::path: return "Trajectory | None";
     case Kind::heading: return "Heading | None";
+    case Kind::numbers: return "tuple[float, ...]";
     case Kind::segments: return "int | typing.Literal['auto']";
     case Kind::enumeration: return nb::cast<std::string>(default_value.type().attr("__name__"));
   }
@@ -171,6 +173,7 @@ inline const char* kind_name(Kind kind) {
     case Kind::bounds: return "bounds";
     case Kind::path: return "path";
     case Kind::heading: return "heading";
+    case Kind::numbers: return "numbers";
     case Kind::enumeration: return "enum";
     case Kind::segments: return "segments";
   }

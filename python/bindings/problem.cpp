@@ -38,6 +38,8 @@ inline constexpr std::array heading_fields{
     field<&Heading::wheel_speed_max, to_limit>("wheel_speed_max", Kind::limit,
                                                "Rim speed limit of every wheel: |v| + base_radius |omega| <= it [m/s]; None: no limit."),
     field<&Heading::base_radius, to_float>("base_radius", Kind::number, "Radius of the circle the wheels sit on [m], >= 0."),
+    field<&Heading::wheel_angles, to_numbers>("wheel_angles", Kind::numbers,
+                                              "A constant heading's wheel layout: angles [rad] on the base circle, each limited exactly; empty: any layout."),
     field<&Heading::plan, to_path>("plan", Kind::path, "A given theta(t) (a Trajectory whose x(t) is theta) the path is planned for; None: solve plans it."),
 };
 

@@ -283,6 +283,7 @@ _READERS = {
     "enum": _read_enum,
     "segments": lambda value, path, default: value if value == "auto" else _integer(value, path),
     "heading": lambda value, path, default: None if value is None else _read_fields(Heading, value, path),
+    "numbers": lambda value, path, default: _numbers(value, path),
 }
 
 _WRITERS = {
@@ -300,6 +301,7 @@ _WRITERS = {
     "enum": str,
     "segments": lambda value: value if value == "auto" else int(value),
     "heading": lambda value: None if value is None else _write_fields(value),
+    "numbers": lambda value: [float(v) for v in value],
 }
 
 

@@ -7,6 +7,7 @@ Environment: OMNITRAJ_CASES (default 20) cases per family."""
 import math
 import os
 import pickle
+import re
 
 import numpy as np
 import omnitraj as ot
@@ -123,6 +124,36 @@ def test_a_start_rate_the_wheels_cannot_turn_is_proven_infeasible():
     assert any(hint.code == ot.HintCode.endpoint_speed_exceeds_vmax for hint in result.hints)
 
 
+@pytest.mark.parametrize("seed", range(CASES))
+def test_a_layout_of_wheels_at_a_constant_heading_limits_each_wheel_exactly(seed):
+    # Three or four wheels at random angles, the heading held: each wheel's rim speed |d_i . v|
+    # within the limit on a dense grid, the certificate's least margin the grid's. Where |v| <= the
+    # limit solves (a disc inside every wheel's band), the layout must solve too.
+    rng = np.random.default_rng([seed, 37])
+    problem = ot.paper_scenario(1).problem
+    problem.degree = 6
+    theta, count = rng.uniform(-np.pi, np.pi), int(rng.integers(3, 5))
+    angles = rng.uniform(0.0, 2 * np.pi) + 2 * np.pi * np.arange(count) / count + rng.normal(scale=0.1, size=count)
+    free = ot.solve(problem).trajectory
+    limit = rng.uniform(0.8, 0.95) * ot.peak_norm(free, 1)
+    disc = ot.paper_scenario(1).problem
+    disc.degree, disc.vmax = 6, limit
+    problem.heading = ot.Heading(theta, theta, wheel_speed_max=limit, wheel_angles=angles)
+    result = ot.solve(problem, options=ot.Options(max_time=1.0))
+    if not result.success:
+        assert not ot.solve(disc, options=ot.Options(max_time=1.0)).success, result.message
+        assert not result.certificate.feasible()
+        return
+    t = np.linspace(0.0, problem.tf, DENSE)
+    directions = np.array([[-np.sin(b + theta), np.cos(b + theta)] for b in angles]).T
+    rims = np.abs(result.trajectory.velocity(t) @ directions)
+    assert rims.max() <= limit * (1 + TOLERANCE)
+    wheels = [c for c in result.certificate if c.kind == ot.ConstraintKind.wheel_speed]
+    assert [c.name for c in wheels] == [f"wheel {i}" for i in range(count)]
+    assert min(c.relative_margin for c in wheels) == pytest.approx((limit**2 - rims.max() ** 2) / limit**2, abs=1e-7)
+    assert result.trajectory.heading_rate(t).max() == pytest.approx(0.0, abs=1e-12)
+
+
 def test_a_start_whose_rim_speed_is_over_the_limit_is_proven_infeasible():
     problem = ot.paper_scenario(1).problem
     problem.start = (0.0, 0.0, 0.5, 0.0)
@@ -139,10 +170,12 @@ def test_a_start_whose_rim_speed_is_over_the_limit_is_proven_infeasible():
     "fields, field",
     [({"base_radius": -0.1}, "heading.base_radius"), ({"omega_max": 0.0}, "heading.omega_max"),
      ({"alpha_max": -1.0}, "heading.alpha_max"), ({"wheel_speed_max": 0.0}, "heading.wheel_speed_max"),
-     ({"acceleration_weight": 0.0}, "heading.acceleration_weight"), ({"start": math.nan}, "heading.start")])
+     ({"acceleration_weight": 0.0}, "heading.acceleration_weight"), ({"start": math.nan}, "heading.start"),
+     ({"wheel_angles": [1.0]}, "heading.wheel_angles"), ({"goal": 1.0, "wheel_speed_max": 1.0, "wheel_angles": [1.0]}, "heading.wheel_angles"),
+     ({"wheel_speed_max": 1.0, "wheel_angles": [0.0, math.inf]}, r"heading.wheel_angles[1]")])
 def test_misuse_of_a_heading_is_named(fields, field):
     problem = ot.paper_scenario(1).problem
-    with pytest.raises(ot.InvalidInput, match=field.replace(".", r"\.")):
+    with pytest.raises(ot.InvalidInput, match=re.escape(field)):
         problem.heading = ot.Heading(**fields)
         ot.solve(problem)
 

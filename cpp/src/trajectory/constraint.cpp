@@ -103,10 +103,17 @@ void add_heading(const Problem& p, std::vector<ConstraintSpec>& specs) {
     g(0) += h.alpha_max * h.alpha_max;
     add(ConstraintKind::heading_acceleration, -1, 0, 0.0, h.alpha_max * h.alpha_max, std::move(g));
   }
-  if (h.wheel_speed_max != no_limit) {
-    const double s = h.wheel_speed_max, weight = -detail::integer_power(p.tf, -2);
-    add(ConstraintKind::wheel_speed, 0, 1, weight, s * s, square_of(s, -h.base_radius, omega));
-    add(ConstraintKind::wheel_speed, 1, 1, weight, s * s, square_of(s, h.base_radius, omega));
+  if (h.wheel_speed_max == no_limit) return;
+  const double s = h.wheel_speed_max, weight = -detail::integer_power(p.tf, -2);
+  if (h.wheel_angles.empty()) {  // any layout: |v| + rho |omega| <= s
+    add(ConstraintKind::wheel_speed, -1, 1, weight, s * s, square_of(s, -h.base_radius, omega));
+    add(ConstraintKind::wheel_speed, -2, 1, weight, s * s, square_of(s, h.base_radius, omega));
+    return;
+  }
+  for (std::size_t i = 0; i < h.wheel_angles.size(); ++i) {  // s^2 - (d_i . v)^2 >= 0, the heading constant
+    const Eigen::Vector2d d = h.wheel_direction(i);
+    add(ConstraintKind::wheel_speed, static_cast<int>(i), 1, weight, s * s, Eigen::VectorXd::Constant(1, s * s));
+    specs.back().parts[0].metric = d * d.transpose();
   }
 }
 
@@ -130,7 +137,7 @@ std::string ConstraintSpec::name() const {
     case ConstraintKind::bound: return std::string("bound ") + sides[index];
     case ConstraintKind::heading_rate: return "heading rate";
     case ConstraintKind::heading_acceleration: return "heading acceleration";
-    case ConstraintKind::wheel_speed: return "wheel speed";
+    case ConstraintKind::wheel_speed: return index < 0 ? "wheel speed" : "wheel " + std::to_string(index);
   }
   return "?";
 }

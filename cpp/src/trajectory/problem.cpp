@@ -103,6 +103,14 @@ void validate_heading(const Problem& p) {
     detail::reject("heading.acceleration_weight",
                    range_reason(Problem::min_magnitude, Problem::max_magnitude, "", h.acceleration_weight) +
                        ": theta's cost must be positive definite in alpha, as R is in the acceleration");
+  for (std::size_t i = 0; i < h.wheel_angles.size(); ++i)
+    if (!(std::abs(h.wheel_angles[i]) <= Problem::max_magnitude))
+      detail::reject("heading.wheel_angles[" + std::to_string(i) + "]", "must be finite [rad] (got " + detail::format(h.wheel_angles[i]) + ")");
+  if (!h.wheel_angles.empty() && h.wheel_speed_max == no_limit)
+    detail::reject("heading.wheel_angles", "need wheel_speed_max: the limit each wheel's rim speed keeps");
+  if (!h.wheel_angles.empty() && !(h.goal == h.start && h.start_rate == 0.0 && h.goal_rate == 0.0 && h.winding == 0))
+    detail::reject("heading.wheel_angles", "need a constant heading (goal == start, both rates 0, winding 0): a wheel's rim speed "
+                                           "is polynomial in t only where its direction does not turn");
   if (p.segments != 1)
     detail::reject("heading", "needs segments = 1: a route of pieces does not plan a heading (got segments " +
                                   std::to_string(p.segments) + ")");
@@ -124,6 +132,10 @@ double Heading::goal_unwrapped() const {
 
 double Heading::rate_limit() const {
   return base_radius > 0.0 ? std::min(omega_max, wheel_speed_max / base_radius) : omega_max;
+}
+
+Eigen::Vector2d Heading::wheel_direction(std::size_t i) const {
+  return Eigen::Vector2d(-std::sin(wheel_angles[i] + start), std::cos(wheel_angles[i] + start));
 }
 
 Obstacle Obstacle::following(const Trajectory& path, double radius) {

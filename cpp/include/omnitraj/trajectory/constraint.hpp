@@ -57,7 +57,8 @@ struct ConstraintSpec {
   std::vector<ConstraintPart> parts;
 
   /// "obstacle 2", "velocity", "acceleration", "wall 1", "bound xmin", "heading rate", "heading
-  /// acceleration" or "wheel speed" (index 0: s - rho omega, 1: s + rho omega).
+  /// acceleration", "wheel speed" (any layout; index -1: s - rho omega, -2: s + rho omega) or "wheel 0"
+  /// (a layout's, Heading::wheel_angles).
   std::string name() const;
   /// g(tau) from q = d^k p / dtau^k at tau, by the part that applies there (position: p(tau) [m]).
   double value(double tau, const Eigen::Vector2d& q, const Eigen::Vector2d& position) const;

@@ -2,8 +2,11 @@
 
 #include <omnitraj/trajectory/trajectory.hpp>
 
+#include <Eigen/Core>
+
 #include <limits>
 #include <memory>
+#include <vector>
 
 namespace omnitraj {
 
@@ -32,6 +35,11 @@ struct Heading {
   /// around the centre where the wheels sit, whatever their angles.
   double wheel_speed_max = std::numeric_limits<double>::infinity();
   double base_radius = 0.0;
+  /// The layout, where the heading is held constant (goal == start, both rates 0, winding 0): the
+  /// angles beta_i [rad] of the wheels on that circle from the robot's forward axis, each driving
+  /// along the circle's tangent, d_i = (-sin(beta_i + theta), cos(beta_i + theta)): each wheel's
+  /// exact rim speed |d_i . v| <= wheel_speed_max replaces the bound for any layout. Empty: any.
+  std::vector<double> wheel_angles;
   /// The heading the translation is planned and certified for (x(t) of this trajectory is theta(t),
   /// y(t) unused); empty: solve() plans it.
   std::shared_ptr<const Trajectory> plan;
@@ -40,6 +48,8 @@ struct Heading {
   double goal_unwrapped() const;
   /// The largest |omega| the wheels leave [rad/s]: min(omega_max, wheel_speed_max / base_radius).
   double rate_limit() const;
+  /// Wheel i's drive direction d_i at the constant heading `start` (wheel_angles).
+  Eigen::Vector2d wheel_direction(std::size_t i) const;
 };
 
 }  // namespace omnitraj
