@@ -3,7 +3,7 @@
 // firmware would before following it, and replan once with a Planner among moving obstacles.
 //
 // The scenarios are the paper's (omnitraj::paper_scenario) at its degree 4, and scenario 1 at
-// degree 8 and by the global search. The replanning step is examples/08_replanning_loop.cpp's first
+// degree 8, by the global search, and with a heading whose wheels' limit binds. The replanning step is examples/08_replanning_loop.cpp's first
 // two plans: a cold plan at rest, then one warm-started 20 ms later from the state the first reached.
 //
 // Every solve runs without a time limit and without the failure diagnosis's time budget: both are
@@ -100,6 +100,28 @@ bool solve_scenario(int number, int degree, omnitraj::Search search = omnitraj::
   return report(label, problem, result, again);
 }
 
+// examples/11_heading.cpp's: scenario 1 at degree 8 arriving turned by 2.57 rad, the wheels' rim
+// speed limit binding.
+bool solve_turning() {
+  omnitraj::Problem problem = omnitraj::paper_scenario(1).problem;
+  problem.degree = 8;
+  omnitraj::Heading heading;
+  heading.goal = 2.5707963267948966;  // [rad]
+  heading.omega_max = 2.0;
+  heading.alpha_max = 3.0;
+  heading.wheel_speed_max = 1.0;
+  heading.base_radius = 0.25;
+  problem.heading = heading;
+  const char* label = "scenario 1 degree 8 with a heading";
+  omnitraj::Result result;
+  measure("solve", label, [&] { result = omnitraj::solve(problem, board_options({})); });
+  std::printf("result %s turns %.17g -> %.17g rad
+", label, result.trajectory.heading(0.0), result.trajectory.heading(problem.tf));
+  omnitraj::Certificate again;
+  measure("certify", label, [&] { again = omnitraj::certify(problem, result.trajectory); });
+  return report(label, problem, result, again);
+}
+
 // examples/08_replanning_loop.cpp's world: to (6, 2) m in 6 s among three robots crossing the way,
 // predicted at constant velocity from time t.
 constexpr double period = 0.02, arrival = 6.0;
@@ -172,6 +194,7 @@ int main() {
   // The branch and bound over the sides of the obstacles, on the calling thread: a board has no
   // other (cpp/src/plan/parallel.hpp).
   ok = solve_scenario(1, 4, omnitraj::Search::global) && ok;
+  ok = solve_turning() && ok;
   ok = replan() && ok;
   ok = misuse() && ok;
   std::printf("measure memory: heap high water %ld bytes, stack high water %ld bytes\n", board_heap_high_water(),

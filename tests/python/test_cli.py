@@ -271,3 +271,20 @@ def test_engine_flag(capsys, tmp_path, engine):
     assert code == 0, err
     assert f"engine {engine}" in err and f"(engine {engine}, from the " in out
     assert json.loads(out_path.read_text())["engine"] == engine
+
+
+def test_a_scenario_with_a_heading_prints_its_margins_and_draws_it(capsys, monkeypatch, tmp_path):
+    problem = ot.paper_scenario(1).problem
+    problem.degree = 8
+    problem.heading = ot.Heading(0.0, 2.5, omega_max=2.0, wheel_speed_max=1.0, base_radius=0.25)
+    path = write(tmp_path, problem.to_json())
+    code, out, err = run(capsys, "solve", path, "--json", str(tmp_path / "out.json"))
+    assert code == 0, err
+    lines = {" ".join(line.split()[:2]): line.split() for line in out.splitlines() if "  ok" in line}
+    assert lines["heading rate"][3] == "rad^2/s^2" and lines["wheel speed"][3] == "m^2/s^2"
+    assert len(json.loads((tmp_path / "out.json").read_text())["heading_coeffs"]) == 9
+    pytest.importorskip("matplotlib")
+    monkeypatch.setattr(cli, "ANIMATION_FPS", 2)
+    code, _, err = run(capsys, "solve", path, "--plot", str(tmp_path / "h.png"), "--animate", str(tmp_path / "h.gif"))
+    assert code == 0, err
+    assert (tmp_path / "h.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and (tmp_path / "h.gif").read_bytes()[:4] == b"GIF8"

@@ -113,6 +113,8 @@ def test_a_heading_pickles_and_goes_through_a_scenario_file():
     assert pickle.loads(pickle.dumps(planted)).heading(1.0) == planted.heading(1.0)
     again = ot.Problem.from_json(problem.to_json())
     assert again.heading == problem.heading
+    assert pickle.loads(pickle.dumps(problem)).heading == problem.heading
+    assert ot.result_to_dict(ot.solve(problem))["heading_coeffs"][0] == pytest.approx(problem.heading.start)
 
 
 def test_a_start_rate_the_wheels_cannot_turn_is_proven_infeasible():
