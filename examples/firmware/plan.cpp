@@ -115,8 +115,7 @@ bool solve_turning() {
   const char* label = "scenario 1 degree 8 with a heading";
   omnitraj::Result result;
   measure("solve", label, [&] { result = omnitraj::solve(problem, board_options({})); });
-  std::printf("result %s turns %.17g -> %.17g rad
-", label, result.trajectory.heading(0.0), result.trajectory.heading(problem.tf));
+  std::printf("result %s turns %.17g -> %.17g rad\n", label, result.trajectory.heading(0.0), result.trajectory.heading(problem.tf));
   omnitraj::Certificate again;
   measure("certify", label, [&] { again = omnitraj::certify(problem, result.trajectory); });
   return report(label, problem, result, again);
