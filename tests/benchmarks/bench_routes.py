@@ -20,6 +20,8 @@ quadratic cost, every wall, bound and limit sampled at N times per piece (16 by 
 GCOPTER/MINCO sample their penalties), started from straight lines through omnitraj's knots; how many
 Ipopt called solved, how many of those omnitraj.certify finds feasible, the median time of the
 solver call (its building outside the timing) and the ratio of the medians, CasADi over omnitraj.
+Default cost: the same floors with Problem's default weights (Q = I4, R = I2; its position weight
+pulls the route toward its start), omnitraj alone: certified, median time.
 """
 
 import argparse
@@ -158,6 +160,12 @@ def run(name, make, seed, samples):
     result = omnitraj.solve(problem, options=omnitraj.Options(max_time=10.0))
     mine = {"time": result.solve_time, "pieces": result.trajectory.piece_count, "length": length,
             "certified": result.success and omnitraj.certify(problem, result.trajectory).feasible()}
+    # The same floor with Problem's default cost (Q = I4: a position weight that pulls the route
+    # toward the start, through the walls).
+    default = omnitraj.Problem(**{name: getattr(problem, name) for name, *_ in omnitraj.Problem._fields if name != "Q"})
+    plain = omnitraj.solve(default, options=omnitraj.Options(max_time=10.0))
+    mine["default"] = {"time": plain.solve_time,
+                       "certified": plain.success and omnitraj.certify(default, plain.trajectory).feasible()}
     theirs = None
     if result.trajectory.piece_count > 1:
         pieces = result.trajectory.pieces
@@ -166,7 +174,8 @@ def run(name, make, seed, samples):
         elapsed, solved, w = peer.solve()
         certified = solved and omnitraj.certify(problem, peer.trajectory(w)).feasible()
         theirs = {"time": elapsed, "solved": solved, "certified": certified}
-    print(f"  {name} seed {seed}: omnitraj {1e3 * mine['time']:.0f} ms {result.status} {mine['pieces']} pieces"
+    print(f"  {name} seed {seed}: omnitraj {1e3 * mine['time']:.0f} ms {result.status} {mine['pieces']} pieces, "
+          f"default cost {1e3 * plain.solve_time:.0f} ms {plain.status}"
           + (f"; casadi {1e3 * theirs['time']:.0f} ms solved={theirs['solved']} certified={theirs['certified']}"
              if theirs else ""), file=sys.stderr, flush=True)
     return mine, theirs
@@ -174,8 +183,8 @@ def run(name, make, seed, samples):
 
 def table(rows, seeds, samples):
     header = (f"| floor | omnitraj certified | median ms | pieces | route m | CasADi N={samples}/piece solved "
-              "| certified | median ms | ratio |")
-    lines = [header, "|---" * 9 + "|"]
+              "| certified | median ms | ratio | default cost: omnitraj certified | median ms |")
+    lines = [header, "|---" * 11 + "|"]
     for name, results in rows:
         mine = [m for m, _ in results]
         theirs = [t for _, t in results if t is not None]
@@ -185,7 +194,9 @@ def table(rows, seeds, samples):
             f"| {name} | {sum(m['certified'] for m in mine)}/{seeds} | {1e3 * my_time:.0f} "
             f"| {statistics.median(m['pieces'] for m in mine):g} | {statistics.median(m['length'] for m in mine):.0f} "
             f"| {sum(t['solved'] for t in theirs)}/{len(theirs)} | {sum(t['certified'] for t in theirs)}/{len(theirs)} "
-            f"| {1e3 * peer_time:.0f} | {peer_time / my_time:.1f} |")
+            f"| {1e3 * peer_time:.0f} | {peer_time / my_time:.1f} "
+            f"| {sum(m['default']['certified'] for m in mine)}/{seeds} "
+            f"| {1e3 * statistics.median(m['default']['time'] for m in mine):.0f} |")
     return "\n".join(lines)
 
 

@@ -68,6 +68,25 @@ def test_every_solved_route_certifies_joins_and_clears_a_dense_grid(make, seed):
     assert_dense_clear(problem, trajectory)
 
 
+def test_with_the_default_cost_most_floors_certify_and_every_certified_route_holds():
+    # Problem's default Q = I4 pulls a route toward its start, through the walls its way went round:
+    # the pieces then hold a wider set of walls and start from the route of the speed weights. Measured
+    # on seeds 0-9: 17 of 20; the floor asked is 15, and every one certified must hold on a dense grid.
+    certified = 0
+    for make in (maze, warehouse):
+        for seed in range(10):
+            floor, _ = make(seed)
+            problem = ot.Problem(**{name: getattr(floor, name) for name, *_ in ot.Problem._fields if name != "Q"})
+            problem.degree, problem.segments = 6, "auto"
+            result = ot.solve(problem, options=ot.Options(max_time=20.0))
+            assert result.status != ot.Status.infeasible
+            if result.success:
+                certified += 1
+                assert joins(result.trajectory) <= 1e-9
+                assert_dense_clear(problem, result.trajectory)
+    assert certified >= 15
+
+
 def wall_of_circles(tf):
     """A room 10 x 6 m, a wall of circles (r 0.4 m, 0.6 m apart) from the floor to 4.5 m at x = 5."""
     circles = [ot.Obstacle(5.0, y, 0.4) for y in np.arange(0.0, 4.5, 0.6)]

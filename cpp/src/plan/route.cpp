@@ -27,6 +27,9 @@ constexpr int refine_steps = 3;
 constexpr double step_size = 0.2;
 // The fewest iterations a refinement is given (a first solve from anchors may converge in fewer).
 constexpr int min_refine_iterations = 20;
+// Where a position weight dragged the first solve through walls: the items within this many piece
+// lengths of each piece's stretch enter its NLP (a wider set, a larger QP).
+constexpr double wide_reach = 3.0;
 // Points of the way each piece's cheapest first trajectory passes through.
 constexpr int anchors_per_piece = 8;
 
@@ -278,7 +281,7 @@ Trajectory retimed(const Trajectory& trajectory, const std::vector<double>& dura
 
 }  // namespace
 
-std::optional<Route> plan_route(const Problem& problem) {
+std::optional<Route> plan_route(const Problem& problem, double reach_factor) {
   const ShortestPath path = way_of(problem);
   if (!path.found) return std::nullopt;
   const Way way(path);
@@ -305,8 +308,8 @@ std::optional<Route> plan_route(const Problem& problem) {
     route.durations.push_back(k + 1 < count ? knots[k + 1] - knots[k] : tf - before);
     before += route.durations.back();
   }
-  // Anchors along each piece's stretch, and the items within a piece's length of that stretch.
-  const double reach = length / count;
+  // Anchors along each piece's stretch, and the items within reach_factor piece lengths of it.
+  const double reach = reach_factor * length / count;
   route.near.resize(count);
   for (int k = 0; k < count; ++k) {
     std::vector<Eigen::Vector2d> stretch;
@@ -345,11 +348,11 @@ LocalSolve solve_route(const Problem& problem, const Options& options, const Tra
   const double reach = 0.5 * shortest_path(problem).length / static_cast<double>(durations.size());
   // The pieces' NLP from a start; its items exchanged until the certificate of the whole holds or
   // nothing more comes near.
-  const auto solve_pieces = [&](std::optional<Trajectory> from, const Options& settings) {
+  const auto solve_pieces = [&](std::optional<Trajectory> from, const Options& settings, const Problem& weighed) {
     LocalSolve s;
     int iterations = 0;
     for (;;) {
-      ReducedNlp nlp(problem, durations, near, settings.minima_per_constraint);
+      ReducedNlp nlp(weighed, durations, near, settings.minima_per_constraint);
       s = solve_local(settings, nlp, {from ? nlp.from_trajectory(*from) : nlp.through_points(route->anchors)},
                       guess ? Start::guess : Start::route, deadline);
       iterations += s.result.iterations;
@@ -361,8 +364,30 @@ LocalSolve solve_route(const Problem& problem, const Options& options, const Tra
     s.result.iterations = iterations;
     return s;
   };
-  LocalSolve best = solve_pieces(guess ? std::optional<Trajectory>(*guess) : std::nullopt, options);
+  LocalSolve best = solve_pieces(guess ? std::optional<Trajectory>(*guess) : std::nullopt, options, problem);
   int iterations = best.result.iterations;
+  // A position weight pulls the pieces toward the start, through walls the way went round, which the
+  // pieces' NLP does not hold yet: where that failed, each piece holds the items within wide_reach
+  // of its stretch, and the route solved without the position weight (speed and acceleration only)
+  // starts the problem's own cost.
+  if (!best.result.success() && problem.Q.topLeftCorner<2, 2>().cwiseAbs().maxCoeff() > 0.0 &&
+      std::chrono::steady_clock::now() < deadline) {
+    Problem speeds = problem;
+    speeds.Q.topLeftCorner<2, 2>().setZero();
+    speeds.Q.topRightCorner<2, 2>().setZero();
+    speeds.Q.bottomLeftCorner<2, 2>().setZero();
+    const std::vector<Items> kept = near;
+    near = plan_route(problem, wide_reach)->near;
+    LocalSolve bare = solve_pieces(std::nullopt, options, speeds);
+    iterations += bare.result.iterations;
+    if (bare.result.success() && std::chrono::steady_clock::now() < deadline) {
+      LocalSolve tried = solve_pieces(bare.result.trajectory, options, problem);
+      iterations += tried.result.iterations;
+      if (tried.result.success()) best = std::move(tried);
+    }
+    if (!best.result.success()) near = kept;
+  }
+  best.result.iterations = iterations;
   // A refinement starts at the last optimum, retimed: where it needs more iterations than the
   // route's first solve took, it is wandering, and the optimum in hand is kept (no fallback to
   // Ipopt for what is only a better cost).
@@ -381,7 +406,7 @@ LocalSolve solve_route(const Problem& problem, const Options& options, const Tra
     next.back() = problem.tf - before;
     const std::vector<double> kept = durations;
     durations = std::move(next);
-    LocalSolve tried = solve_pieces(retimed(best.result.trajectory, durations), refine);
+    LocalSolve tried = solve_pieces(retimed(best.result.trajectory, durations), refine, problem);
     iterations += tried.result.iterations;
     if (!tried.result.success() || !(tried.result.cost < best.result.cost)) {
       durations = kept;

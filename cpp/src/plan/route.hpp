@@ -25,8 +25,9 @@ struct Route {
   std::vector<Anchor> anchors;
 };
 
-/// The route, or none where no way leads round the static shapes (which the proofs report).
-std::optional<Route> plan_route(const Problem& problem);
+/// The route, or none where no way leads round the static shapes (which the proofs report); its
+/// items near each piece those within `reach` times a piece's length of the piece's stretch.
+std::optional<Route> plan_route(const Problem& problem, double reach = 1.0);
 
 /// The local solve of a problem of pieces: the route's NLP from the cheapest trajectory of its
 /// pieces through the anchors (or the caller's guess, fitted to the pieces); after each solve the
