@@ -378,10 +378,13 @@ LocalSolve solve_route(const Problem& problem, const Options& options, const Tra
     speeds.Q.bottomLeftCorner<2, 2>().setZero();
     const std::vector<Items> kept = near;
     near = plan_route(problem, wide_reach)->near;
-    LocalSolve bare = solve_pieces(std::nullopt, options, speeds);
+    // Its larger NLP is the SQP's: Ipopt's set-up of it alone can outlast a short budget.
+    Options wide = options;
+    if (wide.engine == Engine::automatic) wide.engine = Engine::sqp;
+    LocalSolve bare = solve_pieces(std::nullopt, wide, speeds);
     iterations += bare.result.iterations;
     if (bare.result.success() && std::chrono::steady_clock::now() < deadline) {
-      LocalSolve tried = solve_pieces(bare.result.trajectory, options, problem);
+      LocalSolve tried = solve_pieces(bare.result.trajectory, wide, problem);
       iterations += tried.result.iterations;
       if (tried.result.success()) best = std::move(tried);
     }
