@@ -222,6 +222,15 @@ def test_where_the_goal_fails_the_fallback_carries_a_heading_and_its_certificate
     assert result.certificate.feasible()
 
 
+def test_a_turn_the_time_left_cannot_make_falls_back_to_a_stop_that_holds_the_heading():
+    planner = ot.Planner()
+    problem = turning((0, 0, 0, 0), 0.5, 0.0, 0.0, goal=math.pi)
+    problem.heading = ot.Heading(0.0, math.pi, omega_max=1.0)  # pi rad in 0.5 s (or 1.5 s, slipped) at 1 rad/s: no
+    result = planner.plan(problem)
+    assert result.rung == ot.Rung.stop and result.success, (result.rung, result.message)
+    assert result.trajectory.heading(result.trajectory.duration) == pytest.approx(0.0, abs=1e-12)
+
+
 def test_what_does_not_plan_a_heading_says_so():
     problem = ot.paper_scenario(1).problem
     problem.heading = ot.Heading(0.0, 1.0)

@@ -93,6 +93,7 @@ std::optional<Result> plan_heading(Problem& p, const Options& options, const Tra
     r.message = "heading: " + r.message;
     r.trajectory = Trajectory(Eigen::Vector2d(p.start(0), 0.0), Eigen::Vector2d(p.start(1), 0.0), p.tf).with_heading(
         std::make_shared<const Trajectory>(r.trajectory));
+    r.certificate = certify(p, r.trajectory);
     return r;
   }
   p.heading->plan = std::make_shared<const Trajectory>(r.trajectory);
@@ -197,7 +198,6 @@ Result Planner::plan(const Problem& asked, double elapsed) {
   Problem given = around_start(asked);
   const bool warm = following_ && started_ && age_ + elapsed < following_->trajectory.duration();
   const Clock::time_point goal_end = share_of(options_, started, goal_share);
-  Options goal_options = until(options_, started, goal_end);
   // The heading first, for the goal's tf, warm from the heading followed; the path then for it.
   std::optional<Result> heading_failed;
   if (given.heading && !given.heading->plan) {
@@ -216,7 +216,7 @@ Result Planner::plan(const Problem& asked, double elapsed) {
   if (started_) age_ += elapsed;
   started_ = true;
 
-  goal_options = until(options_, started, goal_end);
+  const Options goal_options = until(options_, started, goal_end);
   detail::LocalSolve s;
   if (heading_failed) {
     s.result = std::move(*heading_failed);

@@ -86,7 +86,8 @@ Eigen::VectorXd square_of(double a, double b, const Eigen::VectorXd& u) {
 void add_heading(const Problem& p, std::vector<ConstraintSpec>& specs) {
   const Heading& h = *p.heading;
   const Trajectory& theta = *h.plan;
-  const Eigen::VectorXd omega = theta.x_chebyshev(1) / p.tf, alpha = theta.x_chebyshev(2) / (p.tf * p.tf);
+  const double tf = theta.duration();  // the problem's (validate)
+  const Eigen::VectorXd omega = theta.x_chebyshev(1) / tf, alpha = theta.x_chebyshev(2) / (tf * tf);
   const auto add = [&](ConstraintKind kind, int index, int order, double weight, double scale, Eigen::VectorXd offset) {
     ConstraintSpec spec{kind, index, order, weight, Eigen::Vector2d::Zero(), scale, {ConstraintPart{}}};
     spec.parts[0].offset = std::move(offset);
