@@ -156,6 +156,18 @@ def test_a_layout_of_wheels_at_a_constant_heading_limits_each_wheel_exactly(seed
     assert result.trajectory.heading_rate(t).max() == pytest.approx(0.0, abs=1e-12)
 
 
+def test_the_minimum_time_with_a_heading_plans_it_at_every_tf_and_is_no_shorter_than_without():
+    plain = ot.paper_scenario(1).problem
+    plain.degree = 6
+    turning = ot.Problem.from_json(plain.to_json())
+    turning.heading = ot.Heading(0.0, 2.0, omega_max=2.0, alpha_max=3.0, wheel_speed_max=1.0, base_radius=0.25)
+    fastest = ot.minimum_time(turning)
+    assert fastest.result.success and fastest.tf >= ot.minimum_time(plain).tf
+    assert fastest.result.trajectory.heading(fastest.tf) == pytest.approx(2.0)
+    turning.tf = fastest.tf
+    assert_heading_dense_feasible(turning, fastest.result.trajectory)
+
+
 def test_a_start_whose_rim_speed_is_over_the_limit_is_proven_infeasible():
     problem = ot.paper_scenario(1).problem
     problem.start = (0.0, 0.0, 0.5, 0.0)

@@ -1,5 +1,6 @@
 #include "minimum_time.hpp"
 
+#include "heading_plan.hpp"
 #include "route.hpp"
 #include "shortest_path.hpp"
 #include "portfolio.hpp"
@@ -31,6 +32,13 @@ MinimumTime shortest_tf(const Problem& problem, const Options& options, double t
     q.tf = tf;
     ++out.solves;
     if (problem.segments != 1) return solve_route(q, quiet, nullptr, deadline);  // a route: planned afresh for each tf
+    if (q.heading && !q.heading->plan) {  // the heading planned for each tf, then the path, as solve() does
+      Options until = quiet;
+      until.max_time = std::max(1e-6, std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count());
+      LocalSolve s;
+      s.result = solve_with_heading(q, deadline == Deadline::max() ? quiet : until, nullptr, std::chrono::steady_clock::now());
+      return s;
+    }
     ReducedNlp nlp(std::move(q), quiet.minima_per_constraint);
     if (bracket) {
       Portfolio search(quiet, nlp, nullptr);

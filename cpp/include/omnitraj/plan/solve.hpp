@@ -30,8 +30,10 @@ namespace omnitraj {
 ///
 /// Each constraint polynomial contributes its values at its lowest `minima_per_constraint` local
 /// minima over tau in (0, 1) (and, for the acceleration limit, at both ends), so the constraint
-/// "g(tau) >= 0 for all tau" is met exactly when the first of them is. Throws InvalidInput for
-/// misuse; every other outcome is a Status in the returned Result.
+/// "g(tau) >= 0 for all tau" is met exactly when the first of them is. A problem with a heading
+/// (Problem::heading, no plan given) has it planned first and the path then for it (Heading), the
+/// result's trajectory carrying it and J adding J_theta. Throws InvalidInput for misuse; every
+/// other outcome is a Status in the returned Result.
 ///
 /// Search::global explores the ways of passing the obstacles that the unconstrained optimum
 /// crosses: a branch and bound over their sides (left or right of the motion), in their order
