@@ -2,9 +2,10 @@
 CasADi + Ipopt with multiple shooting over the same pieces and sampled constraints, judged by the
 certificate.
 
-Usage: python tests/benchmarks/bench_routes.py [--quick] [--seeds K] [--samples N] [--figure OUT.png]
+Usage: python tests/benchmarks/bench_routes.py [--quick] [--seeds K] [--samples N] [--figure OUT.png] [--scaling]
 --quick: 3 seeds per floor; default 10. --figure: draws the routes of the 10 x 6 maze and the
-8-rack warehouse of seed 0, and exits.
+8-rack warehouse of seed 0, and exits. --scaling: a route's time and an SQP iteration's against
+5-80 pieces (corridors, segments given), and exits.
 
 Floors (tests/python/floors.py, seed k): a maze of 6 x 4 and of 10 x 6 cells of 2 m, a warehouse of
 5 and of 8 racks, corridors through 4 and 8 doors; the robot from rest to rest, vmax = amax = 1, a
@@ -200,6 +201,21 @@ def table(rows, seeds, samples):
     return "\n".join(lines)
 
 
+def scaling(pieces=(5, 10, 20, 40, 80), seed=0):
+    """One route's time and one SQP iteration's against the number of pieces: corridors through
+    pieces / 2 doors, segments = pieces (equal times), the robot's weights, omnitraj alone."""
+    lines = ["| pieces | doors | status | route ms | SQP iterations | ms per iteration |", "|---" * 6 + "|"]
+    for count in pieces:
+        problem, _ = corridors(seed, doors=count // 2)
+        problem.degree, problem.segments = DEGREE, count
+        result = omnitraj.solve(problem, options=omnitraj.Options(max_time=60.0, engine="sqp"))
+        per = result.solve_time / max(1, result.iterations)
+        lines.append(f"| {count} | {count // 2} | {result.status} | {1e3 * result.solve_time:.0f} | {result.iterations} "
+                     f"| {1e3 * per:.1f} |")
+        print(lines[-1], file=sys.stderr, flush=True)
+    return "\n".join(lines)
+
+
 def figure(path):
     """The 10 x 6 maze's and the 8-rack warehouse's routes of seed 0, side by side."""
     import matplotlib
@@ -225,9 +241,13 @@ def main():
     parser.add_argument("--seeds", type=int)
     parser.add_argument("--samples", type=int, default=16)
     parser.add_argument("--figure")
+    parser.add_argument("--scaling", action="store_true", help="the time against the number of pieces, and exit")
     args = parser.parse_args()
     if args.figure:
         figure(args.figure)
+        return
+    if args.scaling:
+        print(scaling())
         return
     seeds = args.seeds or (3 if args.quick else 10)
     rows = [(name, [run(name, make, seed, args.samples) for seed in range(seeds)]) for name, make in FLOORS]
