@@ -17,13 +17,21 @@
 namespace omnitraj::python {
 namespace {
 
+// one(time) at a time t [s], or many(times) at each of a 1-D array of times; t named in its errors.
+template <class One, class Many>
+nb::object at_times(nb::handle t, One one, Many many) {
+  if (PyFloat_Check(t.ptr()) || PyLong_Check(t.ptr())) return one(to_float(t, "t"));
+  const nb::object times = real_array(t, "t", "a float or a 1-D array of floats");
+  if (ndim(times) == 0) return one(to_float(t, "t"));
+  if (ndim(times) != 1) throw InvalidInput("t", "expected a float or a 1-D array, got shape " + shape_of(times));
+  return many(nb::cast<Eigen::VectorXd>(times));
+}
+
 // The k-th derivative [m/s^k] at a time t [s] (a 2-vector) or at each of an array of times (rows).
 nb::object derivative_at(const Trajectory& trajectory, nb::handle t, int k) {
-  if (PyFloat_Check(t.ptr()) || PyLong_Check(t.ptr())) return nb::cast(trajectory.derivative(to_float(t, "t"), k));
-  const nb::object times = real_array(t, "t", "a float or a 1-D array of floats");
-  if (ndim(times) == 0) return nb::cast(trajectory.derivative(to_float(t, "t"), k));
-  if (ndim(times) != 1) throw InvalidInput("t", "expected a float or a 1-D array, got shape " + shape_of(times));
-  return nb::cast(trajectory.derivative(nb::cast<Eigen::VectorXd>(times), k));
+  return at_times(
+      t, [&](double time) { return nb::cast(trajectory.derivative(time, k)); },
+      [&](const Eigen::VectorXd& times) { return nb::cast(trajectory.derivative(times, k)); });
 }
 
 // A trajectory of one polynomial, else InvalidInput naming what was asked for: a route of pieces
@@ -42,13 +50,13 @@ nb::tuple piece_state(const Trajectory& t) {
 // theta^(k) at a time t [s] (a float) or at each of an array of times (a 1-D array).
 nb::object heading_at(const Trajectory& trajectory, nb::handle t, int k) {
   if (!trajectory.heading_trajectory()) throw InvalidInput("heading", "this trajectory has none (Problem.heading plans one)");
-  const nb::object times = real_array(t, "t", "a float or a 1-D array of floats");
-  if (ndim(times) == 0) return nb::float_(trajectory.heading(to_float(t, "t"), k));
-  if (ndim(times) != 1) throw InvalidInput("t", "expected a float or a 1-D array, got shape " + shape_of(times));
-  const Eigen::VectorXd at = nb::cast<Eigen::VectorXd>(times);
-  Eigen::VectorXd out(at.size());
-  for (Eigen::Index i = 0; i < at.size(); ++i) out(i) = trajectory.heading(at(i), k);
-  return nb::cast(out);
+  return at_times(
+      t, [&](double time) { return nb::object(nb::float_(trajectory.heading(time, k))); },
+      [&](const Eigen::VectorXd& times) {
+        Eigen::VectorXd out(times.size());
+        for (Eigen::Index i = 0; i < times.size(); ++i) out(i) = trajectory.heading(times(i), k);
+        return nb::cast(out);
+      });
 }
 
 Trajectory from_state(const nb::tuple& state) {

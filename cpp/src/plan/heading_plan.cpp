@@ -26,6 +26,11 @@ Problem heading_problem(const Problem& p, double rate) {
   return q;
 }
 
+Result solve_heading(const Problem& p, double rate, const Options& options, const Trajectory* guess,
+                     std::chrono::steady_clock::time_point started) {
+  return solve_validated(heading_problem(p, rate), options, guess, started).result;
+}
+
 double heading_cost(const Problem& p, const Trajectory& theta) { return trajectory_cost(heading_problem(p, no_limit), theta); }
 
 Problem with_simple_heading(Problem p, double alpha) {
@@ -56,7 +61,7 @@ Result solve_with_heading(const Problem& problem, const Options& options, const 
   Result result;
   for (const double share : {1.0, 0.5, 0.25}) {
     const double rate = share == 1.0 ? h.rate_limit() : std::min(h.omega_max, share * h.wheel_speed_max / h.base_radius);
-    Result theta = solve_validated(heading_problem(problem, rate), options, nullptr, started).result;
+    Result theta = solve_heading(problem, rate, options, nullptr, started);
     auto plan = std::make_shared<const Trajectory>(theta.trajectory);
     if (!theta.success()) {
       if (share < 1.0) break;  // a slower turn does not fit tf: the last attempt stands

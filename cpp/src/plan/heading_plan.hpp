@@ -14,6 +14,11 @@ namespace omnitraj::detail {
 /// that its plan and certificate are the paper's own, exact, for |omega| and |alpha|.
 Problem heading_problem(const Problem& p, double rate);
 
+/// The heading's plan for the problem: its one-axis problem at `rate` solved from `guess` (null:
+/// the default starts), for a call started at `started`.
+Result solve_heading(const Problem& p, double rate, const Options& options, const Trajectory* guess,
+                     std::chrono::steady_clock::time_point started);
+
 /// J_theta [rad^2 / s^3, weighted] of a heading plan for the problem.
 double heading_cost(const Problem& p, const Trajectory& theta);
 

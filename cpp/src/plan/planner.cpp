@@ -87,8 +87,7 @@ void attach_heading(Result& r, const Problem& p) {
 // Plans the problem's heading for its tf (Heading::plan), from `guess` where given (the heading
 // followed, advanced), with the rate the wheels leave; on failure, its result, the path's at rest.
 std::optional<Result> plan_heading(Problem& p, const Options& options, const Trajectory* guess) {
-  const Problem theta = detail::heading_problem(p, p.heading->rate_limit());
-  Result r = guess ? solve(theta, options, *guess) : solve(theta, options);
+  Result r = detail::solve_heading(p, p.heading->rate_limit(), options, guess, Clock::now());
   if (!r.success()) {
     r.message = "heading: " + r.message;
     r.trajectory = Trajectory(Eigen::Vector2d(p.start(0), 0.0), Eigen::Vector2d(p.start(1), 0.0), p.tf).with_heading(

@@ -51,11 +51,9 @@ std::vector<Hint> infeasibility_proofs(const Problem& p) {
   if (p.heading && p.heading->wheel_speed_max != no_limit) {
     const Heading& h = *p.heading;
     for (const auto& [state, rate, name] : {std::tuple{&p.start, h.start_rate, "start"}, std::tuple{&p.goal, h.goal_rate, "goal"}}) {
-      double rim = state->tail<2>().norm() + h.base_radius * std::abs(rate);
-      if (!h.wheel_angles.empty()) {  // a layout's wheels, the heading constant
-        rim = 0.0;
-        for (std::size_t i = 0; i < h.wheel_angles.size(); ++i) rim = std::max(rim, std::abs(h.wheel_direction(i).dot(state->tail<2>())));
-      }
+      // Any layout: |v| + rho |omega|; a layout's wheels (the heading constant): the largest |d_i . v|.
+      double rim = h.wheel_angles.empty() ? state->tail<2>().norm() + h.base_radius * std::abs(rate) : 0.0;
+      for (std::size_t i = 0; i < h.wheel_angles.size(); ++i) rim = std::max(rim, std::abs(h.wheel_direction(i).dot(state->tail<2>())));
       if (rim > h.wheel_speed_max * over)
         proofs.push_back({HintCode::endpoint_rim_speed_exceeds_limit,
                           std::string("at the ") + name + ", " + (h.wheel_angles.empty() ? "|v| + base_radius |omega|" : "a wheel's rim speed") + " = " + format(rim) +
