@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -204,6 +205,35 @@ void test_certifier() {
                 20, heap_calls);
     CHECK(heap_calls == 0);
     CHECK(equal);
+  }
+  // A heading's constraints, set up from its plan: certify()'s for a trajectory carrying that heading.
+  {
+    omnitraj::Problem p = omnitraj::paper_scenario(1).problem;
+    p.degree = 6;
+    omnitraj::Heading h;
+    h.goal = 2.0;
+    h.omega_max = 1.2;
+    h.alpha_max = 2.0;
+    h.wheel_speed_max = 1.0;
+    h.base_radius = 0.25;
+    h.plan = std::make_shared<const omnitraj::Trajectory>(random_trajectory(6, rng));
+    p.heading = h;
+    omnitraj::Certifier certifier(p);
+    const omnitraj::Trajectory t = random_trajectory(6, rng).with_heading(h.plan);
+    Count count;
+    const omnitraj::Certificate& c = certifier.certify(t);
+    count.stop();
+    CHECK(report_region("a heading's rate, acceleration and wheels", count, 1));
+    CHECK(same(c, omnitraj::certify(p, t)) && c.constraints.size() == omnitraj::certify(p, t).constraints.size());
+    // Without its plan the heading's constraints are the trajectory's: a Certifier cannot set them up.
+    p.heading->plan = nullptr;
+    std::string named;
+    try {
+      omnitraj::Certifier unplanned(p);
+    } catch (const omnitraj::InvalidInput& e) {
+      named = e.field();
+    }
+    CHECK(named == "problem.heading.plan");
   }
   // Misuse named: a trajectory of another duration than the set-up's.
   omnitraj::Certifier certifier(omnitraj::paper_scenario(1).problem);

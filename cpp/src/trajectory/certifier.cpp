@@ -10,6 +10,9 @@
 namespace omnitraj {
 
 Certifier::Certifier(const Problem& problem) : problem_(problem), specs_(constraint_specs(problem)) {
+  // certify() takes a heading's constraints from the trajectory's heading; set up once, they are the plan's.
+  if (problem.heading && !problem.heading->plan)
+    detail::reject("problem.heading.plan", "a Certifier needs the heading's plan: its constraints are set up from it once");
   for (const ConstraintSpec& spec : specs_) {
     work_.emplace_back(spec, problem.degree);
     certificate_.constraints.push_back({spec.name(), spec.kind, spec.index, 0.0, spec.scale, 0.0});

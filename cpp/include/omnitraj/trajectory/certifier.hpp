@@ -19,7 +19,8 @@ struct MinimumWork;
 /// constraint's name, made once; certify() then calls no allocator.
 class Certifier {
  public:
-  /// For trajectories of the problem's degree and duration tf; the problem must be valid (validate()).
+  /// For trajectories of the problem's degree and duration tf; the problem must be valid (validate()),
+  /// and a heading's plan given (Heading::plan: the heading judged), else InvalidInput.
   explicit Certifier(const Problem& problem);
   ~Certifier();
   Certifier(Certifier&&) noexcept;
