@@ -12,6 +12,7 @@ import re
 import numpy as np
 import omnitraj as ot
 import pytest
+from conftest import problem_like
 from generators import planted_heading_problem
 
 CASES = int(os.environ.get("OMNITRAJ_CASES", "20"))
@@ -59,8 +60,8 @@ def tight(seed):
     problem, _ = planted_heading_problem(seed)
     rng = np.random.default_rng([seed, 31])
     h = problem.heading
-    free = ot.Problem(**{name: getattr(problem, name) for name, *_ in ot.Problem._fields if name != "heading"})
-    free.heading = ot.Heading(h.start, h.goal, start_rate=h.start_rate, goal_rate=h.goal_rate, base_radius=h.base_radius)
+    free = problem_like(problem, heading=ot.Heading(h.start, h.goal, start_rate=h.start_rate, goal_rate=h.goal_rate,
+                                                     base_radius=h.base_radius))
     plan = ot.solve(free).trajectory
     t = np.linspace(0.0, plan.duration, DENSE)
     omega = np.abs(plan.heading_rate(t))

@@ -13,6 +13,7 @@ import pickle
 import numpy as np
 import omnitraj as ot
 import pytest
+from conftest import problem_like
 from floors import corridors, maze, warehouse
 
 FLOORS = max(1, int(os.environ.get("OMNITRAJ_CASES", "20")) // 5)
@@ -76,8 +77,7 @@ def test_with_the_default_cost_most_floors_certify_and_every_certified_route_hol
     for make in (maze, warehouse):
         for seed in range(10):
             floor, _ = make(seed)
-            problem = ot.Problem(**{name: getattr(floor, name) for name, *_ in ot.Problem._fields if name != "Q"})
-            problem.degree, problem.segments = 6, "auto"
+            problem = problem_like(floor, Q=np.eye(4), degree=6, segments="auto")  # Problem's default Q
             result = ot.solve(problem, options=ot.Options(max_time=20.0))
             assert result.status != ot.Status.infeasible
             if result.success:
