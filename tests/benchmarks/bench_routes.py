@@ -22,7 +22,7 @@ GCOPTER/MINCO sample their penalties), started from straight lines through omnit
 Ipopt called solved, how many of those omnitraj.certify finds feasible, the median time of the
 solver call (its building outside the timing) and the ratio of the medians, CasADi over omnitraj.
 Default cost: the same floors with Problem's default weights (Q = I4, R = I2; its position weight
-pulls the route toward its start), omnitraj alone: certified, median time.
+pulls the route toward its start) and default options, then with engine="ipopt": certified, median time.
 """
 
 import argparse
@@ -164,9 +164,10 @@ def run(name, make, seed, samples):
     # The same floor with Problem's default cost (Q = I4: a position weight that pulls the route
     # toward the start, through the walls).
     default = omnitraj.Problem(**{name: getattr(problem, name) for name, *_ in omnitraj.Problem._fields if name != "Q"})
-    plain = omnitraj.solve(default, options=omnitraj.Options(max_time=10.0))
-    mine["default"] = {"time": plain.solve_time,
-                       "certified": plain.success and omnitraj.certify(default, plain.trajectory).feasible()}
+    for key, engine in (("default", "auto"), ("default ipopt", "ipopt")):
+        plain = omnitraj.solve(default, options=omnitraj.Options(max_time=10.0, engine=engine))
+        mine[key] = {"time": plain.solve_time, "status": plain.status,
+                     "certified": plain.success and omnitraj.certify(default, plain.trajectory).feasible()}
     theirs = None
     if result.trajectory.piece_count > 1:
         pieces = result.trajectory.pieces
@@ -176,7 +177,8 @@ def run(name, make, seed, samples):
         certified = solved and omnitraj.certify(problem, peer.trajectory(w)).feasible()
         theirs = {"time": elapsed, "solved": solved, "certified": certified}
     print(f"  {name} seed {seed}: omnitraj {1e3 * mine['time']:.0f} ms {result.status} {mine['pieces']} pieces, "
-          f"default cost {1e3 * plain.solve_time:.0f} ms {plain.status}"
+          f"default cost {1e3 * mine['default']['time']:.0f} ms {mine['default']['status']}, "
+          f"with ipopt {1e3 * mine['default ipopt']['time']:.0f} ms {mine['default ipopt']['status']}"
           + (f"; casadi {1e3 * theirs['time']:.0f} ms solved={theirs['solved']} certified={theirs['certified']}"
              if theirs else ""), file=sys.stderr, flush=True)
     return mine, theirs
@@ -184,8 +186,9 @@ def run(name, make, seed, samples):
 
 def table(rows, seeds, samples):
     header = (f"| floor | omnitraj certified | median ms | pieces | route m | CasADi N={samples}/piece solved "
-              "| certified | median ms | ratio | default cost: omnitraj certified | median ms |")
-    lines = [header, "|---" * 11 + "|"]
+              "| certified | median ms | ratio | default cost: omnitraj certified | median ms "
+              "| engine=ipopt certified | median ms |")
+    lines = [header, "|---" * 13 + "|"]
     for name, results in rows:
         mine = [m for m, _ in results]
         theirs = [t for _, t in results if t is not None]
@@ -197,7 +200,9 @@ def table(rows, seeds, samples):
             f"| {sum(t['solved'] for t in theirs)}/{len(theirs)} | {sum(t['certified'] for t in theirs)}/{len(theirs)} "
             f"| {1e3 * peer_time:.0f} | {peer_time / my_time:.1f} "
             f"| {sum(m['default']['certified'] for m in mine)}/{seeds} "
-            f"| {1e3 * statistics.median(m['default']['time'] for m in mine):.0f} |")
+            f"| {1e3 * statistics.median(m['default']['time'] for m in mine):.0f} "
+            f"| {sum(m['default ipopt']['certified'] for m in mine)}/{seeds} "
+            f"| {1e3 * statistics.median(m['default ipopt']['time'] for m in mine):.0f} |")
     return "\n".join(lines)
 
 
