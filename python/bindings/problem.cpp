@@ -14,6 +14,8 @@ inline constexpr std::array obstacle_fields{
     field<&Obstacle::vx, to_float>("vx", Kind::number, "Centre velocity x [m/s]."),
     field<&Obstacle::vy, to_float>("vy", Kind::number, "Centre velocity y [m/s]."),
     field<&Obstacle::growth, to_float>("growth", Kind::number, "How fast the radius grows [m/s], >= 0."),
+    field<&Obstacle::growth_until, to_limit>("growth_until", Kind::limit,
+                                             "Until when the radius grows [s], >= 0, then holds; None: over all of tf."),
     field<&Obstacle::path, to_path>("path", Kind::path, "The path the centre follows (Obstacle.following), or None."),
 };
 
@@ -78,7 +80,7 @@ inline constexpr std::array problem_fields{
 
 void bind_problem(nb::module_& m) {
   nb::class_<Obstacle> obstacle(m, "Obstacle",
-                                "A circular obstacle, static or moving: centre (x + vx t, y + vy t), radius + growth t; a frozen value.");
+                                "A circular obstacle, static or moving: centre (x + vx t, y + vy t), radius + growth min(t, growth_until); a frozen value.");
   def_fields<Obstacle, obstacle_fields>(obstacle, /*frozen=*/true, /*positional=*/5);
   obstacle.def_static(
       "following",

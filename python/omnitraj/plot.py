@@ -43,7 +43,8 @@ def _obstacle_at(obstacle, t):
         centres = np.asarray(obstacle.path.position(t)).reshape(-1, 2)
     else:
         centres = np.column_stack((obstacle.x + obstacle.vx * t, obstacle.y + obstacle.vy * t))
-    return centres, obstacle.radius + obstacle.growth * t
+    until = np.inf if obstacle.growth_until is None else obstacle.growth_until
+    return centres, obstacle.radius + obstacle.growth * np.minimum(t, until)
 
 
 def _capsule(wall, distance, points=25):

@@ -10,7 +10,7 @@ The format (every length in m, speed in m/s, acceleration in m/s^2, time in s)::
       "tf": 3.0,                             required, the duration, > 0
       "obstacles": [[x, y, r], ...]          optional, circles (eq. 11); [x, y, r, vx, vy] for one
                    or [{"x": .., "y": .., "radius": ..}, ...]   moving at (vx, vy) m/s; objects
-                                             also take "growth" (m/s) and "path", a trajectory
+                                             also take "growth" (m/s), "growth_until" (s) and "path", a trajectory
                                              {"x_coeffs": [...], "y_coeffs": [...], "tf": ..}
                                              that the centre follows, or a route's
                                              {"pieces": [{"x_coeffs": .., "y_coeffs": .., "tf": ..}, ...]}

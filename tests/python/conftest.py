@@ -37,6 +37,14 @@ def centre_of(obstacle, t):
     )
 
 
+def grown_by(obstacle, t):
+    """How much an obstacle's radius has grown by time t [s] (an array, or a scalar of any type):
+    growth min(t, growth_until)."""
+    if obstacle.growth_until is None:
+        return obstacle.growth * t
+    return obstacle.growth * (np.minimum(t, obstacle.growth_until) if isinstance(t, np.ndarray) else min(t, obstacle.growth_until))
+
+
 def segment_distance(px, py, wall):
     """Distance from points (px, py) to a wall's segment [m]."""
     ax, ay, dx, dy = wall.x1, wall.y1, wall.x2 - wall.x1, wall.y2 - wall.y1
@@ -59,9 +67,9 @@ def relative_constraints(problem, x, y):
     for i, o in enumerate(problem.obstacles):
         r0 = o.radius + grown
 
-        def obstacle(t, o=o, r0=r0, largest=r0 + o.growth * problem.tf):
+        def obstacle(t, o=o, r0=r0, largest=r0 + grown_by(o, problem.tf)):
             cx, cy = centre_of(o, t)
-            return ((derivative(x, t) - cx) ** 2 + (derivative(y, t) - cy) ** 2 - (r0 + o.growth * t) ** 2) / largest**2
+            return ((derivative(x, t) - cx) ** 2 + (derivative(y, t) - cy) ** 2 - (r0 + grown_by(o, t)) ** 2) / largest**2
 
         funcs[f"obstacle {i}"] = obstacle
     for i, w in enumerate(problem.walls):

@@ -1,6 +1,8 @@
 """The seeded random problems the tests share. Each takes a numpy Generator (or builds one from its
 seed), so a case is reproduced from its seed alone."""
 
+import math
+
 import numpy as np
 import omnitraj as ot
 
@@ -87,8 +89,9 @@ def room(seed=0, chairs=10, tf=8.0):
 def world_problem(rng, kind):
     """From (0, 0) to (4, 0) at rest in 6 s, degree 8, vmax = 2, amax = 2, with shapes of one kind
     (or all) around the straight path, clear of both ends at the times the robot is there:
-    "moving" and "growing" circles, "following-short"/"-long" circles that follow a path of 3 s or
-    8 s, "walls" (one of zero length), "bounds", or "everything" together."""
+    "moving" and "growing" circles, "held" ones that grow until a time within tf and then hold,
+    "following-short"/"-long" circles that follow a path of 3 s or 8 s, "walls" (one of zero
+    length), "bounds", or "everything" together."""
     start, goal, tf = np.array([0.0, 0.0]), np.array([4.0, 0.0]), 6.0
     obstacles, walls, bounds = [], [], None
 
@@ -96,13 +99,13 @@ def world_problem(rng, kind):
         end = start if t == 0 else goal
         return np.hypot(*(np.asarray(centre) - end)) > radius + 0.15
 
-    def circles(count, growth=0.0, speed=0.4):
+    def circles(count, growth=0.0, speed=0.4, until=math.inf):
         while len(obstacles) < count:
             x, y, r = rng.uniform(0.8, 3.2), rng.uniform(-1.0, 1.0), rng.uniform(0.15, 0.35)
             vx, vy = rng.uniform(-speed, speed, 2)
             g = rng.uniform(0.0, growth)
-            if clear((x, y), r, 0) and clear((x + vx * tf, y + vy * tf), r + g * tf, tf):
-                obstacles.append({"x": x, "y": y, "radius": r, "vx": vx, "vy": vy, "growth": g})
+            if clear((x, y), r, 0) and clear((x + vx * tf, y + vy * tf), r + g * min(tf, until), tf):
+                obstacles.append({"x": x, "y": y, "radius": r, "vx": vx, "vy": vy, "growth": g, "growth_until": until})
 
     def following(duration):
         path = ot.solve(ot.Problem(start=(2.0, -2.5), goal=(rng.uniform(1.0, 3.0), 2.5), tf=duration, degree=5))
@@ -112,6 +115,8 @@ def world_problem(rng, kind):
         circles(2 if kind == "moving" else 1)
     if kind == "growing":
         circles(2, growth=0.04)
+    if kind == "held":
+        circles(2, growth=0.1, until=rng.uniform(1.0, 5.0))
     if kind in ("following-short", "everything"):
         following(3.0)
     if kind == "following-long":

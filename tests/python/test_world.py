@@ -16,12 +16,13 @@ from conftest import (
     centre_of,
     dense_minimum,
     derivative,
+    grown_by,
     relative_constraints,
     segment_distance,
 )
 from generators import world_problem
 
-KINDS = ["moving", "growing", "following-short", "following-long", "walls", "bounds", "everything"]
+KINDS = ["moving", "growing", "held", "following-short", "following-long", "walls", "bounds", "everything"]
 
 
 def random_trajectory(rng, problem):
@@ -59,8 +60,8 @@ def mp_margin(problem, trajectory, name, t):
                 for c in (o.path.x_coeffs, o.path.y_coeffs)
             )
         r0 = o.radius + grown
-        largest = r0 + o.growth * mpmath.mpf(problem.tf)
-        return ((px - cx) ** 2 + (py - cy) ** 2 - (r0 + o.growth * t) ** 2) / largest**2
+        largest = r0 + grown_by(o, mpmath.mpf(problem.tf))
+        return ((px - cx) ** 2 + (py - cy) ** 2 - (r0 + grown_by(o, t)) ** 2) / largest**2
     if kind == "wall":
         w = problem.walls[int(index)]
         c = w.clearance + grown
@@ -91,10 +92,30 @@ def test_certificate_of_a_random_trajectory_matches_dense_and_mpmath(kind, seed)
     for c in certificate:
         dense, at = dense_minimum(funcs[c.name], problem.tf)
         # Exact: never above a sampled value (up to rounding), never below what sampling can miss.
-        assert c.relative_margin <= dense + 1e-10 * (1 + abs(dense)), (c, dense, at)
+        # (The sampled value is numpy's monomial evaluation of a degree-8 path over 6 s, which rounds
+        # at 1e-10 of the margin: 1.3e-10 below the 50-digit value in following-long's seed 2. The
+        # mpmath check below holds the certificate to 1e-10.)
+        assert c.relative_margin <= dense + 1e-9 * (1 + abs(dense)), (c, dense, at)
         assert dense - c.relative_margin <= 1e-6 * (1 + abs(dense)), (c, dense, at)
         # And it is the margin's value at the time it names, in 50 digits.
         assert c.relative_margin == pytest.approx(float(mp_margin(problem, trajectory, c.name, c.time)), rel=1e-10, abs=1e-10), c
+
+
+def test_an_entry_into_a_walls_band_is_found_where_its_line_is_crossed_beyond_the_wall():
+    # The band's polynomial (distance to the wall's line) is lowest where the path crosses the line
+    # past the wall's end, where the band does not apply; its minimum over the stretch where it
+    # applies, a shallow entry near x = 0.2, is the wall's (pruned by
+    # the band's lower values elsewhere, the certificate would call it clear).
+    t = np.array([0.0, 0.25, 0.5, 0.75, 0.875, 1.0])
+    y = np.polynomial.polynomial.polyfit(t, [0.5, 0.095, 0.3, 0.2, -0.1, -0.3], 5)
+    # Degree 8, so that the band's series (degree 16) is searched by pieces.
+    trajectory = ot.Trajectory([-0.5, 4.0] + [0.0] * 7, [*y, 0.0, 0.0, 0.0], 1.0)
+    problem = ot.Problem(start=trajectory.state(0.0), goal=trajectory.state(1.0), tf=1.0, degree=8,
+                         walls=[(0.0, 0.0, 1.0, 0.0, 0.1)])
+    (margin,) = ot.certify(problem, trajectory)
+    dense, at = dense_minimum(relative_constraints(problem, trajectory.x_coeffs, trajectory.y_coeffs)["wall 0"], 1.0)
+    assert dense < -0.05 and 0.0 < trajectory.position(at)[0] < 1.0  # within the band: the path enters it
+    assert margin.relative_margin == pytest.approx(dense, abs=1e-6) and margin.time == pytest.approx(at, abs=1e-3)
 
 
 @pytest.mark.parametrize("kind", KINDS)

@@ -72,7 +72,7 @@ std::vector<KnownMinimum> minima_of(const Certificate& sub, const std::vector<ch
 LocalSolve solve_exchanging(const Options& options, const ReducedNlp& nlp, const Eigen::VectorXd& z0, Deadline deadline) {
   const Problem& problem = nlp.problem();
   double largest = 0.0;
-  for (const Obstacle& o : problem.obstacles) largest = std::max(largest, o.radius + o.growth * problem.tf);
+  for (const Obstacle& o : problem.obstacles) largest = std::max(largest, o.radius_at(problem.tf));
   const double reach = exchange_reach * (largest + problem.robot_radius);
   const std::vector<ConstraintSpec> specs = constraint_specs(problem);
   LocalSolve s;

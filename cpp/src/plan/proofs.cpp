@@ -76,7 +76,7 @@ std::vector<Hint> infeasibility_proofs(const Problem& p) {
     const Eigen::Vector2d at = state->head<2>();
     for (std::size_t i = 0; i < p.obstacles.size(); ++i) {
       const Obstacle& o = p.obstacles[i];
-      const double radius = o.radius + o.growth * t + p.robot_radius;
+      const double radius = o.radius_at(t) + p.robot_radius;
       const double depth = radius - (at - o.centre(t)).norm();
       if (depth > 1e-12 * radius)
         proofs.push_back({start ? HintCode::start_inside_obstacle : HintCode::goal_inside_obstacle,

@@ -42,7 +42,7 @@ std::vector<std::vector<Anchor>> space_time_ways(const Problem& problem, int cou
       const double t = k * dt;
       const Eigen::Vector2d c = o.centre(t);
       const double drift = 0.5 * (o.centre(std::min(problem.tf, t + dt)) - c).norm();
-      const double r = o.radius + o.growth * t + problem.robot_radius + drift;
+      const double r = o.radius_at(t) + problem.robot_radius + drift;
       const Eigen::Vector2d extent(r, r);
       g.mark(clear[k], c - extent, c + extent, [&](const Eigen::Vector2d& q) { return (q - c).norm() - r; });
     }

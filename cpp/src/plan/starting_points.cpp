@@ -26,7 +26,7 @@ Closest approach(const Problem& problem, ConstraintKind kind, int index, double 
   if (kind == ConstraintKind::obstacle) {
     const Obstacle& o = problem.obstacles[index];
     c.centre = c.ends[0] = c.ends[1] = o.centre(t);
-    c.radius = o.radius + o.growth * t + problem.robot_radius;
+    c.radius = o.radius_at(t) + problem.robot_radius;
   } else {
     const Wall& w = problem.walls[index];
     c.centre = w.nearest(p);

@@ -132,7 +132,10 @@ Extremum constraint_minimum(const ConstraintSpec& spec, const Trajectory& trajec
     auto g = work.g.head(constraint_length(spec, part, work.px.size()));
     constraint_polynomial(spec, part, work.px, work.py, g);
     IntervalMinimizer& minimizer = *work.minimizers[g.size() - 1];
-    const int count = minimizer.find_minimum_candidates(g);
+    // A wall's part applies only where the position projects within its range: the lowest g
+    // elsewhere in [lo, hi] bounds nothing, so every critical point is a candidate there.
+    const bool everywhere = std::isinf(part.s_low) && std::isinf(part.s_high);
+    const int count = everywhere ? minimizer.find_minimum_candidates(g) : minimizer.find_critical_points(g);
     if (count < 0) return {std::numeric_limits<double>::quiet_NaN(), 0.0};  // no extremum known: no proof
     consider(part.lo);
     consider(part.hi);

@@ -23,13 +23,15 @@ Eigen::VectorXd minus_square(double a, double b) {
   return cheb::from_monomial(monomial);
 }
 
-// A circle part on [lo, hi] of tau for an obstacle of radius r0 + growth t (the robot's included).
+// A circle part on [lo, hi] of tau for an obstacle of radius r0 + growth min(t, growth_until) (the
+// robot's included), where [lo, hi] lies on one side of growth_until.
 ConstraintPart circle(const Obstacle& o, double r0, double tf, double lo, double hi) {
   ConstraintPart part;
   part.lo = lo;
   part.hi = hi;
   const double t0 = lo * tf, span = (hi - lo) * tf;  // t = t0 + span sigma
-  part.offset = minus_square(r0 + o.growth * t0, o.growth * span);
+  const bool growing = t0 + 0.5 * span < o.growth_until;
+  part.offset = minus_square(r0 + o.growth * std::min(t0, o.growth_until), growing ? o.growth * span : 0.0);
   if (!o.path) {
     part.centre_x = line(o.x + o.vx * t0, o.vx * span);
     part.centre_y = line(o.y + o.vy * t0, o.vy * span);
@@ -162,15 +164,18 @@ std::vector<ConstraintSpec> constraint_specs(const Problem& p) {
     const double r0 = o.radius + p.robot_radius;
     // Judged against the largest radius, at tf: d^2 - r(t)^2 + scale >= d^2 >= 0 then, which the
     // NLP's distance form needs.
-    const double largest = r0 + o.growth * p.tf;
+    const double largest = r0 + o.radius_at(p.tf) - o.radius;
     ConstraintSpec spec{ConstraintKind::obstacle, static_cast<int>(i), 0, 1.0, Eigen::Vector2d::Zero(), largest * largest, {}};
     // A followed path: a part for each of its pieces within tf (each a polynomial of its degree),
-    // then, if it ends within tf, its continuation.
+    // then, if it ends within tf, its continuation; a growth that stops within tf, a part on
+    // either side of its end.
     std::vector<double> cuts{0.0};
     if (o.path) {
       const Eigen::VectorXd knots = o.path->knots();
       for (Eigen::Index i = 1; i < knots.size() && knots(i) < p.tf; ++i) cuts.push_back(knots(i) / p.tf);
     }
+    if (o.growth > 0.0 && o.growth_until > 0.0 && o.growth_until < p.tf) cuts.push_back(o.growth_until / p.tf);
+    std::sort(cuts.begin(), cuts.end());
     cuts.push_back(1.0);
     for (std::size_t c = 0; c + 1 < cuts.size(); ++c) spec.parts.push_back(circle(o, r0, p.tf, cuts[c], cuts[c + 1]));
     specs.push_back(std::move(spec));

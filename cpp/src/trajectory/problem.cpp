@@ -179,7 +179,8 @@ Problem time_window(const Problem& problem, double t0, double duration) {
       o.x += o.vx * t0;
       o.y += o.vy * t0;
     }
-    o.radius += o.growth * t0;
+    o.radius = o.radius_at(t0);
+    o.growth_until = std::max(0.0, o.growth_until - t0);
   }
   return out;
 }
@@ -234,6 +235,8 @@ void validate(const Problem& p) {
                                          detail::format(value) + ")");
     if (!(o.growth >= 0.0 && o.growth <= Problem::max_magnitude))
       detail::reject(field + ".growth", range_reason(0.0, Problem::max_magnitude, "m/s", o.growth));
+    if (!(o.growth_until >= 0.0))
+      detail::reject(field + ".growth_until", "must be at least 0 s, or infinity (got " + detail::format(o.growth_until) + ")");
     if (o.path && o.path->degree() > Problem::max_degree)
       detail::reject(field + ".path", "degree " + std::to_string(o.path->degree()) + " exceeds " +
                                           std::to_string(Problem::max_degree) + ", the largest the constraints take");

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -16,7 +17,8 @@ namespace omnitraj {
 inline constexpr double no_limit = std::numeric_limits<double>::infinity();
 
 /// A circular obstacle (paper Assumption 3, eq. 11, with S_i(X, t) time-varying as eq. 5 allows):
-/// at time t its centre is (x + vx t, y + vy t) [m] and its radius radius + growth t [m], or, for
+/// at time t its centre is (x + vx t, y + vy t) [m] and its radius radius + growth min(t, growth_until)
+/// [m], or, for
 /// one that follows a path, its centre is path->position(t) (past the path's duration, its end
 /// state continued at its end velocity: Trajectory::position).
 struct Obstacle {
@@ -28,6 +30,11 @@ struct Obstacle {
   double vy = 0.0;
   /// How fast the radius grows [m/s], >= 0: an uncertain prediction widens.
   double growth = 0.0;
+  /// Until when the radius grows [s], >= 0; it holds from then on. A robot that replans every
+  /// period T among others of speed up to s that may turn keeps out of where one can be by its next
+  /// plan with growth 2 s and growth_until T (the circle a turn at T leaves by 2T: eq. 11 holds for
+  /// the plan followed until the next replan, whatever the others do).
+  double growth_until = std::numeric_limits<double>::infinity();
   /// The centre's path, for an obstacle that follows one (another robot's plan); null otherwise.
   std::shared_ptr<const Trajectory> path = nullptr;
 
@@ -37,6 +44,8 @@ struct Obstacle {
   bool moves() const { return path || vx != 0.0 || vy != 0.0 || growth != 0.0; }
   /// The centre at time t [s] -> [m].
   Eigen::Vector2d centre(double t) const;
+  /// The radius at time t [s] -> [m].
+  double radius_at(double t) const { return radius + growth * std::min(t, growth_until); }
 };
 
 /// A line segment from (x1, y1) to (x2, y2) [m] that the robot's centre keeps `clearance` [m] away
