@@ -116,10 +116,12 @@ void bind_results(nb::module_& m) {
       .value("route", Start::route, "A route of pieces along the shortest way round the static shapes.");
   named(start);
 
-  nb::enum_<Rung> rung(m, "Rung", "Which rung of the Planner's ladder a plan is of: goal, slipped, stop, evasive, last_success.");
+  nb::enum_<Rung> rung(m, "Rung", "Which rung of the Planner's ladder a plan is of: goal, slipped, stop, nominal_goal, nominal_stop, evasive, last_success.");
   rung.value("goal", Rung::goal, "The problem as given: the goal at tf.")
       .value("slipped", Rung::slipped, "The goal reached later: tf extended (certified).")
       .value("stop", Rung::stop, "A stop at rest anywhere clear of every shape, within a short horizon (certified).")
+      .value("nominal_goal", Rung::nominal_goal, "The goal certified against the shapes without their growth.")
+      .value("nominal_stop", Rung::nominal_stop, "A stop certified against the shapes without their growth.")
       .value("evasive", Rung::evasive, "Nothing certified: the move that keeps the largest exact clearance.")
       .value("last_success", Rung::last_success, "Nothing certified, and the plan followed keeps the most clearance.");
   named(rung);

@@ -59,12 +59,16 @@ generator going on) until the robot's first problem certifies within a long budg
 scene is feasible at the start. Degree 6 (others with --degrees).
 
 The loop. Every `--period` (0.1 s) the robot plans from the state the plan it follows gives then
-(perfect tracking; its acceleration as start_acceleration), with the others predicted at constant
-velocity from now, as a robot would; the others turn only at these instants, after the robot's
-piece, so the prediction holds over the next piece exactly and fails beyond it. The Planner's first
-plan has max_time = 5 s, each replan Options(max_time=`--budget`) (0.25 s; the diagnosis on, within
-it); the robot follows Planner.last_success, so a failed replan leaves it on a
-plan made for a world that has since turned. Replanning stops when less than 0.1 s remains.
+(perfect tracking; its acceleration as start_acceleration), with the others predicted from now
+(`--prediction`, a row each): "constant", at constant velocity; "turning", as a robot that knows the
+others' top speed (1.5 m/s) would, each disc also growing at |v| + 1.5 m/s until the next replan
+and then held (Obstacle.growth_until): where a turn at the next replan can take the other by the
+one after, so the plan followed keeps out of it whatever it does then. The others turn only at
+these instants, after the robot's piece, so the constant-velocity prediction holds over the next
+piece exactly and fails beyond it. The Planner's first plan has max_time = 5 s, each replan
+Options(max_time=`--budget`) (0.25 s; the diagnosis on, within it); the robot follows
+Planner.following (its ladder's rung: the goal, a fallback, or the plan followed so far).
+Replanning stops when less than 0.1 s remains.
 
 Columns. Replans: the plans after the first; failed: not solved; cold certifies: of the failed, those
 whose problem omnitraj.solve certifies cold with the same options (computed only where the Planner
@@ -384,7 +388,7 @@ TURN_EVERY, TURN_ANGLE, SPEED_FACTOR = 1.0, math.pi / 3, (0.7, 1.3)  # [s] on av
 CHASE = 0.5  # of a chaser's turns, the share that head for the robot
 LONG_BUDGET = 5.0  # [s]: the first plan's, and what a scene's start must certify within
 OVERTIME = 6.0  # [s] after the arrival time: a scene not arrived by then ends
-RUNGS = ("goal", "slipped", "stop", "evasive", "last_success")  # omnitraj.Rung's
+RUNGS = ("goal", "slipped", "stop", "nominal_goal", "nominal_stop", "evasive", "last_success")  # omnitraj.Rung's
 PROBE_TIME = 2.0  # [s]: each probe of --explain
 
 
@@ -422,8 +426,17 @@ class HostileScene:
                 return
 
     def obstacles(self):
-        """The others as the robot predicts them, and as they move until the next turn: constant velocity."""
+        """The others as they move until the next turn: constant velocity."""
         return [omnitraj.Obstacle(x, y, self.radius, vx, vy) for x, y, vx, vy in self.state]
+
+    def predicted(self, prediction, period):
+        """The others as the robot predicts them: at constant velocity ("constant"), or ("turning")
+        each disc also growing by where a turn at the next replan could take it by the one after:
+        at |v| + the others' top speed until the period, then held (Obstacle.growth_until)."""
+        if prediction == "constant":
+            return self.obstacles()
+        return [omnitraj.Obstacle(x, y, self.radius, vx, vy, growth=math.hypot(vx, vy) + SPEEDS[1], growth_until=period)
+                for x, y, vx, vy in self.state]
 
     def gaps(self, position):
         """Per other, the distance [m] from the robot at `position` less both radii."""
@@ -520,9 +533,10 @@ def least_tf(state):
     return np.hypot(*(GOAL - state[:2])) / (0.5 * HOSTILE_VMAX) + 1.0
 
 
-def hostile_loop(seed, degree, args):
-    """One scene of the non-cooperative world with omnitraj.Planner. Returns (replans, pieces, ended
-    well or how not, the scene's draws rejected as infeasible at the start)."""
+def hostile_loop(seed, degree, args, prediction):
+    """One scene of the non-cooperative world with omnitraj.Planner, the others predicted as
+    `prediction` says (HostileScene.predicted). Returns (replans, pieces, ended well or how not, the
+    scene's draws rejected as infeasible at the start)."""
     budget = omnitraj.Options(max_time=args.budget)
     scene = HostileScene(seed, args.robots, args.chasers, args.radius, degree)
     planner = omnitraj.Planner(omnitraj.Options(max_time=LONG_BUDGET))
@@ -533,7 +547,7 @@ def hostile_loop(seed, degree, args):
         # The arrival a replan aims at: the plan followed's (moved by a slipped arrival), and after a
         # stop or an evasive move no sooner than the straight way at half vmax allows.
         tf = arrival - t if aiming else max(arrival - t, least_tf(state))
-        p = hostile_problem(state, acceleration, tf, scene.obstacles(), degree)
+        p = hostile_problem(state, acceleration, tf, scene.predicted(prediction, args.period), degree)
         begin = time.perf_counter()
         result = planner.plan(p, elapsed)
         latency = time.perf_counter() - begin
@@ -559,7 +573,7 @@ def hostile_loop(seed, degree, args):
             replans.append(record)
         following = planner.following
         plan, age = following.trajectory, planner.age
-        to_goal = aiming = following.rung in ("goal", "slipped")
+        to_goal = aiming = following.rung in ("goal", "slipped", "nominal_goal")
         if to_goal:
             arrival = t - age + plan.duration
         last = to_goal and plan.duration - age - args.period < LAST_REPLAN
@@ -583,7 +597,7 @@ def hostile_loop(seed, degree, args):
         elapsed = args.period
 
 
-def hostile_row(degree, scenes, budget):
+def hostile_row(prediction, degree, scenes, budget):
     replans = [r for s in scenes for r in s[0]]
     pieces = [q for s in scenes for q in s[1]]
     failed = [r for r in replans if r["status"] != omnitraj.Status.solved]
@@ -599,7 +613,7 @@ def hostile_row(degree, scenes, budget):
 
     unexcused = [q for q in pieces if q["unexcused"]]
     return ("| " + " | ".join([
-        "noncooperative", str(degree), str(len(replans)), str(len(failed)),
+        prediction, str(degree), str(len(replans)), str(len(failed)),
         str(sum(r["cold"] for r in failed)), " / ".join(str(rungs[name]) for name in RUNGS),
         f"{len(evading)} ({sum(r['stop exists'] for r in evading)})",
         str(len(unexcused)) + (f" (deepest {max(q['depth'] for q in unexcused):.3f} m, "
@@ -616,19 +630,20 @@ def noncooperative(args):
     if args.chasers is None:
         args.chasers = args.robots - round(0.75 * args.robots)  # the wanderers
     begin = time.perf_counter()
-    scenes = {degree: [hostile_loop(seed, degree, args) for seed in range(args.scenes)] for degree in degrees}
+    rows = [(prediction, degree) for prediction in args.prediction for degree in degrees]
+    scenes = {row: [hostile_loop(seed, row[1], args, row[0]) for seed in range(args.scenes)] for row in rows}
     print(f"{platform.machine()}, {os.cpu_count()} cores, omnitraj {omnitraj.__version__}; "
           f"scenes 0-{args.scenes - 1}, {args.robots} others ({args.chasers} chasing), "
           f"a replan every {1e3 * args.period:.0f} ms with Options(max_time={args.budget:g}); "
           f"{sum(s[3] for runs in scenes.values() for s in runs)} draws rejected as infeasible at the start; "
           f"{time.perf_counter() - begin:.0f} s in all\n")
-    print("| world | degree | replans | failed | failed, cold certifies | rung: " + " / ".join(RUNGS)
+    print("| prediction | degree | replans | failed | failed, cold certifies | rung: " + " / ".join(RUNGS)
           + " | evasive or kept (a stop certifies in 2 s) | unexcused collisions | excused collisions | p50 [ms] "
           "| p99 [ms] | failures at the time limit [%] | scenes that end well | arrival slips "
           "| cost warm vs cold (median, of) |")
     print("|" + "---|" * 15)
-    for degree in degrees:
-        print(hostile_row(degree, scenes[degree], args.budget))
+    for row in rows:
+        print(hostile_row(*row, scenes[row], args.budget))
     if args.explain:
         probes = [r["probes"] for s in scenes.values() for scene in s for r in scene[0] if "probes" in r]
         print(f"\nThe {len(probes)} failed replans, probed ({PROBE_TIME:g} s each): "
@@ -693,6 +708,8 @@ def main():
     parser.add_argument("--cold-every", type=int, default=10,
                         help="noncooperative: a cold solve of every K-th replan, for the cost column")
     parser.add_argument("--explain", action="store_true", help="noncooperative: probe every failed replan")
+    parser.add_argument("--prediction", choices=["turning", "constant"], nargs="+", default=["turning", "constant"],
+                        help="noncooperative: how the robot predicts the others (the docstring), a row each")
     args = parser.parse_args()
     (noncooperative if args.world == "noncooperative" else cooperative)(args)
 

@@ -196,6 +196,40 @@ def test_a_stop_followed_past_its_end_is_held_where_it_ends():
     assert planner.age == pytest.approx(duration + PERIOD) or failed.rung == "evasive"
 
 
+def beside(state, gap, **growing):
+    """An obstacle of radius 0.2 m `gap` m beside a robot at `state` (radius 0.15 m), off its line of
+    motion to the left."""
+    v = np.asarray(state[2:])
+    left = np.array([-v[1], v[0]]) / np.hypot(*v)
+    x, y = np.asarray(state[:2]) + (0.35 + gap) * left
+    return ot.Obstacle(x, y, 0.2, **growing)
+
+
+def test_where_a_shapes_growth_leaves_no_plan_the_goal_keeps_out_of_where_it_is_predicted():
+    planner = ot.Planner(UNHURRIED)
+    (_, first), = run(planner, 1)
+    state = first.trajectory.state(PERIOD)
+    # Growing by 0.5 m within 0.05 s, 5 cm beside the robot: no plan keeps out of all of it.
+    grown = problem_like(scene(state, None, PERIOD), obstacles=[beside(state, 0.05, growth=10.0, growth_until=0.05)])
+    result = planner.plan(grown, PERIOD)
+    assert result.success and result.rung == "nominal_goal" and same(planner.following, result)
+    nominal = problem_like(grown, obstacles=[beside(state, 0.05)])
+    assert_certificate_matches_dense(nominal, result.x_coeffs, result.y_coeffs, result.certificate, samples=20_001)
+    assert not ot.certify(grown, result.trajectory).feasible()  # the growth is entered
+    end = result.trajectory.state(result.trajectory.duration)
+    np.testing.assert_allclose(end, grown.goal, atol=1e-9)
+
+
+def test_a_growth_a_plan_keeps_out_of_is_kept_out_of():
+    planner = ot.Planner(UNHURRIED)
+    (_, first), = run(planner, 1)
+    state = first.trajectory.state(PERIOD)
+    grown = problem_like(scene(state, None, PERIOD), obstacles=[beside(state, 0.05, growth=0.2, growth_until=0.5)])
+    result = planner.plan(grown, PERIOD)
+    assert result.success and result.rung == "goal"
+    assert_certificate_matches_dense(grown, result.x_coeffs, result.y_coeffs, result.certificate, samples=20_001)
+
+
 def test_receding_horizon():
     # tf constant: the goal recedes in time; every plan certified.
     planner = ot.Planner(UNHURRIED)

@@ -74,7 +74,7 @@ def test_obstacles_as_objects_equal_obstacles_as_lists():
     assert_same_problem(as_lists, as_objects)
 
 
-@pytest.mark.parametrize("motion", [{"vx": 0.5}, {"vy": -0.5}, {"vx": 0.5, "vy": 0.25}, {"growth": 0.1}])
+@pytest.mark.parametrize("motion", [{"vx": 0.5}, {"vy": -0.5}, {"vx": 0.5, "vy": 0.25}, {"growth": 0.1}, {"growth": 0.1, "growth_until": 2.0}])
 def test_moving_and_growing_obstacles_round_trip(motion):
     # A row of (x, y, radius, vx) is none the reader takes (rows carry 3 or 5 numbers): an obstacle
     # moving along x alone is written with its vy.

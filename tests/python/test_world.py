@@ -118,6 +118,22 @@ def test_an_entry_into_a_walls_band_is_found_where_its_line_is_crossed_beyond_th
     assert margin.relative_margin == pytest.approx(dense, abs=1e-6) and margin.time == pytest.approx(at, abs=1e-3)
 
 
+@pytest.mark.parametrize("until", [1.0, 2.5, 5.0])
+def test_a_held_growth_is_certified_in_each_piece_of_a_route(until):
+    # Each piece is certified in its own time window, where the growth has run for the piece's start.
+    held = ot.Obstacle(2.0, 0.3, 0.2, vx=0.0, vy=-0.05, growth=0.2, growth_until=until)
+    problem = ot.Problem(goal=(4, 0), tf=6.0, degree=6, obstacles=[held], vmax=2.0, amax=2.0, segments=3)
+    result = ot.solve(problem)
+    assert result.success and len(result.trajectory.knots) == 4
+    t = np.linspace(0.0, problem.tf, 60_001)
+    (px, py), (cx, cy) = result.trajectory.position(t).T, centre_of(held, t)
+    r, largest = held.radius + grown_by(held, t), held.radius + grown_by(held, problem.tf)
+    dense = (((px - cx) ** 2 + (py - cy) ** 2 - r**2) / largest**2).min()
+    margin = result.certificate.constraints[0]
+    assert margin.name == "obstacle 0" and margin.relative_margin <= dense + 1e-9
+    assert dense - margin.relative_margin <= 1e-6
+
+
 @pytest.mark.parametrize("kind", KINDS)
 @pytest.mark.parametrize("seed", range(5))
 def test_every_solved_plan_keeps_every_moving_obstacle_wall_and_bound(kind, seed):
@@ -244,6 +260,8 @@ MISUSE = [
     ({"obstacles": [(1, 1, 0.1), (2, 2, 0.1, 0.0, math.inf)]}, ot.InvalidInput, "obstacles[1].vy"),
     ({"obstacles": [(1, 1, 0.1, 0.0)]}, ot.InvalidInput, "obstacles[0]"),
     ({"obstacles": [{"x": 1, "y": 1, "radius": 0.1, "growth": -1}]}, ot.InvalidInput, "obstacles[0].growth"),
+    ({"obstacles": [{"x": 1, "y": 1, "radius": 0.1, "growth_until": -1}]}, ot.InvalidInput, "obstacles[0].growth_until"),
+    ({"obstacles": [{"x": 1, "y": 1, "radius": 0.1, "growth_until": math.nan}]}, ot.InvalidInput, "obstacles[0].growth_until"),
     ({"obstacles": [{"x": 1, "y": 1, "radius": 0.1, "path": "A"}]}, TypeError, "obstacles[0].path"),
 ]
 

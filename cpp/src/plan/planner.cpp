@@ -286,12 +286,21 @@ Result Planner::fall_back(const Problem& given, Result goal, Clock::time_point s
   if (std::optional<Result> r = slipped.heading || !given.heading ? attempt(slipped, slip_share, Rung::slipped) : std::nullopt)
     return std::move(*r);
   if (std::optional<Result> r = attempt(stop, stop_share, Rung::stop)) return std::move(*r);
+  // Nothing keeps out of where the others may be by then (their growth): the goal, then a stop,
+  // that keep out of where they are predicted; the steps below keep out of that too.
+  Problem nominal = given;
+  for (Obstacle& o : nominal.obstacles) o.growth = 0.0;
+  const Problem nominal_stop = stop_problem(nominal);
+  if (std::any_of(given.obstacles.begin(), given.obstacles.end(), [](const Obstacle& o) { return o.growth > 0.0; })) {
+    if (std::optional<Result> r = attempt(nominal, nominal_goal_share, Rung::nominal_goal)) return std::move(*r);
+    if (std::optional<Result> r = attempt(nominal_stop, nominal_stop_share, Rung::nominal_stop)) return std::move(*r);
+  }
   // No stop: moves clear of every shape until the next replan (in `elapsed`, the time since the
   // last), each ending its step at full acceleration in one of step_directions headings, the end
   // point free: candidates for the evasive move, which such a step, certified over its own
   // horizon, wins against the failed solves (their least violating points enter shapes).
   if (elapsed > 0.0 && elapsed < stop.tf && given.amax != no_limit) {
-    Problem step = emergency_step(stop, elapsed);
+    Problem step = emergency_step(nominal_stop, elapsed);
     const double away = away_from_nearest(given);
     for (int k = 0; k < step_directions; ++k) {
       const Clock::time_point now = Clock::now(), end = share_of(options_, started, step_share);
@@ -325,25 +334,34 @@ Result Planner::fall_back(const Problem& given, Result goal, Clock::time_point s
       }
   }
 
-  // Nothing certified: of the moves tried and the plan followed so far, the one whose exact
-  // certificate against the stop's world, over the stop's horizon, keeps the largest worst margin,
-  // first among those within the robot's own limits (velocity and acceleration).
+  // Nothing certified: of the moves tried and the plan followed so far, the one that keeps out of
+  // where the shapes are predicted until the next replan (without their growth: where a step
+  // can), first among those within the robot's own limits (velocity and acceleration), then whose
+  // exact certificate against the stop's world, over the stop's horizon, keeps the largest worst
+  // margin.
   Problem shapes = stop;  // the moves are judged by the path's constraints: the headings are theirs
   shapes.heading.reset();
+  Problem next = nominal_stop;
+  next.heading.reset();
+  next.tf = elapsed > 0.0 ? std::min(elapsed, stop.tf) : stop.tf;
   const auto clearance = [&](const Trajectory& t) {
     const Certificate c = certify(shapes, window(t, stop.tf));
     const bool within = std::all_of(c.constraints.begin(), c.constraints.end(), [](const ConstraintMargin& m) {
       return (m.kind != ConstraintKind::velocity && m.kind != ConstraintKind::acceleration) ||
              m.relative_margin() >= -feasibility_tolerance;
     });
-    return std::pair(within, c.worst() ? c.worst()->relative_margin() : std::numeric_limits<double>::infinity());
+    const Certificate until_next = certify(next, window(t, next.tf));
+    const ConstraintMargin* soon = until_next.worst();
+    return std::tuple(within, !soon || soon->relative_margin() >= -feasibility_tolerance,
+                      c.worst() ? c.worst()->relative_margin() : std::numeric_limits<double>::infinity());
   };
-  constexpr std::pair<bool, double> none{false, -std::numeric_limits<double>::infinity()};
-  const std::pair<bool, double> followed = tail ? clearance(*tail) : none;
+  using Clearance = std::tuple<bool, bool, double>;
+  constexpr Clearance none{false, false, -std::numeric_limits<double>::infinity()};
+  const Clearance followed = tail ? clearance(*tail) : none;
   std::size_t best = 0;
-  std::pair<bool, double> most = none;
+  Clearance most = none;
   for (std::size_t i = 0; i < tried.size(); ++i)
-    if (const std::pair<bool, double> c = clearance(tried[i].trajectory); c > most) {
+    if (const Clearance c = clearance(tried[i].trajectory); c > most) {
       most = c;
       best = i;
     }

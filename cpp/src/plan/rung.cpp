@@ -7,6 +7,8 @@ std::string to_string(Rung rung) {
     case Rung::goal: return "goal";
     case Rung::slipped: return "slipped";
     case Rung::stop: return "stop";
+    case Rung::nominal_goal: return "nominal_goal";
+    case Rung::nominal_stop: return "nominal_stop";
     case Rung::evasive: return "evasive";
     case Rung::last_success: return "last_success";
   }

@@ -29,13 +29,18 @@ namespace omnitraj {
 /// the goal reached later (Rung::slipped: tf extended by slip_factor, within slip_share of the
 /// budget); a stop at rest anywhere clear of every shape (Rung::stop: Problem::free_goal_position,
 /// the end velocity and, where the degree leaves room, acceleration zero, within stop_horizon,
-/// within stop_share); and where none certifies, the move among those tried (with the steps of
-/// step_directions, solved and at constant acceleration) and the plan followed so far that keeps
-/// the largest exact clearance of the predicted shapes over that horizon, first among those within
-/// vmax and amax (Rung::evasive: a step's certificate covers the step alone, a failed solve's
-/// none; or Rung::last_success where it is the plan followed so far, which goes on). A start
-/// outside the problem's bounds (where an evasive move took the robot) widens them to hold it and
-/// its braking room, so that the plans back are not proven infeasible. Every certified result passes the same certificate as solve()'s. A start acceleration
+/// within stop_share); where a shape's radius grows (Obstacle::growth: where another robot may be
+/// by the next replan), the goal and then the stop against the shapes without their growth
+/// (Rung::nominal_goal, Rung::nominal_stop: certified against where the others are predicted); and
+/// where none certifies, the move among those tried (with the steps of step_directions, solved
+/// and at constant acceleration, each clear of the shapes without their growth until the next
+/// replan) and the plan followed so far that keeps the largest exact clearance of the predicted
+/// shapes over that horizon, first among those within vmax and amax, then among those clear of
+/// the shapes without their growth until the next replan (Rung::evasive: a step's certificate
+/// covers the step alone, a failed solve's none; or Rung::last_success where it is the plan
+/// followed so far, which goes on). A start outside the problem's bounds (where an evasive move
+/// took the robot) widens them to hold it and its braking room, so that the plans back are not
+/// proven infeasible. Every certified result passes the same certificate as solve()'s. A start acceleration
 /// left unset is filled in from the plan followed (when the degree leaves room for it,
 /// Problem::min_degree), so the command does not step at each replan. A problem with a heading
 /// (Heading; its start the robot's angle and rate now) has it planned first, warm from the heading
@@ -51,9 +56,10 @@ class Planner {
   static Options default_options();
 
   /// Of a plan's budget (Options::max_time), the part by which the goal's solves end, then the
-  /// slipped arrival's, then the stop's, then the evasive steps'; the evasive move is chosen in
-  /// the rest. The fallbacks run without diagnosis.
-  static constexpr double goal_share = 0.45, slip_share = 0.6, stop_share = 0.75, step_share = 0.95;
+  /// slipped arrival's, then the stop's, the nominal goal's and stop's (where a shape grows), then
+  /// the evasive steps'; the evasive move is chosen in the rest. The fallbacks run without diagnosis.
+  static constexpr double goal_share = 0.45, slip_share = 0.6, stop_share = 0.75, nominal_goal_share = 0.82,
+                          nominal_stop_share = 0.88, step_share = 0.95;
   /// Where no stop certifies: steps clear of every shape over the time since the last plan (the
   /// next replan's, presumably), the end point free and the command free to step, at full
   /// acceleration toward one of this many headings, away from the nearest obstacle first; a step
