@@ -69,6 +69,27 @@ def test_every_solved_route_certifies_joins_and_clears_a_dense_grid(make, seed):
     assert_dense_clear(problem, trajectory)
 
 
+@pytest.mark.parametrize("make", [maze, warehouse, corridors])
+@pytest.mark.parametrize("seed", range(FLOORS))
+def test_a_routes_certificate_is_the_least_of_its_pieces_own(make, seed):
+    # The route's certificate skips the pieces whose bound lies above a constraint's worst found;
+    # each piece certified alone (a single polynomial: nothing skipped) must give the same worst.
+    problem, _ = make(seed)
+    problem.degree, problem.segments = 6, "auto"
+    trajectory = ot.solve(problem, options=ot.Options(max_time=2.0, diagnose=False)).trajectory
+    assert trajectory.piece_count >= 2
+    whole = ot.certify(problem, trajectory).constraints
+    least = [(np.inf, 0.0)] * len(whole)
+    for knot, piece in zip(trajectory.knots, trajectory.pieces):
+        alone = problem_like(problem, start=piece.state(0.0), goal=piece.state(piece.duration), tf=piece.duration,
+                             segments=1, start_acceleration=None, goal_acceleration=None)
+        for j, c in enumerate(ot.certify(alone, piece).constraints):
+            if c.margin < least[j][0]:
+                least[j] = (c.margin, knot + c.time)
+    for c, (margin, time) in zip(whole, least):
+        assert c.margin == margin and c.time == pytest.approx(time, abs=1e-9), c
+
+
 def test_with_the_default_cost_most_floors_certify_and_every_certified_route_holds():
     # Problem's default Q = I4 pulls a route toward its start, through the walls its way went round:
     # the pieces then hold a wider set of walls and start from the route of the speed weights. Measured

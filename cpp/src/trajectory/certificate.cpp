@@ -147,6 +147,42 @@ Extremum constraint_minimum(const ConstraintSpec& spec, const Trajectory& trajec
   return worst;
 }
 
+namespace {
+
+// The sum of a Chebyshev series' terms past the constant: how far it can stray from that over [0, 1].
+double spread(const Eigen::Ref<const Eigen::VectorXd>& c) { return c.size() > 1 ? c.tail(c.size() - 1).cwiseAbs().sum() : 0.0; }
+
+// A lower bound of g over a piece whose position series are x, y (on its own [0, 1]), for a
+// constraint on the position with a circle's or a band's metric: from the boxes that hold the
+// position and each part's centre (|T_k| <= 1); -infinity for any other constraint.
+double lower_bound(const ConstraintSpec& spec, const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::Ref<const Eigen::VectorXd>& y) {
+  if (spec.order != 0 || spec.weight < 0.0 || spec.linear != Eigen::Vector2d::Zero()) return -std::numeric_limits<double>::infinity();
+  const Eigen::Vector2d mid(x(0), y(0)), half(spread(x), spread(y));
+  double least = std::numeric_limits<double>::infinity();
+  for (const ConstraintPart& part : spec.parts) {
+    // e = q - c lies in the box e_mid +- e_half.
+    const Eigen::Vector2d e_mid = mid - Eigen::Vector2d(part.centre_x(0), part.centre_y(0));
+    const Eigen::Vector2d e_half = half + Eigen::Vector2d(spread(part.centre_x), spread(part.centre_y));
+    const auto gap_squared = [](double m, double h) {
+      const double gap = std::max(0.0, std::abs(m) - h);
+      return gap * gap;
+    };
+    const Eigen::Matrix2d& S = part.metric;
+    double quadratic = 0.0;  // of e' S e >= 0
+    if (S.isIdentity(0.0)) {
+      quadratic = gap_squared(e_mid(0), e_half(0)) + gap_squared(e_mid(1), e_half(1));
+    } else if (std::abs(S(0, 0) * S(1, 1) - S(0, 1) * S(1, 0)) <= 1e-12 * S.trace()) {  // n n': (n . e)^2
+      const Eigen::Vector2d n(std::sqrt(S(0, 0)), std::copysign(std::sqrt(S(1, 1)), S(0, 1)));
+      quadratic = gap_squared(n.dot(e_mid), n.cwiseAbs().dot(e_half));
+    }
+    least = std::min(least, spec.weight * quadratic + part.offset(0) - spread(part.offset));
+  }
+  // Rounding of the series' sums: a bound a hair above the exact minimum skips nothing of weight.
+  return least - 1e-12 * (std::abs(least) + spec.scale);
+}
+
+}  // namespace
+
 Certificate certify_knowing(const Problem& problem, const Trajectory& trajectory, const std::vector<KnownMinimum>& known) {
   Certificate certificate;
   certificate.boundary_error = boundary_error(problem, trajectory);
@@ -158,25 +194,41 @@ Certificate certify_knowing(const Problem& problem, const Trajectory& trajectory
   for (const ConstraintSpec& spec : specs)
     certificate.constraints.push_back({spec.name(), spec.kind, spec.index, std::numeric_limits<double>::infinity(),
                                        spec.scale, 0.0});
-  // Pieces: each constraint's worst over every piece, each judged in its own time window (where
-  // the obstacles are then); margins are absolute, relative to the whole's scale.
   const std::vector<Trajectory> pieces = trajectory.pieces();
-  const Eigen::VectorXd knots = trajectory.knots();
-  for (std::size_t k = 0; k < pieces.size(); ++k) {
-    const Trajectory& piece = pieces[k];
-    const std::vector<ConstraintSpec> window =
-        pieces.size() == 1 ? specs : constraint_specs(time_window(judged, knots(k), piece.duration()));
-    for (std::size_t j = 0; j < window.size(); ++j) {
+  if (pieces.size() == 1) {
+    for (std::size_t j = 0; j < specs.size(); ++j) {
       ConstraintMargin& c = certificate.constraints[j];
-      if (pieces.size() == 1 && j < known.size() && !std::isnan(known[j].margin)) {
+      if (j < known.size() && !std::isnan(known[j].margin)) {
         c.margin = known[j].margin;
         c.time = known[j].time;
         continue;
       }
-      const Extremum worst = constraint_minimum(window[j], piece);
+      const Extremum worst = constraint_minimum(specs[j], trajectory);
+      c.margin = worst.value;
+      c.time = worst.tau * judged.tf;
+    }
+    return certificate;
+  }
+  // Pieces: each constraint's worst over every piece, each judged in its own time window (where
+  // the obstacles are then); margins are absolute, relative to the whole's scale. Per constraint
+  // the pieces come nearest first, and a piece whose bound lies above the worst found is skipped:
+  // of a floor's walls, most are far from most pieces.
+  const Eigen::VectorXd knots = trajectory.knots();
+  std::vector<std::vector<ConstraintSpec>> windows;
+  for (std::size_t k = 0; k < pieces.size(); ++k)
+    windows.push_back(constraint_specs(time_window(judged, knots(k), pieces[k].duration())));
+  std::vector<std::pair<double, std::size_t>> order(pieces.size());
+  for (std::size_t j = 0; j < specs.size(); ++j) {
+    for (std::size_t k = 0; k < pieces.size(); ++k)
+      order[k] = {lower_bound(windows[k][j], pieces[k].x_chebyshev(), pieces[k].y_chebyshev()), k};
+    std::sort(order.begin(), order.end());
+    ConstraintMargin& c = certificate.constraints[j];
+    for (const auto& [bound, k] : order) {
+      if (bound >= c.margin) break;  // false for a NaN margin: no proof, every piece tried
+      const Extremum worst = constraint_minimum(windows[k][j], pieces[k]);
       if (worst.value < c.margin || std::isnan(worst.value)) {
         c.margin = worst.value;
-        c.time = knots(k) + worst.tau * piece.duration();
+        c.time = knots(k) + worst.tau * pieces[k].duration();
       }
     }
   }
