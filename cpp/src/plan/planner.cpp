@@ -295,8 +295,8 @@ Result Planner::fall_back(const Problem& given, Result goal, Clock::time_point s
     if (std::optional<Result> r = attempt(nominal, nominal_goal_share, Rung::nominal_goal)) return std::move(*r);
     if (std::optional<Result> r = attempt(nominal_stop, nominal_stop_share, Rung::nominal_stop)) return std::move(*r);
   }
-  // No stop: moves clear of every shape until the next replan (in `elapsed`, the time since the
-  // last), each ending its step at full acceleration in one of step_directions headings, the end
+  // No stop: moves clear of every shape (without its growth) until the next replan (in `elapsed`,
+  // the time since the last), each ending its step at full acceleration in one of step_directions headings, the end
   // point free: candidates for the evasive move, which such a step, certified over its own
   // horizon, wins against the failed solves (their least violating points enter shapes).
   if (elapsed > 0.0 && elapsed < stop.tf && given.amax != no_limit) {

@@ -17,10 +17,9 @@ namespace omnitraj {
 inline constexpr double no_limit = std::numeric_limits<double>::infinity();
 
 /// A circular obstacle (paper Assumption 3, eq. 11, with S_i(X, t) time-varying as eq. 5 allows):
-/// at time t its centre is (x + vx t, y + vy t) [m] and its radius radius + growth min(t, growth_until)
-/// [m], or, for
-/// one that follows a path, its centre is path->position(t) (past the path's duration, its end
-/// state continued at its end velocity: Trajectory::position).
+/// at time t its centre is (x + vx t, y + vy t) [m] and its radius radius + growth min(t,
+/// growth_until) [m], or, for one that follows a path, its centre is path->position(t) (past the
+/// path's duration, its end state continued at its end velocity: Trajectory::position).
 struct Obstacle {
   double x = 0.0;
   double y = 0.0;
@@ -31,9 +30,9 @@ struct Obstacle {
   /// How fast the radius grows [m/s], >= 0: an uncertain prediction widens.
   double growth = 0.0;
   /// Until when the radius grows [s], >= 0; it holds from then on. A robot that replans every
-  /// period T among others of speed up to s that may turn keeps out of where one can be by its next
-  /// plan with growth 2 s and growth_until T (the circle a turn at T leaves by 2T: eq. 11 holds for
-  /// the plan followed until the next replan, whatever the others do).
+  /// period T among others that may turn keeps out of where one can be by the replan after next
+  /// with growth |v| + s (its predicted speed plus the fastest it may go) and growth_until T: a turn
+  /// at T moves it at most (|v| + s)(t - T) from its prediction, within the disc until 2T.
   double growth_until = std::numeric_limits<double>::infinity();
   /// The centre's path, for an obstacle that follows one (another robot's plan); null otherwise.
   std::shared_ptr<const Trajectory> path = nullptr;
