@@ -144,8 +144,11 @@ std::vector<Hint> or_no_plain_reason(std::vector<Hint> hints, const Result& resu
 
 std::vector<Hint> diagnose(const Problem& problem, const Options& options, const Result& result, Deadline deadline) {
   std::vector<Hint> hints = outcome_hints(options, result);
-  if (result.status != Status::time_limit)  // else no time is left for probes
-    for (Hint& h : probe_hints(problem, options, deadline)) hints.push_back(std::move(h));
+  const auto now = std::chrono::steady_clock::now();
+  const bool room = deadline == Deadline::max() || deadline - now >= std::chrono::duration<double>(options.diagnosis_time);
+  if (result.status != Status::time_limit && room)
+    for (Hint& h : probe_hints(problem, options, deadline == Deadline::max() ? deadline : now + (deadline - now) / 2))
+      hints.push_back(std::move(h));
   return or_no_plain_reason(std::move(hints), result);
 }
 

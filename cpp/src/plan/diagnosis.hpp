@@ -26,8 +26,10 @@ std::vector<Hint> outcome_hints(const Options& options, const Result& result, co
 /// probes did not conclude in it). The proofs of infeasibility are checked before any solve (proofs.hpp).
 std::vector<Hint> probe_hints(const Problem& problem, const Options& options, Deadline deadline);
 
-/// Plain reasons why a solve failed, for failed results: outcome_hints, then, unless the time
-/// limit stopped it, probe_hints; HintCode::no_plain_reason where neither shows anything.
+/// Plain reasons why a route's solve failed: outcome_hints, then, where the time limit did not stop
+/// it and Options::diagnosis_time is left before the deadline, probe_hints ending by half of what
+/// is left (each probe is a route whose set-up and certificate outlast a short budget: the rest is
+/// their room); HintCode::no_plain_reason where neither shows anything.
 std::vector<Hint> diagnose(const Problem& problem, const Options& options, const Result& result, Deadline deadline);
 
 /// hints, or where it is empty the one HintCode::no_plain_reason hint for a result.
