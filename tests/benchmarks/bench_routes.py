@@ -2,10 +2,11 @@
 CasADi + Ipopt with multiple shooting over the same pieces and sampled constraints, judged by the
 certificate.
 
-Usage: python tests/benchmarks/bench_routes.py [--quick] [--seeds K] [--samples N] [--figure OUT.png] [--scaling]
+Usage: python tests/benchmarks/bench_routes.py [--quick] [--seeds K] [--samples N] [--figure OUT.png] [--scaling] [--budgets]
 --quick: 3 seeds per floor; default 10. --figure: draws the routes of the 10 x 6 maze and the
 8-rack warehouse of seed 0, and exits. --scaling: a route's time and an SQP iteration's against
-5-80 pieces (corridors, segments given), and exits.
+5-80 pieces (corridors, segments given), and exits. --budgets: how well max_time (0.5 s, 2 s) is
+kept on 10 x 6 mazes, and exits.
 
 Floors (tests/python/floors.py, seed k): a maze of 6 x 4 and of 10 x 6 cells of 2 m, a warehouse of
 5 and of 8 racks, corridors through 4 and 8 doors; the robot from rest to rest, vmax = amax = 1, a
@@ -221,6 +222,29 @@ def scaling(pieces=(5, 10, 20, 40, 80), seed=0):
     return "\n".join(lines)
 
 
+def budgets(seeds=(1, 3, 5, 7), limits=(0.5, 2.0)):
+    """How well max_time is kept on routes too large for it: 10 x 6 mazes, default options but the
+    budget, with the default cost and with the robot's weights; wall time over max_time."""
+    weights = [("default cost", np.eye(4)), ("robot's weights", np.diag([0.0, 0.0, 1.0, 1.0]))]
+    lines = ["| cost | max_time [s] | statuses | wall time / max_time: median | largest | within max_time + 5% + 10 ms |",
+             "|---" * 6 + "|"]
+    for name, Q in weights:
+        for limit in limits:
+            ratios, statuses = [], []
+            for seed in seeds:
+                problem, _ = maze(seed, nx=10, ny=6)
+                problem.degree, problem.segments, problem.Q = DEGREE, "auto", Q
+                begin = time.perf_counter()
+                result = omnitraj.solve(problem, options=omnitraj.Options(max_time=limit))
+                ratios.append((time.perf_counter() - begin) / limit)
+                statuses.append(str(result.status))
+            within = sum(r * limit <= 1.05 * limit + 0.01 for r in ratios)
+            lines.append(f"| {name} | {limit:g} | {', '.join(sorted(set(statuses)))} | {statistics.median(ratios):.3f} "
+                         f"| {max(ratios):.3f} | {within}/{len(ratios)} |")
+            print(lines[-1], file=sys.stderr, flush=True)
+    return "\n".join(lines)
+
+
 def figure(path):
     """The 10 x 6 maze's and the 8-rack warehouse's routes of seed 0, side by side."""
     import matplotlib
@@ -247,12 +271,16 @@ def main():
     parser.add_argument("--samples", type=int, default=16)
     parser.add_argument("--figure")
     parser.add_argument("--scaling", action="store_true", help="the time against the number of pieces, and exit")
+    parser.add_argument("--budgets", action="store_true", help="max_time kept on 10 x 6 mazes, and exit")
     args = parser.parse_args()
     if args.figure:
         figure(args.figure)
         return
     if args.scaling:
         print(scaling())
+        return
+    if args.budgets:
+        print(budgets())
         return
     seeds = args.seeds or (3 if args.quick else 10)
     rows = [(name, [run(name, make, seed, args.samples) for seed in range(seeds)]) for name, make in FLOORS]

@@ -329,6 +329,7 @@ std::optional<Route> plan_route(const Problem& problem, double reach_factor) {
 }
 
 LocalSolve solve_route(const Problem& problem, const Options& options, const Trajectory* guess, Deadline deadline) {
+  const auto begun = std::chrono::steady_clock::now();
   std::optional<Route> route = plan_route(problem);
   if (!route) {  // the proofs report no way; a straight start shows the violations
     Problem one = problem;
@@ -369,9 +370,10 @@ LocalSolve solve_route(const Problem& problem, const Options& options, const Tra
   // A position weight pulls the pieces toward the start, through walls the way went round, which the
   // pieces' NLP does not hold yet: where that failed, each piece holds the items within wide_reach
   // of its stretch, and the route solved without the position weight (speed and acceleration only)
-  // starts the problem's own cost.
-  if (!best.result.success() && problem.Q.topLeftCorner<2, 2>().cwiseAbs().maxCoeff() > 0.0 &&
-      std::chrono::steady_clock::now() < deadline) {
+  // starts the problem's own cost. Its set-up and solves outlast what is left where less is left
+  // than the first solve took.
+  const auto now = std::chrono::steady_clock::now();
+  if (!best.result.success() && problem.Q.topLeftCorner<2, 2>().cwiseAbs().maxCoeff() > 0.0 && now + (now - begun) < deadline) {
     Problem speeds = problem;
     speeds.Q.topLeftCorner<2, 2>().setZero();
     speeds.Q.topRightCorner<2, 2>().setZero();
