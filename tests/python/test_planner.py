@@ -196,24 +196,26 @@ def test_a_stop_followed_past_its_end_is_held_where_it_ends():
     assert planner.age == pytest.approx(duration + PERIOD) or failed.rung == "evasive"
 
 
-def beside(state, gap, **growing):
-    """An obstacle of radius 0.2 m `gap` m beside a robot at `state` (radius 0.15 m), off its line of
-    motion to the left."""
-    v = np.asarray(state[2:])
-    left = np.array([-v[1], v[0]]) / np.hypot(*v)
-    x, y = np.asarray(state[:2]) + (0.35 + gap) * left
-    return ot.Obstacle(x, y, 0.2, **growing)
-
-
-def test_where_a_shapes_growth_leaves_no_plan_the_goal_keeps_out_of_where_it_is_predicted():
+def replan_beside(**growing):
+    """A first plan, then a replan with one obstacle of radius 0.2 m growing as given, 5 cm beside
+    the robot (radius 0.15 m) to the left of its line of motion: (that problem, the replan)."""
     planner = ot.Planner(UNHURRIED)
     (_, first), = run(planner, 1)
     state = first.trajectory.state(PERIOD)
-    # Growing by 0.5 m within 0.05 s, 5 cm beside the robot: no plan keeps out of all of it.
-    grown = problem_like(scene(state, None, PERIOD), obstacles=[beside(state, 0.05, growth=10.0, growth_until=0.05)])
+    v = np.asarray(state[2:])
+    x, y = np.asarray(state[:2]) + 0.4 * np.array([-v[1], v[0]]) / np.hypot(*v)
+    grown = problem_like(scene(state, None, PERIOD), obstacles=[ot.Obstacle(x, y, 0.2, **growing)])
     result = planner.plan(grown, PERIOD)
-    assert result.success and result.rung == "nominal_goal" and same(planner.following, result)
-    nominal = problem_like(grown, obstacles=[beside(state, 0.05)])
+    if result.success:
+        assert same(planner.following, result)
+    return grown, result
+
+
+def test_where_a_shapes_growth_leaves_no_plan_the_goal_keeps_out_of_where_it_is_predicted():
+    # Growing by 0.5 m within 0.05 s, 5 cm beside the robot: no plan keeps out of all of it.
+    grown, result = replan_beside(growth=10.0, growth_until=0.05)
+    assert result.success and result.rung == "nominal_goal"
+    nominal = problem_like(grown, obstacles=[ot.Obstacle(o.x, o.y, o.radius) for o in grown.obstacles])
     assert_certificate_matches_dense(nominal, result.x_coeffs, result.y_coeffs, result.certificate, samples=20_001)
     assert not ot.certify(grown, result.trajectory).feasible()  # the growth is entered
     end = result.trajectory.state(result.trajectory.duration)
@@ -221,11 +223,7 @@ def test_where_a_shapes_growth_leaves_no_plan_the_goal_keeps_out_of_where_it_is_
 
 
 def test_a_growth_a_plan_keeps_out_of_is_kept_out_of():
-    planner = ot.Planner(UNHURRIED)
-    (_, first), = run(planner, 1)
-    state = first.trajectory.state(PERIOD)
-    grown = problem_like(scene(state, None, PERIOD), obstacles=[beside(state, 0.05, growth=0.2, growth_until=0.5)])
-    result = planner.plan(grown, PERIOD)
+    grown, result = replan_beside(growth=0.2, growth_until=0.5)
     assert result.success and result.rung == "goal"
     assert_certificate_matches_dense(grown, result.x_coeffs, result.y_coeffs, result.certificate, samples=20_001)
 
